@@ -1,0 +1,1 @@
+"""The ``aostp`` command line tool."""

@@ -1,0 +1,158 @@
+"""``aostp plan``: solve one AOSTP problem and print the result as JSON."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+from typing import Any
+
+from aostp_planner.errors import InputError
+
+SCENARIO_DEFAULTS = {
+    # scenario -> (stage, uses the prior mean/sigma when no mass is given)
+    1: (0, False), 2: (0, False), 3: (0, True), 4: (0, True),
+    5: (1, True), 6: (1, True), 7: (0, True),
+}
+
+
+def _finite(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError as exc:
+        raise argparse.ArgumentTypeError(f"not a number: {text!r}") from exc
+    if not math.isfinite(value):
+        raise argparse.ArgumentTypeError(f"not a finite number: {text!r}")
+    return value
+
+
+def register(subparsers: Any) -> None:
+    """Add the ``plan`` subcommand."""
+    p = subparsers.add_parser(
+        "plan",
+        help="solve one AOSTP trajectory problem (CasADi + IPOPT) and print JSON",
+        description="Plan a time/energy-optimal MANUTEC r3 trajectory that keeps the torque "
+        "limits with probability alpha under the payload-mass distribution.",
+    )
+    mass = p.add_argument_group("payload mass")
+    mass.add_argument("--mass", type=_finite, help="known payload mass [kg] (deterministic)")
+    mass.add_argument("--mean", type=_finite, help="mean payload mass [kg] (robust)")
+    mass.add_argument("--sigma", type=_finite, help="standard deviation of the mass [kg]")
+    mass.add_argument("--distribution", choices=("normal", "uniform"), default=None)
+    mass.add_argument("--alpha", type=_finite, default=None,
+                      help="probability of keeping the torque limits (default 0.9973)")
+    p.add_argument("--scenario", type=int, choices=sorted(SCENARIO_DEFAULTS),
+                   help="use the scenario's stage and prior (section 8.1)")
+    p.add_argument("--start", type=_finite, nargs=3, metavar=("Q1", "Q2", "Q3"),
+                   help="start joint angles [rad] (stage 0, default section 8.1)")
+    p.add_argument("--target", type=_finite, nargs=3, metavar=("Q1", "Q2", "Q3"),
+                   help="end joint angles [rad] (default section 8.1)")
+    p.add_argument("--stage", type=int, choices=(0, 1), default=None)
+    p.add_argument("--t1", type=_finite, default=None,
+                   help="stage 1: correction time [s] on the robust stage-0 trajectory")
+    p.add_argument("--kt", type=_finite, default=None, help="time weight k_t (k_e = 1 - k_t)")
+    p.add_argument("--ke", type=_finite, default=None, help="energy weight k_e")
+    p.add_argument("--np", dest="n_points", type=int, default=None,
+                   help="number of collocation points n_p")
+    p.add_argument("--multistart", action="store_true",
+                   help="try several cold starts and keep the best verified optimum")
+    p.add_argument("--sample", type=_finite, nargs="+", metavar="T",
+                   help="add the state at these times [s]")
+    p.set_defaults(func=run)
+
+
+def _mass_model(args: argparse.Namespace, config: Any):
+    from aostp_planner.problem import MassModel
+
+    chance = config.problem
+    distribution = args.distribution or chance.distribution
+    alpha = args.alpha if args.alpha is not None else chance.alpha_tau
+    if args.mass is not None and (args.mean is not None or args.sigma is not None):
+        raise InputError("give either --mass or --mean/--sigma, not both")
+    if args.mass is not None:
+        if args.mass < 0.0:
+            raise InputError(f"--mass must be >= 0 kg, got {args.mass}")
+        return MassModel(args.mass, 0.0, distribution, alpha)
+    nominal = config.problem.nominal
+    mean = args.mean if args.mean is not None else nominal.prior_mean
+    sigma = args.sigma if args.sigma is not None else nominal.prior_sigma
+    if mean < 0.0:
+        raise InputError(f"--mean must be >= 0 kg, got {mean}")
+    if sigma < 0.0:
+        raise InputError(f"--sigma must be >= 0 kg, got {sigma}")
+    if not (0.0 < alpha < 1.0):
+        raise InputError(f"--alpha must lie in (0, 1), got {alpha}")
+    return MassModel(mean, sigma, distribution, alpha)
+
+
+def _config(args: argparse.Namespace):
+    from aostp_planner.config import ConfigError, default_config
+
+    config = default_config()
+    changes: dict[str, Any] = {}
+    if args.kt is not None or args.ke is not None:
+        k_t = args.kt if args.kt is not None else 1.0 - args.ke
+        k_e = args.ke if args.ke is not None else 1.0 - k_t
+        changes.update(k_t=k_t, k_e=k_e)
+    if args.n_points is not None:
+        changes["collocation_points"] = args.n_points
+    if changes:
+        try:
+            config = config.with_problem(**changes)
+        except ConfigError as exc:
+            raise InputError(str(exc)) from exc
+        if args.n_points is not None and args.n_points < 10:
+            raise InputError(f"--np must be >= 10, got {args.n_points}")
+    return config
+
+
+def run(args: argparse.Namespace) -> int:
+    """Solve and print the JSON result."""
+    config = _config(args)
+    mass = _mass_model(args, config)
+    stage = args.stage
+    if stage is None:
+        stage = SCENARIO_DEFAULTS[args.scenario][0] if args.scenario else 0
+    target = tuple(args.target) if args.target else None
+    if target is not None:
+        from aostp_planner.solve import validate_target
+
+        validate_target(target, config)
+
+    from aostp_planner.problem import MassModel
+    from aostp_planner.solve import AostpSolver
+
+    solver = AostpSolver(config)
+    if stage == 0:
+        inp = solver.stage0_input(mass, theta_f=target, theta_0=args.start)
+        solution = solver.solve(inp, multistart=args.multistart)
+    else:
+        nominal = config.problem.nominal
+        t_1 = args.t1 if args.t1 is not None else nominal.t_1
+        prior = MassModel(nominal.prior_mean, nominal.prior_sigma, mass.distribution, mass.alpha)
+        robust = solver.solve(solver.stage0_input(prior, theta_0=args.start), multistart=True)
+        if not (0.0 < t_1 < robust.t_f):
+            raise InputError(f"--t1 must lie in (0, {robust.t_f:.3f}) s, got {t_1}")
+        inp = solver.stage1_input(robust.trajectory, t_1, mass, theta_f=target)
+        solution = solver.solve(inp, x0=robust.x, multistart=args.multistart)
+    out = solution.summary()
+    out["stage"] = stage
+    out["input"] = {
+        "mass_mean": mass.mean, "mass_sigma": mass.sigma, "distribution": mass.distribution,
+        "alpha": mass.alpha, "mass_interval": list(mass.interval),
+        "theta_start": list(inp.start.theta), "thetadot_start": list(inp.start.thetadot),
+        "t_start": inp.start.t, "s_start": inp.start.s, "beta_start": inp.start.beta,
+        "theta_f": list(inp.theta_f),
+    }
+    if args.sample:
+        samples = solution.trajectory.sample(args.sample, mass.mean)
+        out["samples"] = [
+            {key: (samples[key][:, i].tolist() if samples[key].ndim == 2 else
+                   float(samples[key][i]))
+             for key in ("t", "theta", "thetadot", "thetaddot", "tau", "u", "tcp")}
+            for i in range(len(args.sample))
+        ]
+    json.dump(out, sys.stdout, indent=2)
+    sys.stdout.write("\n")
+    return 0 if solution.verified else 1

@@ -1,0 +1,28 @@
+# The AOSTP NLP (7.15)-(7.19) and its discretisation (chapter 7).
+spline:
+  intervals: 4        # L, equal subintervals of [0, 1]
+  order: 5            # M (degree 4)
+weights:
+  k_t: 0.9            # time weight [1]
+  k_e: 0.1            # energy weight [1/V^2]; energy = integral of sum u_i^2 dt, u = tau/(rho V)
+chance:
+  alpha_tau: 0.9973   # probability that every torque stays within its limits
+  distribution: normal
+collocation_points: 200      # n_p, equidistant on [0, 1], both ends included
+check_points: 2000           # fine grid (in time) on which every returned trajectory is verified
+torque_margin: 0.0           # relative margin kept at the collocation points (0 = none)
+beta_start: 0.1              # 1/s^2, gamma_1beta at stage 0, (7.11)
+beta_upper_bound: 60.0       # 1/s^2, box on the free beta coefficients; never binds at an optimum
+quadrature_points: 16        # Gauss-Legendre nodes per spline interval for the time/energy integrals
+nominal:
+  theta_0: [0.0, 0.785, 1.57]     # rad, pickup (section 8.1)
+  theta_f: [2.35, 1.047, 0.785]   # rad, drop-off (section 8.1)
+  t_1: 0.2                         # s, correction time of stage 1
+  prior_mean: 7.5                  # kg, category prior (1:2 scale)
+  prior_sigma: 2.5                 # kg
+solver:
+  tol: 1.0e-9
+  acceptable_tol: 1.0e-6
+  max_iter: 400
+  print_level: 0
+  linear_solver: mumps

@@ -1,0 +1,359 @@
+"""The AOSTP nonlinear program (7.15)-(7.19) for stage 0 and stage 1, in CasADi.
+
+Decision variables are the 21 free coefficients (7.14)
+    x = (gamma_2beta..gamma_7beta, gamma_3theta1..gamma_7theta1, ..theta2, ..theta3);
+the fixed coefficients (7.3)-(7.13) and everything known about the bag form the parameter
+vector ``p`` (see :data:`PARAMETERS`), so one symbolic problem (and one compiled library)
+serves every scenario, stage, mass model and end position.
+
+Formulation choices (see docs/aostp-formulation.md):
+* chance constraints (6.36)-(6.41): tau is affine in m, so "tau within limits for every m in
+  [m_lo, m_hi]" is exactly "within limits at m_lo and at m_hi"; both ends are constrained,
+  which replaces the sign-dependent case split of the source by smooth rows;
+* velocity rows use (c theta'_e)^2 beta <= thetadot_max^2, which equals |thetadot| <= max for
+  beta >= 0 and avoids the non-differentiable sqrt(beta) at beta = 0;
+* the velocity part of the torque is beta * quadratic(c theta'_e), again without sqrt(beta);
+* the time and energy integrals use :class:`~aostp_planner.spline.TimeQuadrature`, exact in
+  the treatment of the (1 - s)^(-1/2) singularity at the end point;
+* energy is integral of E[sum_i u_i^2] dt with u = tau / (rho V) (5.6) in V^2 s, incl. the
+  sigma^2 term of (6.18); it reproduces Table 11.1.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import cached_property
+from statistics import NormalDist
+
+import casadi as ca
+import numpy as np
+
+from aostp_planner.config import AostpConfig, default_config
+from aostp_planner.model.dynamics import mass_coefficient_terms, mass_free_terms
+from aostp_planner.spline import BSplineBasis, TimeQuadrature
+
+#: Names of the entries of the parameter vector p, in order.
+PARAMETERS: tuple[str, ...] = (
+    "theta_j1", "theta_j2", "theta_j3",          # rad, start angles
+    "thetadot_j1", "thetadot_j2", "thetadot_j3",  # rad/s, start velocities
+    "s_j",                                        # start path parameter
+    "beta_j",                                     # 1/s^2, gamma_1beta = beta(s_j)
+    "theta_f1", "theta_f2", "theta_f3",          # rad, end angles
+    "mass_mean", "mass_sigma",                    # kg, objective (6.18)
+    "mass_lo", "mass_hi",                         # kg, chance-constraint interval ends
+    "k_t", "k_e",                                 # weights
+)
+P_INDEX = {name: i for i, name in enumerate(PARAMETERS)}
+N_FREE = 21
+#: Rows per collocation point: tau(m_lo) 3, tau(m_hi) 3, theta 3, thetadot^2 3, beta 1.
+ROW_KINDS: tuple[str, ...] = ("tau_lo", "tau_hi", "theta", "thetadot_sq", "beta")
+
+
+def chance_interval(
+    mean: float, sigma: float, distribution: str, alpha: float
+) -> tuple[float, float]:
+    """Mass interval [m_lo, m_hi] whose probability is alpha under the mass distribution [kg].
+
+    normal: mean -+ z sigma with z = Phi^-1((1 + alpha)/2) (6.36)-(6.41); z = 2.99998 for
+    alpha = 0.9973, the dissertation's 3 sigma. uniform on mean -+ sqrt(3) sigma: mean -+
+    sqrt(3) sigma alpha (6.34)-(6.39). sigma = 0 gives the deterministic problem.
+    """
+    if sigma == 0.0:
+        return mean, mean
+    if distribution == "normal":
+        half = NormalDist().inv_cdf(0.5 * (1.0 + alpha)) * sigma
+    elif distribution == "uniform":
+        half = np.sqrt(3.0) * sigma * alpha
+    else:
+        raise ValueError(f"distribution must be 'normal' or 'uniform', got {distribution!r}")
+    return mean - half, mean + half
+
+
+@dataclass(frozen=True)
+class MassModel:
+    """What is known about the payload mass at planning time."""
+
+    mean: float
+    sigma: float = 0.0
+    distribution: str = "normal"
+    alpha: float = 0.9973
+
+    @property
+    def interval(self) -> tuple[float, float]:
+        return chance_interval(self.mean, self.sigma, self.distribution, self.alpha)
+
+
+@dataclass(frozen=True)
+class StartState:
+    """Where a stage starts: t_j [s], s_j, theta_j [rad], thetadot_j [rad/s], beta(s_j) [1/s^2]."""
+
+    theta: tuple[float, float, float]
+    thetadot: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    s: float = 0.0
+    beta: float = 0.1
+    t: float = 0.0
+    stage: int = 0
+
+
+@dataclass(frozen=True)
+class PlanningInput:
+    """The input vector p_E of one planning problem."""
+
+    start: StartState
+    theta_f: tuple[float, float, float]
+    mass: MassModel
+
+    def parameter_vector(self, k_t: float, k_e: float) -> np.ndarray:
+        m_lo, m_hi = self.mass.interval
+        st = self.start
+        return np.array(
+            [*st.theta, *st.thetadot, st.s, st.beta, *self.theta_f,
+             self.mass.mean, self.mass.sigma, m_lo, m_hi, k_t, k_e],
+            dtype=float,
+        )
+
+
+def coefficients(basis: BSplineBasis, x: ca.SX | np.ndarray, p: ca.SX | np.ndarray):
+    """The full coefficient matrices from free variables and parameters, (7.3)-(7.13).
+
+    Returns (gamma_beta (K,), gamma_theta (3, K)) as CasADi or NumPy objects.
+    """
+    K = basis.size
+    symbolic = isinstance(x, (ca.SX, ca.MX)) or isinstance(p, (ca.SX, ca.MX))
+    d0 = float(basis.evaluate(0.0, 1)[0, 1])  # B'_2(0) = -B'_1(0) = 16
+    c = 1.0 / (1.0 - p[P_INDEX["s_j"]])
+    beta_j = p[P_INDEX["beta_j"]]
+    n_beta = K - 2
+    n_path = K - 3
+    if symbolic:
+        gamma_beta = ca.vertcat(beta_j, x[0:n_beta], 0.0)
+        rows = []
+        for i in range(3):
+            th = p[P_INDEX[f"theta_j{i + 1}"]]
+            thd = p[P_INDEX[f"thetadot_j{i + 1}"]]
+            second = th + thd / (d0 * c * ca.sqrt(beta_j))
+            free = x[n_beta + i * n_path: n_beta + (i + 1) * n_path]
+            rows.append(ca.vertcat(th, second, free, p[P_INDEX[f"theta_f{i + 1}"]]).T)
+        return gamma_beta, ca.vertcat(*rows)
+    x = np.asarray(x, dtype=float)
+    p = np.asarray(p, dtype=float)
+    gamma_beta = np.concatenate([[beta_j], x[0:n_beta], [0.0]])
+    gamma_theta = np.zeros((3, K))
+    for i in range(3):
+        th = p[P_INDEX[f"theta_j{i + 1}"]]
+        thd = p[P_INDEX[f"thetadot_j{i + 1}"]]
+        gamma_theta[i, 0] = th
+        gamma_theta[i, 1] = th + thd / (d0 * c * np.sqrt(beta_j))
+        gamma_theta[i, 2:K - 1] = x[n_beta + i * n_path: n_beta + (i + 1) * n_path]
+        gamma_theta[i, K - 1] = p[P_INDEX[f"theta_f{i + 1}"]]
+    return gamma_beta, gamma_theta
+
+
+def free_variables(basis: BSplineBasis, gamma_beta: np.ndarray, gamma_theta: np.ndarray):
+    """Inverse of :func:`coefficients` for the free part: x from full coefficients."""
+    K = basis.size
+    return np.concatenate([gamma_beta[1:K - 1], *(gamma_theta[i, 2:K - 1] for i in range(3))])
+
+
+class AostpProblem:
+    """The symbolic NLP: x (21), p (17) -> objective f, constraint rows g.
+
+    The constraint rows are ordered point by point: for collocation point J the rows
+    tau_lo (3), tau_hi (3), theta (3), thetadot^2 (3), beta (1). At the end point s = 1 the
+    velocity and beta rows vanish identically (beta(1) = 0) and are omitted.
+    """
+
+    def __init__(self, config: AostpConfig | None = None) -> None:
+        self.config = config or default_config()
+        prob = self.config.problem
+        self.basis = BSplineBasis(prob.intervals, prob.order)
+        self.quadrature = TimeQuadrature(prob.intervals, prob.quadrature_points)
+        self.collocation = np.linspace(0.0, 1.0, prob.collocation_points)
+
+    # -- per-point building blocks (SX) -------------------------------------------------
+    def _path_torques(self, th, d1, d2, beta, dbeta, c, masses):
+        """tau(m) along the path for each m in masses, (6.49)-(6.51) with (6.60)/(6.61)."""
+        robot = self.config.robot
+        v = [c * d1[i] for i in range(3)]                        # c theta'_e
+        acc = [c * c * (d2[i] * beta + 0.5 * d1[i] * dbeta) for i in range(3)]
+        t0 = mass_free_terms(robot, th).torque(v, acc, velocity_scale=beta)
+        t1 = mass_coefficient_terms(robot, th).torque(v, acc, velocity_scale=beta)
+        return t0, t1, [[t0[i] + m * t1[i] for i in range(3)] for m in masses]
+
+    @cached_property
+    def point_functions(self) -> dict[str, ca.Function]:
+        """Per-point SX functions, mapped over the collocation and quadrature points.
+
+        colloc: (theta, theta', theta'', beta, beta', c, m_lo, m_hi) -> 13 rows;
+        colloc_end: the same at s = 1 -> 9 rows (thetadot = beta = 0 there identically);
+        quad: (theta, theta', theta'', beta, beta', c, mean, sigma, w, jac2) -> (dt, dt E[sum u^2]).
+        """
+        th, d1, d2 = ca.SX.sym("th", 3), ca.SX.sym("d1", 3), ca.SX.sym("d2", 3)
+        beta, dbeta, c = ca.SX.sym("beta"), ca.SX.sym("dbeta"), ca.SX.sym("c")
+        m_lo, m_hi = ca.SX.sym("m_lo"), ca.SX.sym("m_hi")
+        mean, sigma = ca.SX.sym("mean"), ca.SX.sym("sigma")
+        w, jac2 = ca.SX.sym("w"), ca.SX.sym("jac2")
+        t0, t1, (lo, hi) = self._path_torques(th, d1, d2, beta, dbeta, c, (m_lo, m_hi))
+        base = [*lo, *hi, th[0], th[1], th[2]]
+        vel = [(c * d1[i]) ** 2 * beta for i in range(3)]
+        args = [th, d1, d2, beta, dbeta, c]
+        volt = self.config.robot.tau_per_volt
+        expected_u2 = sum(
+            ((t0[i] + mean * t1[i]) ** 2 + sigma**2 * t1[i] ** 2) / volt[i] ** 2 for i in range(3)
+        )
+        dt = w / (c * ca.sqrt(beta / jac2))
+        return {
+            "colloc": ca.Function("colloc", [*args, m_lo, m_hi], [ca.vertcat(*base, *vel, beta)]),
+            "colloc_end": ca.Function("colloc_end", [*args, m_lo, m_hi], [ca.vertcat(*base)]),
+            "quad": ca.Function("quad", [*args, mean, sigma, w, jac2],
+                                [ca.vertcat(dt, dt * expected_u2)]),
+        }
+
+    @staticmethod
+    def _basis_dm(matrix: np.ndarray) -> ca.DM:
+        """Transpose of a basis matrix as a sparse DM (local support becomes structure)."""
+        return ca.sparsify(ca.DM(matrix.T))
+
+    def _path_at(self, gb, gt, points: np.ndarray):
+        B, B1, B2 = self.basis.matrices(points)
+        Bt, B1t, B2t = (self._basis_dm(M) for M in (B, B1, B2))
+        return (ca.mtimes(gt, Bt), ca.mtimes(gt, B1t), ca.mtimes(gt, B2t),
+                ca.mtimes(gb.T, Bt), ca.mtimes(gb.T, B1t))
+
+    @cached_property
+    def symbols(self) -> tuple[ca.MX, ca.MX]:
+        return ca.MX.sym("x", N_FREE), ca.MX.sym("p", len(PARAMETERS))
+
+    @cached_property
+    def expressions(self) -> dict[str, ca.MX]:
+        """f, g and the time and energy integrals as MX expressions of (x, p)."""
+        x, p = self.symbols
+        fns = self.point_functions
+        gb, gt = coefficients(self.basis, x, p)
+        c = 1.0 / (1.0 - p[P_INDEX["s_j"]])
+        m_lo, m_hi = p[P_INDEX["mass_lo"]], p[P_INDEX["mass_hi"]]
+        mean, sigma = p[P_INDEX["mass_mean"]], p[P_INDEX["mass_sigma"]]
+        k_t, k_e = p[P_INDEX["k_t"]], p[P_INDEX["k_e"]]
+
+        n = len(self.collocation)
+        TH, D1, D2, BE, DBE = self._path_at(gb, gt, self.collocation)
+        inner = fns["colloc"].map(n - 1)(
+            TH[:, : n - 1], D1[:, : n - 1], D2[:, : n - 1], BE[:, : n - 1], DBE[:, : n - 1],
+            c, m_lo, m_hi,
+        )
+        end = fns["colloc_end"](TH[:, n - 1], D1[:, n - 1], D2[:, n - 1], BE[:, n - 1],
+                                DBE[:, n - 1], c, m_lo, m_hi)
+        g = ca.vertcat(ca.vec(inner), end)
+
+        q = self.quadrature
+        TH, D1, D2, BE, DBE = self._path_at(gb, gt, q.nodes)
+        nq = len(q.nodes)
+        terms = fns["quad"].map(nq)(TH, D1, D2, BE, DBE, c, mean, sigma,
+                                    ca.DM(q.weights).T, ca.DM(q.jac2).T)
+        duration = ca.sum2(terms[0, :])
+        energy = ca.sum2(terms[1, :])
+        return {"f": k_t * duration + k_e * energy, "g": g, "duration": duration,
+                "energy": energy}
+
+    # -- bounds ---------------------------------------------------------------------------
+    @cached_property
+    def row_layout(self) -> list[tuple[str, int, int]]:
+        """(kind, joint, collocation index) for every constraint row, in order."""
+        layout = []
+        for J, s in enumerate(self.collocation):
+            for kind in ("tau_lo", "tau_hi", "theta"):
+                layout += [(kind, i, J) for i in range(3)]
+            if s < 1.0:
+                layout += [("thetadot_sq", i, J) for i in range(3)]
+                layout.append(("beta", 0, J))
+        return layout
+
+    def constraint_bounds(
+        self, margins: dict[tuple[str, int], float] | None = None
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """lbg, ubg with each limit shrunk by its relative margin (kind, joint) -> fraction."""
+        lim = self.config.limits
+        margins = margins or {}
+        lbg, ubg = [], []
+        for kind, i, _ in self.row_layout:
+            shrink = 1.0 - margins.get((kind, i), 0.0)
+            if kind in ("tau_lo", "tau_hi"):
+                bound = lim.tau_max[i] * (1.0 - self.config.problem.torque_margin) * shrink
+                lbg.append(-bound)
+                ubg.append(bound)
+            elif kind == "theta":
+                lbg.append(-lim.theta_max[i] * shrink)
+                ubg.append(lim.theta_max[i] * shrink)
+            elif kind == "thetadot_sq":
+                lbg.append(-np.inf)
+                ubg.append((lim.thetadot_max[i] * shrink) ** 2)
+            else:
+                lbg.append(0.0)
+                ubg.append(np.inf)
+        return np.array(lbg), np.array(ubg)
+
+    def variable_bounds(self) -> tuple[np.ndarray, np.ndarray]:
+        """Box on x: beta coefficients in [-inf, beta_upper_bound] (never binding), paths free."""
+        n_beta = self.basis.size - 2
+        lbx = np.full(N_FREE, -np.inf)
+        ubx = np.full(N_FREE, np.inf)
+        ubx[:n_beta] = self.config.problem.beta_upper_bound
+        return lbx, ubx
+
+    # -- functions ---------------------------------------------------------------------------
+    @cached_property
+    def nlp(self) -> dict[str, ca.SX]:
+        x, p = self.symbols
+        e = self.expressions
+        return {"x": x, "p": p, "f": e["f"], "g": e["g"]}
+
+    @cached_property
+    def integrals(self) -> ca.Function:
+        """(x, p) -> (objective, duration t_f - t_j [s], energy [V^2 s])."""
+        x, p = self.symbols
+        e = self.expressions
+        return ca.Function("aostp_integrals", [x, p], [e["f"], e["duration"], e["energy"]],
+                           ["x", "p"], ["f", "duration", "energy"])
+
+    @cached_property
+    def sensitivity_function(self) -> ca.Function:
+        """(x, p, lam_g) -> (L_xx, L_xp, g_x, g_p) with L = f + lam_g^T g, for (8.36)."""
+        x, p = self.symbols
+        e = self.expressions
+        lam = ca.MX.sym("lam_g", e["g"].shape[0])
+        lagrangian = e["f"] + ca.dot(lam, e["g"])
+        grad_x = ca.gradient(lagrangian, x)
+        return ca.Function(
+            "aostp_sens",
+            [x, p, lam],
+            [ca.jacobian(grad_x, x), ca.jacobian(grad_x, p), ca.jacobian(e["g"], x),
+             ca.jacobian(e["g"], p)],
+            ["x", "p", "lam_g"],
+            ["L_xx", "L_xp", "g_x", "g_p"],
+        )
+
+    def initial_guess(self, inp: PlanningInput, beta_level: float = 0.6,
+                      bend: tuple[float, float, float] = (0.0, 0.0, 0.0)) -> np.ndarray:
+        """A cold start: straight joint-space path (optionally bent) at a constant beta level."""
+        K = self.basis.size
+        greville = np.array([np.mean(self.basis.knots[k + 1:k + self.basis.order])
+                             for k in range(K)])
+        n_beta = K - 2
+        beta = np.full(n_beta, beta_level)
+        th0 = np.asarray(inp.start.theta)
+        thf = np.asarray(inp.theta_f)
+        path = []
+        for i in range(3):
+            xi = greville[2:K - 1]
+            line = th0[i] + (thf[i] - th0[i]) * xi + bend[i] * np.sin(np.pi * xi)
+            path.append(line)
+        return np.concatenate([beta, *path])
+
+    def multistart_guesses(self, inp: PlanningInput) -> list[np.ndarray]:
+        """Cold starts for a multistart: beta levels times straight and bent paths."""
+        guesses = []
+        for level in (0.6, 0.3, 1.0, 2.0):
+            guesses.append(self.initial_guess(inp, level))
+        for bend in ((0.3, 0.0, 0.0), (0.0, 0.2, -0.3), (0.0, -0.2, 0.3), (-0.3, 0.1, 0.1)):
+            guesses.append(self.initial_guess(inp, 0.6, bend))
+        return guesses

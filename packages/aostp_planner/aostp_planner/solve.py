@@ -1,0 +1,322 @@
+"""Solving the AOSTP NLP with IPOPT: cold, warm and multistart, with verification.
+
+Every returned :class:`Solution` has been checked on the fine time grid of the config
+(``check_points``): where the limits are exceeded between collocation points, the affected
+bounds are tightened by the observed excess and the problem is re-solved warm (at most
+``_MAX_TIGHTENING`` rounds), so a successful solution satisfies every limit on the check
+grid to 1e-6 relative.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, field
+from typing import Any
+
+import casadi as ca
+import numpy as np
+
+from aostp_planner.config import AostpConfig, default_config
+from aostp_planner.errors import InputError
+from aostp_planner.problem import (
+    N_FREE,
+    AostpProblem,
+    MassModel,
+    PlanningInput,
+    StartState,
+    coefficients,
+)
+from aostp_planner.solver_cache import library_folder
+from aostp_planner.trajectory import Trajectory, Verification
+
+_MAX_TIGHTENING = 4
+_VIOLATION_TARGET = 1e-7
+_KIND_ROWS = {"theta": ("theta",), "thetadot": ("thetadot_sq",), "tau": ("tau_lo", "tau_hi")}
+
+
+@dataclass
+class Solution:
+    """One solved planning problem."""
+
+    input: PlanningInput
+    status: str
+    success: bool
+    iterations: int
+    solve_time_s: float
+    x: np.ndarray
+    lam_g: np.ndarray
+    lam_x: np.ndarray
+    objective: float
+    duration: float
+    energy: float
+    trajectory: Trajectory
+    verification: Verification
+    active: list[tuple[str, int, int, float]] = field(default_factory=list)
+    margins: dict[tuple[str, int], float] = field(default_factory=dict)
+    starts: int = 1
+
+    @property
+    def t_f(self) -> float:
+        """Absolute end time [s]."""
+        return self.input.start.t + self.duration
+
+    @property
+    def gamma(self) -> np.ndarray:
+        return self.trajectory.gamma
+
+    @property
+    def verified(self) -> bool:
+        return self.success and self.verification.ok
+
+    def summary(self) -> dict[str, Any]:
+        """JSON-ready figures of the solution."""
+        return {
+            "status": self.status,
+            "success": self.success,
+            "verified": self.verified,
+            "t_f": self.t_f,
+            "duration": self.duration,
+            "energy": self.energy,
+            "objective": self.objective,
+            "max_violation": self.verification.max_violation,
+            "peak_torque_ratio": self.verification.peak_torque_ratio,
+            "solve_time_s": self.solve_time_s,
+            "iterations": self.iterations,
+            "starts": self.starts,
+            "gamma": self.gamma.tolist(),
+            "active_constraints": [
+                {"kind": k, "joint": j + 1, "point": J, "multiplier": lam}
+                for k, j, J, lam in self.active
+            ],
+        }
+
+
+def validate_input(inp: PlanningInput, config: AostpConfig) -> None:
+    """Refuse inputs the NLP cannot stand for, with a one-line reason (InputError)."""
+    lim = config.limits
+    m = inp.mass
+    if not (math.isfinite(m.mean) and m.mean >= 0.0):
+        raise InputError(f"mass mean must be a finite number >= 0 kg, got {m.mean}")
+    if not (math.isfinite(m.sigma) and m.sigma >= 0.0):
+        raise InputError(f"mass standard deviation must be finite and >= 0 kg, got {m.sigma}")
+    if m.distribution not in ("normal", "uniform"):
+        raise InputError(f"distribution must be normal or uniform, got {m.distribution!r}")
+    if not (0.0 < m.alpha < 1.0):
+        raise InputError(f"alpha must lie in (0, 1), got {m.alpha}")
+    st = inp.start
+    checks = (("target", inp.theta_f, lim.theta_max), ("start", st.theta, lim.theta_max),
+              ("start velocity", st.thetadot, lim.thetadot_max))
+    for label, values, limits in checks:
+        for i, (v, bound) in enumerate(zip(values, limits, strict=True)):
+            if not math.isfinite(v):
+                raise InputError(f"{label} joint {i + 1} is not finite: {v}")
+            if abs(v) > bound:
+                raise InputError(
+                    f"{label} joint {i + 1} = {v:.4f} lies outside the limit +-{bound}"
+                )
+    if not (0.0 <= st.s < 1.0) or not math.isfinite(st.s):
+        raise InputError(f"start path parameter must lie in [0, 1), got {st.s}")
+    if not (math.isfinite(st.beta) and st.beta > 0.0):
+        raise InputError(f"start beta must be finite and > 0 1/s^2, got {st.beta}")
+
+
+def validate_target(theta_f, config: AostpConfig) -> None:
+    """Refuse a joint-space target outside the joint limits (InputError)."""
+    for i, (v, bound) in enumerate(zip(theta_f, config.limits.theta_max, strict=True)):
+        if not math.isfinite(v) or abs(v) > bound:
+            raise InputError(f"target joint {i + 1} = {v} lies outside the limit +-{bound} rad")
+
+
+class AostpSolver:
+    """IPOPT on the (compiled) AOSTP NLP. Build once per process and reuse."""
+
+    def __init__(self, config: AostpConfig | None = None) -> None:
+        self.config = config or default_config()
+        self.problem = AostpProblem(self.config)
+        folder = library_folder(self.problem)
+        settings = self.config.problem.solver
+        base = {
+            "ipopt.tol": settings.tol,
+            "ipopt.acceptable_tol": settings.acceptable_tol,
+            "ipopt.max_iter": settings.max_iter,
+            "ipopt.print_level": settings.print_level,
+            "ipopt.linear_solver": settings.linear_solver,
+            "ipopt.sb": "yes",
+            "print_time": False,
+            "show_eval_warnings": False,
+        }
+        warm = {
+            **base,
+            "ipopt.warm_start_init_point": "yes",
+            "ipopt.warm_start_bound_push": 1e-9,
+            "ipopt.warm_start_slack_bound_push": 1e-9,
+            "ipopt.warm_start_mult_bound_push": 1e-9,
+            "ipopt.mu_init": 1e-7,
+        }
+        if folder is not None:
+            source: Any = str(folder / "aostp_nlp.so")
+            self._sens = ca.external("aostp_sens", str(folder / "aostp_sens.so"))
+            self._integrals = ca.external("aostp_integrals", str(folder / "aostp_sens.so"))
+            self.constraint_function = ca.external("nlp_g", str(folder / "aostp_nlp.so"))
+            self.compiled = True
+        else:
+            source = self.problem.nlp
+            base["expand"] = True
+            warm["expand"] = True
+            self._sens = self.problem.sensitivity_function
+            self._integrals = self.problem.integrals
+            x, p = self.problem.symbols
+            self.constraint_function = ca.Function("nlp_g", [x, p], [self.problem.nlp["g"]])
+            self.compiled = False
+        self._cold = ca.nlpsol("aostp_cold", "ipopt", source, base)
+        self._warm = ca.nlpsol("aostp_warm", "ipopt", source, warm)
+        self._lbx, self._ubx = self.problem.variable_bounds()
+
+    # -- inputs ------------------------------------------------------------------------------
+    def stage0_input(self, mass: MassModel, theta_f=None, theta_0=None) -> PlanningInput:
+        """Stage 0 from rest at theta_0 (default: section 8.1) to theta_f."""
+        nominal = self.config.problem.nominal
+        start = StartState(theta=tuple(theta_0 or nominal.theta_0),
+                           beta=self.config.problem.beta_start)
+        return PlanningInput(start, tuple(theta_f or nominal.theta_f), mass)
+
+    def stage1_input(self, previous: Trajectory, t_1: float, mass: MassModel,
+                     theta_f=None) -> PlanningInput:
+        """Stage 1 from the state of ``previous`` at t_1 (scenarios 5 and 6)."""
+        theta, thetadot, _ = previous.kinematic_state(t_1)
+        start = StartState(
+            theta=tuple(float(v) for v in theta[:, 0]),
+            thetadot=tuple(float(v) for v in thetadot[:, 0]),
+            s=previous.global_path_parameter(t_1),
+            beta=previous.beta_at_time(t_1),
+            t=t_1,
+            stage=1,
+        )
+        nominal = self.config.problem.nominal
+        return PlanningInput(start, tuple(theta_f or nominal.theta_f), mass)
+
+    # -- solving -------------------------------------------------------------------------------
+    def trajectory(self, inp: PlanningInput, x: np.ndarray) -> Trajectory:
+        p = inp.parameter_vector(self.config.problem.k_t, self.config.problem.k_e)
+        gb, gt = coefficients(self.problem.basis, x, p)
+        return Trajectory(gb, gt, inp.start.t, inp.start.s, self.config)
+
+    def _run(self, inp: PlanningInput, x0: np.ndarray, lam_g0, lam_x0,
+             margins: dict[tuple[str, int], float]):
+        p = inp.parameter_vector(self.config.problem.k_t, self.config.problem.k_e)
+        lbg, ubg = self.problem.constraint_bounds(margins)
+        warm = lam_g0 is not None
+        solver = self._warm if warm else self._cold
+        args = {"x0": x0, "p": p, "lbg": lbg, "ubg": ubg, "lbx": self._lbx, "ubx": self._ubx}
+        if warm:
+            args["lam_g0"] = lam_g0
+            args["lam_x0"] = lam_x0 if lam_x0 is not None else np.zeros(N_FREE)
+        result = solver(**args)
+        stats = solver.stats()
+        return result, stats, p
+
+    def solve(
+        self,
+        inp: PlanningInput,
+        *,
+        x0: np.ndarray | None = None,
+        lam_g0: np.ndarray | None = None,
+        lam_x0: np.ndarray | None = None,
+        multistart: bool = False,
+        warm: Solution | None = None,
+    ) -> Solution:
+        """Solve one problem: cold, warm (from ``warm`` or given multipliers) or multistart."""
+        validate_input(inp, self.config)
+        if warm is not None:
+            return self._solve_verified(inp, warm.x, warm.lam_g, warm.lam_x, dict(warm.margins))
+        if multistart:
+            best: Solution | None = None
+            guesses = self.problem.multistart_guesses(inp)
+            if x0 is not None:
+                guesses.insert(0, np.asarray(x0, dtype=float))
+            started = time.perf_counter()
+            for guess in guesses:
+                sol = self._solve_verified(inp, guess, None, None)
+                if sol.verified and (best is None or sol.objective < best.objective - 1e-12):
+                    best = sol
+            if best is None:
+                best = sol
+            best.starts = len(guesses)
+            best.solve_time_s = time.perf_counter() - started
+            return best
+        if x0 is None:
+            x0 = self.problem.initial_guess(inp)
+        return self._solve_verified(inp, np.asarray(x0, dtype=float), lam_g0, lam_x0)
+
+    def _solve_verified(self, inp, x0, lam_g0, lam_x0, margins=None) -> Solution:
+        started = time.perf_counter()
+        margins = margins if margins is not None else {}
+        iterations = 0
+        for _ in range(_MAX_TIGHTENING + 1):
+            result, stats, p = self._run(inp, x0, lam_g0, lam_x0, margins)
+            iterations += int(stats["iter_count"])
+            x = np.asarray(result["x"]).ravel()
+            traj = self.trajectory(inp, x)
+            verification = traj.verify(inp.mass.interval)
+            success = bool(stats["success"])
+            excess = {k: v for k, v in verification.by_joint.items() if v > _VIOLATION_TARGET}
+            if not success or not excess or verification.max_violation > 0.05:
+                break
+            for (kind, joint), value in excess.items():
+                for row in _KIND_ROWS[kind]:
+                    margins[(row, joint)] = margins.get((row, joint), 0.0) + 1.2 * value + 1e-8
+            x0, lam_g0, lam_x0 = x, np.asarray(result["lam_g"]).ravel(), np.asarray(
+                result["lam_x"]).ravel()
+        lam_g = np.asarray(result["lam_g"]).ravel()
+        f, duration, energy = (float(v) for v in self._integrals(x, p))
+        return Solution(
+            input=inp,
+            status=str(stats["return_status"]),
+            success=success,
+            iterations=iterations,
+            solve_time_s=time.perf_counter() - started,
+            x=x,
+            lam_g=lam_g,
+            lam_x=np.asarray(result["lam_x"]).ravel(),
+            objective=f,
+            duration=duration,
+            energy=energy,
+            trajectory=traj,
+            verification=verification,
+            active=self.active_set(inp, x, lam_g, margins),
+            margins=margins,
+        )
+
+    def classify_rows(self, sol_x: np.ndarray, p: np.ndarray, lam_g: np.ndarray,
+                      margins: dict[tuple[str, int], float]) -> tuple[np.ndarray, np.ndarray]:
+        """(strictly active mask, weakly active mask) of the constraint rows.
+
+        A row is strictly active when its multiplier exceeds its slack (both scaled by the
+        bound): an interior-point method leaves multipliers of about mu/slack on inactive
+        rows, so a threshold on the multiplier alone misclassifies rows close to a bound.
+        """
+        g = np.asarray(self.constraint_function(sol_x, p)).ravel()
+        lbg, ubg = self.problem.constraint_bounds(margins)
+        bound = np.where(lam_g >= 0.0, ubg, lbg)
+        finite = np.isfinite(bound)
+        span = np.maximum(1.0, np.abs(np.where(finite, bound, 0.0)))
+        slack = np.where(finite, np.abs(g - np.where(finite, bound, 0.0)) / span, np.inf)
+        lam = np.abs(lam_g) / span
+        strict = finite & (lam > np.maximum(slack, 1e-12))
+        weak = finite & ~strict & (slack < 1e-7) & (lam < 1e-7)
+        return strict, weak
+
+    def active_set(self, inp: PlanningInput, x: np.ndarray, lam_g: np.ndarray,
+                   margins: dict[tuple[str, int], float]) -> list[tuple[str, int, int, float]]:
+        """Strictly active rows: (kind, joint index, collocation index, multiplier)."""
+        p = inp.parameter_vector(self.config.problem.k_t, self.config.problem.k_e)
+        strict, _ = self.classify_rows(x, p, lam_g, margins)
+        layout = self.problem.row_layout
+        return [(layout[r][0], layout[r][1], layout[r][2], float(lam_g[r]))
+                for r in np.where(strict)[0]]
+
+    def evaluate(self, inp: PlanningInput, x: np.ndarray) -> tuple[float, float, float]:
+        """(objective, duration [s], energy [V^2 s]) of free coefficients x at input inp."""
+        p = inp.parameter_vector(self.config.problem.k_t, self.config.problem.k_e)
+        return tuple(float(v) for v in self._integrals(x, p))  # type: ignore[return-value]

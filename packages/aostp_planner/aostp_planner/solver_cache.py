@@ -1,0 +1,119 @@
+"""Compiled CasADi functions of the AOSTP NLP, cached on disk by the problem definition.
+
+Building the symbolic problem and its derivatives costs seconds; IPOPT evaluating CasADi's
+virtual machine is slow. So the NLP (objective, constraints, their derivatives, the Hessian
+of the Lagrangian) and the sensitivity functions are generated as C once, compiled with the
+system C compiler, and loaded from a shared library by every later process (5 ms).
+
+The cache key hashes the problem definition (config hash), the CasADi version and this
+module's format version. The folder is ``$AOSTP_CACHE_DIR`` or ``~/.cache/aostp``.
+Without a C compiler (or with ``AOSTP_SOLVER_BUILD=expand``) the problem is expanded to SX
+in memory instead: the same results, a few seconds more per process.
+"""
+
+from __future__ import annotations
+
+import fcntl
+import hashlib
+import logging
+import os
+import shutil
+import subprocess
+import tempfile
+from pathlib import Path
+
+import casadi as ca
+
+from aostp_planner.problem import AostpProblem
+
+LOG = logging.getLogger(__name__)
+FORMAT_VERSION = "1"
+COMPILE_FLAGS = ("-O1", "-fPIC", "-shared")
+
+
+def cache_dir() -> Path:
+    """Folder of the compiled libraries."""
+    root = os.environ.get("AOSTP_CACHE_DIR")
+    return Path(root) if root else Path.home() / ".cache" / "aostp"
+
+
+def cache_key(problem: AostpProblem) -> str:
+    text = "|".join([problem.config.problem_hash(), ca.__version__, FORMAT_VERSION])
+    return hashlib.sha256(text.encode()).hexdigest()[:16]
+
+
+def build_mode() -> str:
+    """'compile', 'expand' or 'auto' (compile if a C compiler is found), from the environment."""
+    mode = os.environ.get("AOSTP_SOLVER_BUILD", "auto")
+    if mode not in ("auto", "compile", "expand"):
+        raise ValueError(f"AOSTP_SOLVER_BUILD must be auto, compile or expand, got {mode!r}")
+    return mode
+
+
+def _compiler() -> str | None:
+    return os.environ.get("CC") or shutil.which("gcc") or shutil.which("cc")
+
+
+def _compile_all(jobs: list[tuple[Path, Path]], compiler: str) -> None:
+    """Compile (source, target) pairs in parallel processes."""
+    procs = [
+        (src, subprocess.Popen([compiler, *COMPILE_FLAGS, str(src), "-o", str(dst), "-lm"],
+                               stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True))
+        for src, dst in jobs
+    ]
+    failures = []
+    for src, proc in procs:
+        _, err = proc.communicate()
+        if proc.returncode != 0:
+            failures.append(f"{src.name}: {err.strip()[-300:]}")
+    if failures:
+        raise RuntimeError(f"compiling the AOSTP solver failed ({compiler}): {'; '.join(failures)}")
+
+
+def _generate(problem: AostpProblem, folder: Path, compiler: str) -> None:
+    """Generate and compile the NLP library and the sensitivity library into folder."""
+    nlp_solver = ca.nlpsol("aostp_nlp", "ipopt", problem.nlp)
+    sens = problem.sensitivity_function
+    with tempfile.TemporaryDirectory(dir=folder) as tmp:
+        tmp_path = Path(tmp)
+        cwd = os.getcwd()
+        os.chdir(tmp_path)
+        try:
+            nlp_solver.generate_dependencies("aostp_nlp.c")
+            codegen = ca.CodeGenerator("aostp_sens.c")
+            codegen.add(sens)
+            codegen.add(problem.integrals)
+            codegen.generate()
+        finally:
+            os.chdir(cwd)
+        names = ("aostp_nlp", "aostp_sens")
+        _compile_all([(tmp_path / f"{n}.c", tmp_path / f"{n}.so") for n in names], compiler)
+        for name in ("aostp_nlp", "aostp_sens"):
+            os.replace(tmp_path / f"{name}.so", folder / f"{name}.so")
+
+
+def library_folder(problem: AostpProblem) -> Path | None:
+    """The folder with the compiled libraries, building them if needed; None means expand."""
+    mode = build_mode()
+    if mode == "expand":
+        return None
+    folder = cache_dir() / cache_key(problem)
+    done = folder / "aostp_sens.so"
+    if (folder / "aostp_nlp.so").exists() and done.exists():
+        return folder
+    compiler = _compiler()
+    if compiler is None:
+        if mode == "compile":
+            raise RuntimeError("AOSTP_SOLVER_BUILD=compile but no C compiler: apt-get install gcc")
+        LOG.warning("no C compiler found: expanding the NLP in memory (slower start-up)")
+        return None
+    folder.mkdir(parents=True, exist_ok=True)
+    with open(folder / ".lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        try:
+            if not ((folder / "aostp_nlp.so").exists() and done.exists()):
+                LOG.warning("compiling the AOSTP solver into %s (once, about a minute)", folder)
+                _generate(problem, folder, compiler)
+        finally:
+            fcntl.flock(lock, fcntl.LOCK_UN)
+    return folder
