@@ -143,6 +143,7 @@ class AostpSolver:
             "ipopt.print_level": settings.print_level,
             "ipopt.linear_solver": settings.linear_solver,
             "ipopt.sb": "yes",
+            "ipopt.compl_inf_tol": settings.compl_inf_tol,
             "print_time": False,
             "show_eval_warnings": False,
         }

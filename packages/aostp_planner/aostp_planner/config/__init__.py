@@ -136,6 +136,7 @@ class SolverSettings:
 
     tol: float
     acceptable_tol: float
+    compl_inf_tol: float
     max_iter: int
     print_level: int
     linear_solver: str
@@ -312,6 +313,8 @@ def _load_problem(data: dict[str, Any]) -> ProblemSettings:
             tol=_number(_get(solver, "tol", s), s + "tol", positive=True),
             acceptable_tol=_number(_get(solver, "acceptable_tol", s), s + "acceptable_tol",
                                    positive=True),
+            compl_inf_tol=_number(_get(solver, "compl_inf_tol", s), s + "compl_inf_tol",
+                                  positive=True),
             max_iter=_integer(_get(solver, "max_iter", s), s + "max_iter", minimum=1),
             print_level=_integer(_get(solver, "print_level", s), s + "print_level", minimum=0),
             linear_solver=str(_get(solver, "linear_solver", s)),

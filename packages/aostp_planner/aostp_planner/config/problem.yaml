@@ -23,6 +23,7 @@ nominal:
 solver:
   tol: 1.0e-9
   acceptable_tol: 1.0e-6
+  compl_inf_tol: 1.0e-11     # complementarity: small, so the KKT sensitivities (8.36) hold
   max_iter: 400
   print_level: 0
   linear_solver: mumps

@@ -1,0 +1,24 @@
+cmake_minimum_required(VERSION 3.8)
+project(aostp_msgs)
+
+find_package(ament_cmake REQUIRED)
+find_package(rosidl_default_generators REQUIRED)
+find_package(builtin_interfaces REQUIRED)
+find_package(geometry_msgs REQUIRED)
+find_package(std_msgs REQUIRED)
+
+rosidl_generate_interfaces(${PROJECT_NAME}
+  "msg/BaggageSourceMessage.msg"
+  "msg/BagEvent.msg"
+  "msg/CycleReport.msg"
+  "msg/EndPositionCorrection.msg"
+  "msg/MassDistribution.msg"
+  "msg/MassEstimate.msg"
+  "msg/PlannerStatus.msg"
+  "msg/SplineTrajectory.msg"
+  "srv/PlanTrajectory.srv"
+  DEPENDENCIES builtin_interfaces geometry_msgs std_msgs
+)
+
+ament_export_dependencies(rosidl_default_runtime)
+ament_package()

@@ -1,0 +1,30 @@
+<?xml version="1.0"?>
+<?xml-model href="http://download.ros.org/schema/package_format3.xsd" schematypens="http://www.w3.org/2001/XMLSchema"?>
+<package format="3">
+  <name>baggage_cell_sim</name>
+  <version>0.1.0</version>
+  <description>Simulated airport baggage cell: BSM codec, bag and flight generator, MANUTEC r3 plant, controller, vision, recorder and the smoke demo.</description>
+  <maintainer email="aostp@example.org">AOSTP maintainers</maintainer>
+  <license>Apache-2.0</license>
+
+  <exec_depend>rclpy</exec_depend>
+  <exec_depend>aostp_msgs</exec_depend>
+  <exec_depend>aostp_planner</exec_depend>
+  <exec_depend>aostp_estimator</exec_depend>
+  <exec_depend>builtin_interfaces</exec_depend>
+  <exec_depend>std_msgs</exec_depend>
+  <exec_depend>geometry_msgs</exec_depend>
+  <exec_depend>sensor_msgs</exec_depend>
+  <exec_depend>trajectory_msgs</exec_depend>
+  <exec_depend>diagnostic_msgs</exec_depend>
+  <exec_depend>rosgraph_msgs</exec_depend>
+  <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>pinocchio</exec_depend>
+  <!-- mcap and mcap-ros2-support have no rosdep key: pip install mcap mcap-ros2-support -->
+
+  <test_depend>python3-pytest</test_depend>
+
+  <export>
+    <build_type>ament_python</build_type>
+  </export>
+</package>
