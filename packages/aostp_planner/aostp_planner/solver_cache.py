@@ -5,7 +5,7 @@ virtual machine is slow. So the NLP (objective, constraints, their derivatives, 
 of the Lagrangian) and the sensitivity functions are generated as C once, compiled with the
 system C compiler, and loaded from a shared library by every later process (5 ms).
 
-The cache key hashes the problem definition (config hash), the CasADi version and this
+The cache key hashes what the generated code depends on (``codegen_hash``), the CasADi version and this
 module's format version. The folder is ``$AOSTP_CACHE_DIR`` or ``~/.cache/aostp``.
 Without a C compiler (or with ``AOSTP_SOLVER_BUILD=expand``) the problem is expanded to SX
 in memory instead: the same results, a few seconds more per process.
@@ -38,7 +38,7 @@ def cache_dir() -> Path:
 
 
 def cache_key(problem: AostpProblem) -> str:
-    text = "|".join([problem.config.problem_hash(), ca.__version__, FORMAT_VERSION])
+    text = "|".join([problem.config.codegen_hash(), ca.__version__, FORMAT_VERSION])
     return hashlib.sha256(text.encode()).hexdigest()[:16]
 
 
@@ -117,3 +117,17 @@ def library_folder(problem: AostpProblem) -> Path | None:
         finally:
             fcntl.flock(lock, fcntl.LOCK_UN)
     return folder
+
+
+def main() -> int:
+    """Build (or find) the compiled solver of the default configuration; print its folder."""
+    from aostp_planner.config import default_config
+
+    logging.basicConfig(level=logging.WARNING, format="%(message)s")
+    folder = library_folder(AostpProblem(default_config()))
+    print(f"aostp solver: {folder if folder is not None else 'expanded in memory (no compiler)'}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

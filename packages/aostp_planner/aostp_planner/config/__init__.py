@@ -191,6 +191,22 @@ class AostpConfig:
         text = json.dumps(payload, sort_keys=True, default=str)
         return hashlib.sha256(text.encode()).hexdigest()
 
+    def codegen_hash(self) -> str:
+        """SHA-256 over what the generated solver code depends on.
+
+        Limits, weights, margins, the start beta and solver settings enter at solve time
+        (bounds and parameters), so they do not invalidate a compiled solver.
+        """
+        p = self.problem
+        payload = {
+            "robot": asdict(self.robot),
+            "spline": [p.intervals, p.order],
+            "collocation_points": p.collocation_points,
+            "quadrature_points": p.quadrature_points,
+        }
+        text = json.dumps(payload, sort_keys=True, default=str)
+        return hashlib.sha256(text.encode()).hexdigest()
+
     def with_problem(self, **changes: Any) -> AostpConfig:
         """A copy with some problem settings replaced (e.g. ``k_t=0.99, k_e=0.01``)."""
         problem = replace(self.problem, **changes)
