@@ -48,6 +48,9 @@ def register(subparsers: Any) -> None:
                    help="start joint angles [rad] (stage 0, default section 8.1)")
     p.add_argument("--target", type=_finite, nargs=3, metavar=("Q1", "Q2", "Q3"),
                    help="end joint angles [rad] (default section 8.1)")
+    p.add_argument("--target-point", type=_finite, nargs=3, metavar=("X", "Y", "Z"),
+                   help="end point of the TCP in the base frame [m]; joint target by the "
+                   "analytic inverse kinematics (branch nearest the nominal target)")
     p.add_argument("--stage", type=int, choices=(0, 1), default=None)
     p.add_argument("--t1", type=_finite, default=None,
                    help="stage 1: correction time [s] on the robust stage-0 trajectory")
@@ -115,6 +118,15 @@ def run(args: argparse.Namespace) -> int:
     if stage is None:
         stage = SCENARIO_DEFAULTS[args.scenario][0] if args.scenario else 0
     target = tuple(args.target) if args.target else None
+    if args.target_point is not None:
+        if target is not None:
+            raise InputError("give either --target or --target-point, not both")
+        from aostp_planner.model.kinematics import inverse_kinematics_nearest
+
+        solution_ik = inverse_kinematics_nearest(
+            config.robot, args.target_point, config.problem.nominal.theta_f, config.limits
+        )
+        target = tuple(float(v) for v in solution_ik.q)
     if target is not None:
         from aostp_planner.solve import validate_target
 
