@@ -5,8 +5,8 @@ virtual machine is slow. So the NLP (objective, constraints, their derivatives, 
 of the Lagrangian) and the sensitivity functions are generated as C once, compiled with the
 system C compiler, and loaded from a shared library by every later process (5 ms).
 
-The cache key hashes what the generated code depends on (``codegen_hash``), the CasADi version and this
-module's format version. The folder is ``$AOSTP_CACHE_DIR`` or ``~/.cache/aostp``.
+The cache key hashes what the generated code depends on (``codegen_hash``), the CasADi
+version and this module's format version. The folder is ``$AOSTP_CACHE_DIR`` or ``~/.cache/aostp``.
 Without a C compiler (or with ``AOSTP_SOLVER_BUILD=expand``) the problem is expanded to SX
 in memory instead: the same results, a few seconds more per process.
 """
