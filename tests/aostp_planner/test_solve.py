@@ -112,14 +112,31 @@ def test_stage_1_replans_from_the_state_at_t1(solver: AostpSolver, robust: Solut
     assert sol.t_f <= robust.t_f + 1e-6
 
 
-def test_warm_start_reaches_the_same_optimum_as_a_cold_start(solver: AostpSolver,
-                                                             deterministic: Solution) -> None:
-    inp = solver.stage0_input(MassModel(7.51))
-    warm = solver.solve(inp, warm=deterministic)
-    cold = solver.solve(inp)
-    assert warm.verified and cold.verified
-    assert warm.objective == pytest.approx(cold.objective, rel=1e-8)
-    assert warm.iterations < cold.iterations
+@pytest.mark.parametrize("delta", [0.01, 0.3])
+def test_newton_fast_path_reaches_the_ipopt_optimum(solver: AostpSolver,
+                                                    deterministic: Solution,
+                                                    delta: float) -> None:
+    inp = solver.stage0_input(MassModel(7.5 + delta))
+    fast = solver.solve(inp, warm=deterministic)
+    ipopt = solver.solve(inp, warm=deterministic, newton=False)
+    assert fast.status == "Newton_Converged"
+    assert fast.verified and ipopt.verified
+    np.testing.assert_allclose(fast.x, ipopt.x, atol=1e-6)
+    assert fast.objective == pytest.approx(ipopt.objective, rel=1e-8)
+    assert [a[:3] for a in fast.active] == [a[:3] for a in ipopt.active]
+
+
+def test_newton_fast_path_refuses_a_changed_active_set(solver: AostpSolver) -> None:
+    """From a plan whose torque row is active, a much lighter bag frees that row: the
+    Newton step must notice (a multiplier changes sign) and IPOPT must answer."""
+    config = default_config().with_limits(tau_max=(1134.0, 1890.0, 170.0))
+    tight = AostpSolver(config)
+    heavy = tight.solve(tight.stage0_input(MassModel(10.0, 1.5)))
+    assert ("tau_hi", 2) in {(k, j) for k, j, _, _ in heavy.active}
+    light = tight.solve(tight.stage0_input(MassModel(2.0, 1.5)), warm=heavy)
+    assert light.status != "Newton_Converged"
+    assert light.verified
+    assert ("tau_hi", 2) not in {(k, j) for k, j, _, _ in light.active}
 
 
 @pytest.mark.parametrize(

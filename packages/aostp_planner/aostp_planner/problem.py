@@ -268,6 +268,11 @@ class AostpProblem:
                 layout.append(("beta", 0, J))
         return layout
 
+    @cached_property
+    def row_points(self) -> np.ndarray:
+        """Collocation index of every constraint row."""
+        return np.array([J for _, _, J in self.row_layout])
+
     def constraint_bounds(
         self, margins: dict[tuple[str, int], float] | None = None
     ) -> tuple[np.ndarray, np.ndarray]:

@@ -28,6 +28,7 @@ from aostp_planner.problem import (
     coefficients,
 )
 from aostp_planner.solver_cache import library_folder
+from aostp_planner.active_set_newton import ActiveSetNewton
 from aostp_planner.trajectory import Trajectory, Verification
 
 _MAX_TIGHTENING = 4
@@ -173,6 +174,7 @@ class AostpSolver:
         self._cold = ca.nlpsol("aostp_cold", "ipopt", source, base)
         self._warm = ca.nlpsol("aostp_warm", "ipopt", source, warm)
         self._lbx, self._ubx = self.problem.variable_bounds()
+        self._newton = ActiveSetNewton(self._cold)
 
     # -- inputs ------------------------------------------------------------------------------
     def stage0_input(self, mass: MassModel, theta_f=None, theta_0=None) -> PlanningInput:
@@ -204,9 +206,8 @@ class AostpSolver:
         return Trajectory(gb, gt, inp.start.t, inp.start.s, self.config)
 
     def _run(self, inp: PlanningInput, x0: np.ndarray, lam_g0, lam_x0,
-             margins: dict[tuple[str, int], float]):
+             lbg: np.ndarray, ubg: np.ndarray):
         p = inp.parameter_vector(self.config.problem.k_t, self.config.problem.k_e)
-        lbg, ubg = self.problem.constraint_bounds(margins)
         warm = lam_g0 is not None
         solver = self._warm if warm else self._cold
         args = {"x0": x0, "p": p, "lbg": lbg, "ubg": ubg, "lbx": self._lbx, "ubx": self._ubx}
@@ -214,8 +215,53 @@ class AostpSolver:
             args["lam_g0"] = lam_g0
             args["lam_x0"] = lam_x0 if lam_x0 is not None else np.zeros(N_FREE)
         result = solver(**args)
-        stats = solver.stats()
-        return result, stats, p
+        return result, solver.stats(), p
+
+    def _screened_run(self, inp: PlanningInput, x0: np.ndarray, lam_g0, lam_x0,
+                      margins: dict[tuple[str, int], float]):
+        """Solve with only a subset of the collocation rows, adding rows until none is violated.
+
+        Rows left out get infinite bounds, which IPOPT drops from its KKT system. The subset
+        problem is a relaxation of the full one; its optimum, once it violates no left-out
+        row, is a local optimum of the full problem with the left-out rows inactive. The
+        subset starts as every ``stride``-th collocation point plus the rows that are close
+        to their bounds at the start point (e.g. a warm start's active set).
+        """
+        lbg, ubg = self.problem.constraint_bounds(margins)
+        stride = self.config.problem.screening_stride
+        if stride <= 1:
+            result, stats, p = self._run(inp, x0, lam_g0, lam_x0, lbg, ubg)
+            return result, stats, p, int(stats["iter_count"])
+        points = self.problem.row_points
+        keep = (points % stride == 0) | (points == points[-1])
+        p = inp.parameter_vector(self.config.problem.k_t, self.config.problem.k_e)
+        keep |= self._near_rows(np.asarray(self.constraint_function(x0, p)).ravel(), lbg, ubg)
+        iterations = 0
+        for _ in range(8):
+            sub_lbg = np.where(keep, lbg, -np.inf)
+            sub_ubg = np.where(keep, ubg, np.inf)
+            result, stats, p = self._run(inp, x0, lam_g0, lam_x0, sub_lbg, sub_ubg)
+            iterations += int(stats["iter_count"])
+            x = np.asarray(result["x"]).ravel()
+            g = np.asarray(self.constraint_function(x, p)).ravel()
+            add = self._near_rows(g, lbg, ubg) & ~keep
+            if not add.any() or not stats["success"]:
+                break
+            near_points = np.unique(points[add])
+            keep |= np.isin(points, np.concatenate([near_points - 1, near_points,
+                                                    near_points + 1]))
+            x0 = x
+            lam_g0 = np.asarray(result["lam_g"]).ravel()
+            lam_x0 = np.asarray(result["lam_x"]).ravel()
+        return result, stats, p, iterations
+
+    def _near_rows(self, g: np.ndarray, lbg: np.ndarray, ubg: np.ndarray) -> np.ndarray:
+        """Rows violated or within the screening band of a bound (relative to the bound)."""
+        band = self.config.problem.screening_band
+        with np.errstate(invalid="ignore"):
+            upper = np.isfinite(ubg) & (g > ubg - band * np.maximum(1.0, np.abs(ubg)))
+            lower = np.isfinite(lbg) & (g < lbg + band * np.maximum(1.0, np.abs(lbg)))
+        return upper | lower
 
     def solve(
         self,
@@ -226,10 +272,18 @@ class AostpSolver:
         lam_x0: np.ndarray | None = None,
         multistart: bool = False,
         warm: Solution | None = None,
+        newton: bool = True,
     ) -> Solution:
-        """Solve one problem: cold, warm (from ``warm`` or given multipliers) or multistart."""
+        """Solve one problem: cold, warm (from ``warm`` or given multipliers) or multistart.
+
+        With ``warm`` the active-set Newton fast path is tried first (``newton=True``); it is
+        accepted only if it passes the optimality and fine-grid tests, else IPOPT runs warm.
+        """
         validate_input(inp, self.config)
         if warm is not None:
+            fast = self._newton_from(inp, warm) if newton else None
+            if fast is not None:
+                return fast
             return self._solve_verified(inp, warm.x, warm.lam_g, warm.lam_x, dict(warm.margins))
         if multistart:
             best: Solution | None = None
@@ -250,13 +304,37 @@ class AostpSolver:
             x0 = self.problem.initial_guess(inp)
         return self._solve_verified(inp, np.asarray(x0, dtype=float), lam_g0, lam_x0)
 
+    def _newton_from(self, inp: PlanningInput, warm: Solution) -> Solution | None:
+        """Newton on the warm solution's active set; None if it does not pass every test."""
+        started = time.perf_counter()
+        p = inp.parameter_vector(self.config.problem.k_t, self.config.problem.k_e)
+        p_warm = warm.input.parameter_vector(self.config.problem.k_t, self.config.problem.k_e)
+        strict, _ = self.classify_rows(warm.x, p_warm, warm.lam_g, warm.margins)
+        lbg, ubg = self.problem.constraint_bounds(warm.margins)
+        result = self._newton.solve(warm.x, warm.lam_g, strict, p, lbg, ubg)
+        if not result.success:
+            return None
+        traj = self.trajectory(inp, result.x)
+        verification = traj.verify(inp.mass.interval)
+        if not verification.ok:
+            return None
+        f, duration, energy = (float(v) for v in self._integrals(result.x, p))
+        return Solution(
+            input=inp, status="Newton_Converged", success=True, iterations=result.iterations,
+            solve_time_s=time.perf_counter() - started, x=result.x, lam_g=result.lam_g,
+            lam_x=np.zeros(N_FREE), objective=f, duration=duration, energy=energy,
+            trajectory=traj, verification=verification,
+            active=self.active_set(inp, result.x, result.lam_g, warm.margins),
+            margins=dict(warm.margins),
+        )
+
     def _solve_verified(self, inp, x0, lam_g0, lam_x0, margins=None) -> Solution:
         started = time.perf_counter()
         margins = margins if margins is not None else {}
         iterations = 0
         for _ in range(_MAX_TIGHTENING + 1):
-            result, stats, p = self._run(inp, x0, lam_g0, lam_x0, margins)
-            iterations += int(stats["iter_count"])
+            result, stats, p, its = self._screened_run(inp, x0, lam_g0, lam_x0, margins)
+            iterations += its
             x = np.asarray(result["x"]).ravel()
             traj = self.trajectory(inp, x)
             verification = traj.verify(inp.mass.interval)

@@ -158,6 +158,8 @@ class ProblemSettings:
     beta_start: float
     beta_upper_bound: float
     quadrature_points: int
+    screening_stride: int
+    screening_band: float
     nominal: Nominal
     solver: SolverSettings = field(compare=False)
 
@@ -318,6 +320,10 @@ def _load_problem(data: dict[str, Any]) -> ProblemSettings:
                                  "problem.beta_upper_bound", positive=True),
         quadrature_points=_integer(_get(data, "quadrature_points", "problem."),
                                    "problem.quadrature_points", minimum=4),
+        screening_stride=_integer(_get(data, "screening_stride", "problem."),
+                                  "problem.screening_stride", minimum=1),
+        screening_band=_number(_get(data, "screening_band", "problem."),
+                               "problem.screening_band", nonneg=True),
         nominal=Nominal(
             theta_0=_vec3(_get(nominal, "theta_0", n), n + "theta_0"),
             theta_f=_vec3(_get(nominal, "theta_f", n), n + "theta_f"),
