@@ -169,6 +169,9 @@ class ProblemSettings:
         return self.intervals + self.order - 1
 
 
+_SPEED_ONLY = ("solver", "screening_stride", "screening_band")
+
+
 @dataclass(frozen=True)
 class AostpConfig:
     """Everything the numerics need, loaded from one folder of YAML files."""
@@ -178,14 +181,18 @@ class AostpConfig:
     problem: ProblemSettings
 
     def problem_hash(self) -> str:
-        """SHA-256 over every value that changes a solution (solver verbosity excluded)."""
+        """SHA-256 over every value that changes a solution.
+
+        Excluded: solver verbosity and iteration limits, and the row-screening knobs, which
+        change how fast a solution is found, not which.
+        """
         payload = {
             "robot": asdict(self.robot),
             "limits": asdict(self.limits),
             "problem": {
                 f.name: getattr(self.problem, f.name)
                 for f in fields(self.problem)
-                if f.name != "solver"
+                if f.name not in _SPEED_ONLY
             },
             "solver_tol": [self.problem.solver.tol, self.problem.solver.linear_solver],
         }

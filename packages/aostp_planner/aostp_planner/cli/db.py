@@ -1,0 +1,136 @@
+"""``aostp db``: build, inspect, check, query and evaluate the trajectory databases."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+from pathlib import Path
+from typing import Any
+
+from aostp_planner.errors import InputError
+
+
+def register(subparsers: Any) -> None:
+    """Add the ``db`` subcommand with its own subcommands."""
+    db = subparsers.add_parser("db", help="trajectory databases (build, info, check, lookup, "
+                               "jumps)")
+    sub = db.add_subparsers(title="db commands", metavar="DBCOMMAND")
+
+    build = sub.add_parser("build", help="build a scenario database on Dask")
+    build.add_argument("--scenario", type=int, required=True, choices=(2, 4, 5, 6, 7))
+    build.add_argument("--workers", type=int, default=None,
+                       help="LocalCluster worker processes (default: one per core)")
+    build.add_argument("--scheduler", default=None,
+                       help="address of an existing Dask scheduler, e.g. tcp://HOST:8786")
+    build.add_argument("--output", type=Path, default=None, help="database file to write")
+    build.add_argument("--checkpoint", type=Path, default=None,
+                       help="checkpoint folder (default: build/db-checkpoints/<hash>)")
+    build.add_argument("--fresh", action="store_true", help="ignore an existing checkpoint")
+    build.add_argument("--quiet", action="store_true", help="no progress bar")
+    build.set_defaults(func=run_build)
+
+    for name, helptext in (("info", "show a database's manifest and counts"),
+                           ("check", "validate a database against the current problem")):
+        p = sub.add_parser(name, help=helptext)
+        p.add_argument("--scenario", type=int, required=True, choices=(2, 4, 5, 6, 7))
+        p.add_argument("--path", type=Path, default=None)
+        p.add_argument("--json", action="store_true")
+        p.set_defaults(func=run_info if name == "info" else run_check)
+    db.set_defaults(func=lambda args: db.print_help())
+    _register_query(sub)
+
+
+def _register_query(sub: Any) -> None:
+    try:
+        from aostp_planner.cli.db_query import register_query
+    except ImportError:  # the query commands arrive with the lookup module
+        return
+    register_query(sub)
+
+
+def _spec(scenario: int):
+    from aostp_planner.database.spec import default_grids
+
+    grids = default_grids()
+    if scenario not in grids:
+        raise InputError(f"no grid for scenario {scenario} in grids.yaml")
+    return grids[scenario]
+
+
+def run_build(args: argparse.Namespace) -> int:
+    from aostp_planner.config import default_config
+    from aostp_planner.database.distributed import Checkpoint, Progress, build_with_dask
+    from aostp_planner.database.storage import database_hash, default_path, save_database
+    from aostp_planner.problem import AostpProblem
+
+    config = default_config()
+    spec = _spec(args.scenario)
+    digest = database_hash(config, spec)
+    folder = args.checkpoint or Path("build") / "db-checkpoints" / f"s{spec.scenario}-{digest[:12]}"
+    if args.fresh and folder.exists():
+        for f in folder.glob("*.pkl"):
+            f.unlink()
+    checkpoint = Checkpoint(folder)
+    progress = Progress(spec.size, quiet=args.quiet)
+    from dask.distributed import Client
+
+    from aostp_planner.database.distributed import local_client
+
+    if args.scheduler:
+        client = Client(args.scheduler)
+        workers = len(client.scheduler_info().get("workers", {}))
+    else:
+        client, workers = local_client(args.workers)
+    started = time.perf_counter()
+    try:
+        records, stats = build_with_dask(spec, config, client, checkpoint, progress)
+    except KeyboardInterrupt:
+        print(f"\naostp db build: interrupted; resume with the same command (checkpoint "
+              f"{folder})", file=sys.stderr)
+        return 130
+    finally:
+        client.close()
+    stats["workers"] = workers
+    stats["wall_seconds"] = time.perf_counter() - started
+    reference = checkpoint.get("reference")
+    n_rows = len(AostpProblem(config).row_layout)
+    out = args.output or default_path(spec.scenario)
+    manifest = save_database(out, spec, config, records, reference, n_rows, stats)
+    print(json.dumps({"path": str(out), "points": manifest["points"],
+                      "failed": manifest["failed"], "workers": workers,
+                      "wall_seconds": round(stats["wall_seconds"], 1),
+                      "best_of_changed": stats["best_of_changed"]}))
+    return 0 if manifest["failed"] == 0 else 1
+
+
+def run_info(args: argparse.Namespace) -> int:
+    from aostp_planner.database.storage import default_path, read_manifest
+
+    path = args.path or default_path(args.scenario)
+    manifest = read_manifest(path)
+    manifest["file_bytes"] = path.stat().st_size
+    if args.json:
+        print(json.dumps(manifest, indent=2))
+    else:
+        for key in ("scenario", "stage", "points", "failed", "workers", "wall_seconds",
+                    "best_of_changed", "built_at", "hash", "file_bytes"):
+            print(f"{key:>16}: {manifest.get(key)}")
+    return 0
+
+
+def run_check(args: argparse.Namespace) -> int:
+    from aostp_planner.config import default_config
+    from aostp_planner.database.storage import default_path, load_database
+
+    path = args.path or default_path(args.scenario)
+    contents = load_database(path, _spec(args.scenario), default_config())
+    failed = int((contents.status != 0).sum())
+    worst = float(contents.max_violation[contents.status == 0].max(initial=0.0))
+    result = {"path": str(path), "ok": failed == 0 and worst <= 1e-6, "points": len(contents.x),
+              "failed": failed, "max_violation": worst}
+    print(json.dumps(result) if args.json else
+          f"{path}: {'ok' if result['ok'] else 'NOT OK'}, {result['points']} points, "
+          f"{failed} failed, max violation {worst:.2e}")
+    return 0 if result["ok"] else 1

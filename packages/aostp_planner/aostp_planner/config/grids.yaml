@@ -1,0 +1,67 @@
+# Trajectory databases of section 8.1 (dissertation (8.37)-(8.41)): one grid per scenario.
+# axes: the varying input components, each from start to stop (inclusive) in steps of step.
+# fixed: the other input components. direction: the axis along which the singularity
+# criterion (8.7) runs and along which the build continues (warm starts along grid lines).
+# sensitivities: the components of d gamma*/d p_E stored at every point.
+# fallback (section 8.3.6): solve (principle 1), keep_previous (principle 3),
+# reference (principle 2, keep theta_0R), approximate (scenario 6), none.
+reference:            # theta_0R: stage-0 robust trajectory the stage-1 databases start from
+  mass_mean: 7.5      # kg
+  mass_sigma: 2.5     # kg
+  t_1: 0.2            # s
+build:               # defaults; a scenario may override any of them under its own build:
+  chunk: 40           # grid points per work unit along a line (continuation inside a unit)
+  anchor_spacing: 40  # a multistart anchor every this many points along a line ...
+  anchor_lines: 1     # ... on every this-many-th grid line in each cross direction
+  best_of_rounds: 3   # passes re-solving every point from its neighbours, keeping the best
+scenarios:
+  2:
+    stage: 0
+    axes:
+      - {name: mass, start: 0.15, stop: 15.10, step: 0.01}
+    fixed: {}
+    direction: mass
+    sensitivities: [mass]
+    fallback: solve
+  4:
+    stage: 0
+    axes:
+      - {name: mass_mean, start: 6.0, stop: 9.0, step: 0.03}
+      - {name: mass_sigma, start: 1.6, stop: 4.5, step: 0.1}
+    fixed: {}
+    direction: mass_mean
+    sensitivities: [mass_mean, mass_sigma]
+    fallback: keep_previous
+    build: {anchor_lines: 5}
+  5:
+    stage: 1
+    axes:
+      - {name: mass_mean, start: 0.15, stop: 15.0, step: 0.03}
+      - {name: mass_sigma, start: 0.02, stop: 0.06, step: 0.01}
+    fixed: {}
+    direction: mass_mean
+    sensitivities: [mass_mean, mass_sigma]
+    fallback: reference
+    build: {anchor_lines: 2}
+  6:
+    stage: 1
+    axes:
+      - {name: theta_f1, start: 2.345, stop: 2.355, step: 0.001}
+      - {name: theta_f2, start: 1.042, stop: 1.052, step: 0.001}
+      - {name: theta_f3, start: 0.780, stop: 0.790, step: 0.001}
+    fixed: {mass_mean: 7.5, mass_sigma: 2.5}
+    direction: theta_f3
+    sensitivities: [theta_f1, theta_f2, theta_f3]
+    fallback: approximate
+    build: {anchor_lines: 5}
+  7:
+    stage: 0
+    axes:
+      - {name: theta_f1, start: 2.345, stop: 2.355, step: 0.001}
+      - {name: theta_f2, start: 1.042, stop: 1.052, step: 0.001}
+      - {name: theta_f3, start: 0.780, stop: 0.790, step: 0.001}
+    fixed: {mass_mean: 7.5, mass_sigma: 2.5}
+    direction: theta_f3
+    sensitivities: [theta_f1, theta_f2, theta_f3]
+    fallback: none
+    build: {anchor_lines: 5}

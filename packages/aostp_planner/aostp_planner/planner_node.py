@@ -1,0 +1,564 @@
+"""The planner node: ROS plumbing around :class:`~aostp_planner.planner_service.PlannerService`.
+
+Subscribes /cell/bsm, /cell/bag_event, /cell/flight_stats, /estimator/mass and
+/vision/end_position; publishes /planner/reference (SplineTrajectory, one per tag and stage),
+/planner/joint_trajectory (samples with positions, velocities, accelerations and feed-forward
+efforts at the planned mean mass), /planner/status and /diagnostics; serves /planner/plan
+(PlanTrajectory). Names and QoS come from :mod:`aostp_planner.topics`.
+
+Timing: on AT_PICKUP (stamp T) the stage-0 reference starts at T + ``pickup_dwell_s``; the
+stage-1 reference (scenarios 5 and 6) starts at t_0 + ``t_1`` with t_0 the PICKED stamp (or
+T + dwell before it). An estimate published (header stamp) after t_0 + t_1 is late. If no
+usable estimate (or correction) was decided by t_0 + t_1 + ``watchdog_grace_s`` of ROS time,
+the node reports "keeping theta_0R (principle 2)" on /planner/status and /diagnostics and sends
+no stage 1. Solves run in their own callback groups of a MultiThreadedExecutor, so the status
+timer (steady clock, also before /clock starts) and the service stay responsive.
+
+Heavy bags (BSM weight above the cell limit): no reference is published for the tag, only a
+status and a diagnostics entry; the controller, getting no reference, sends the bag to manual
+handling (see :mod:`aostp_planner.planner_service`).
+
+Start-up refusals (exit code 2, one line naming the cause): a parameter of the wrong type or
+out of range, a corrupt or mismatching database, or a missing one while ``require_databases``.
+"""
+
+from __future__ import annotations
+
+import inspect
+import math
+import sys
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from aostp_planner import topics
+from aostp_planner.config import AostpConfig, default_config
+from aostp_planner.planner_service import (
+    DB_SCENARIOS,
+    PRINCIPLE_2,
+    PlannerService,
+    PlanOutcome,
+    ServiceLimits,
+)
+from aostp_planner.trajectory import Trajectory
+
+
+class StartupError(Exception):
+    """The node cannot start; ``str()`` is the one-line reason (exit code 2)."""
+
+
+# -- conversions (no node state) -----------------------------------------------------------------
+def seconds_to_time(t: float):
+    from builtin_interfaces.msg import Time
+
+    sec = math.floor(t)
+    nanosec = int(round((t - sec) * 1e9))
+    if nanosec >= 1_000_000_000:
+        sec, nanosec = sec + 1, nanosec - 1_000_000_000
+    return Time(sec=int(sec), nanosec=nanosec)
+
+
+def time_to_seconds(stamp: Any) -> float:
+    return float(stamp.sec) + 1e-9 * float(stamp.nanosec)
+
+
+def trajectory_to_msg(traj: Trajectory, start_time_s: float, msg: Any | None = None):
+    """Fill a SplineTrajectory's spline fields from a Trajectory (start_time absolute, s)."""
+    from aostp_msgs.msg import SplineTrajectory
+
+    msg = msg if msg is not None else SplineTrajectory()
+    msg.start_time = seconds_to_time(start_time_s)
+    msg.start_path_parameter = float(traj.s_start)
+    msg.duration_s = float(traj.duration)
+    msg.knots = [float(v) for v in traj.basis.knots]
+    msg.spline_order = int(traj.basis.order)
+    msg.beta_coefficients = [float(v) for v in traj.gamma_beta]
+    msg.theta1_coefficients = [float(v) for v in traj.gamma_theta[0]]
+    msg.theta2_coefficients = [float(v) for v in traj.gamma_theta[1]]
+    msg.theta3_coefficients = [float(v) for v in traj.gamma_theta[2]]
+    return msg
+
+
+def msg_to_trajectory(msg: Any, config: AostpConfig | None = None,
+                      time_origin_s: float = 0.0) -> Trajectory:
+    """Trajectory of a SplineTrajectory; t_start = start_time - time_origin_s [s].
+
+    Raises ValueError if the knots or order do not match the configured basis.
+    """
+    config = config or default_config()
+    k = config.problem.n_coefficients
+    beta = np.asarray(list(msg.beta_coefficients), dtype=float)
+    theta = np.asarray([list(msg.theta1_coefficients), list(msg.theta2_coefficients),
+                        list(msg.theta3_coefficients)], dtype=float)
+    if beta.shape != (k,) or theta.shape != (3, k):
+        raise ValueError(f"coefficient arrays must have {k} entries each")
+    traj = Trajectory(beta, theta, time_to_seconds(msg.start_time) - time_origin_s,
+                      float(msg.start_path_parameter), config)
+    knots = np.asarray(list(msg.knots), dtype=float)
+    if int(msg.spline_order) != traj.basis.order or knots.shape != traj.basis.knots.shape or \
+            not np.allclose(knots, traj.basis.knots):
+        raise ValueError("knots/order differ from the configured B-spline basis")
+    return traj
+
+
+def outcome_to_msg(out: PlanOutcome, start_time_s: float, scenario: int, trajectory_id: int):
+    """The SplineTrajectory of a verified outcome."""
+    from aostp_msgs.msg import MassDistribution, SplineTrajectory
+
+    sol = out.solution
+    assert sol is not None
+    msg = trajectory_to_msg(sol.trajectory, start_time_s)
+    msg.tag_number = out.tag
+    msg.trajectory_id = trajectory_id
+    msg.stage = SplineTrajectory.STAGE_1 if out.stage == 1 else SplineTrajectory.STAGE_0
+    msg.scenario = scenario
+    mass = sol.input.mass
+    msg.mass_mean_kg = float(mass.mean)
+    msg.mass_stddev_kg = float(mass.sigma)
+    msg.distribution = (MassDistribution.UNIFORM if mass.distribution == "uniform"
+                        else MassDistribution.NORMAL)
+    msg.method = int(getattr(SplineTrajectory, out.method))
+    v = sol.verification
+    msg.verified = bool(sol.verified and out.verified)
+    msg.max_violation = float(v.max_violation)
+    msg.peak_torque_ratio = float(v.peak_torque_ratio)
+    msg.objective = float(sol.objective)
+    msg.energy = float(sol.energy)
+    msg.check_points = int(v.check_points)
+    return msg
+
+
+def joint_trajectory_msg(traj: Trajectory, start_time_s: float, mass_kg: float,
+                         points: int = 100):
+    """trajectory_msgs/JointTrajectory: ``points`` samples from t_j to t_f with efforts [N m]."""
+    from builtin_interfaces.msg import Duration
+    from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
+
+    msg = JointTrajectory()
+    msg.header.stamp = seconds_to_time(start_time_s)
+    msg.joint_names = list(topics.JOINT_NAMES)
+    rel = np.linspace(0.0, traj.duration, max(2, points))
+    s = traj.sample(traj.t_start + rel, mass_kg)
+    for i, dt in enumerate(rel):
+        p = JointTrajectoryPoint()
+        p.positions = [float(v) for v in s["theta"][:, i]]
+        p.velocities = [float(v) for v in s["thetadot"][:, i]]
+        p.accelerations = [float(v) for v in s["thetaddot"][:, i]]
+        p.effort = [float(v) for v in s["tau"][:, i]]
+        sec = math.floor(dt)
+        p.time_from_start = Duration(sec=int(sec), nanosec=int((dt - sec) * 1e9))
+        msg.points.append(p)
+    return msg
+
+
+# -- databases ---------------------------------------------------------------------------------
+def load_database(scenario: int, config: AostpConfig, directory: str, require: bool):
+    """The scenario's TrajectoryDatabase, or None (solve-only) when missing and not required.
+
+    Raises StartupError for a corrupt/mismatching file, or a missing one while required.
+    """
+    if scenario not in DB_SCENARIOS:
+        return None, ""
+    try:
+        from aostp_planner.database.lookup import DatabaseError, TrajectoryDatabase
+    except ImportError as exc:
+        if require:
+            raise StartupError(f"database {scenario} required but the database module is not "
+                               f"available ({exc}); set require_databases:=false for "
+                               "solve-only mode") from exc
+        return None, "database module not available: solve-only mode"
+    kwargs: dict[str, Any] = {}
+    if directory:
+        params = inspect.signature(TrajectoryDatabase.load).parameters
+        for name in ("directory", "database_dir", "path", "folder"):
+            if name in params:
+                kwargs[name] = directory
+                break
+    try:
+        return TrajectoryDatabase.load(scenario, config, **kwargs), ""
+    except DatabaseError as exc:
+        text = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
+        missing = isinstance(exc, FileNotFoundError) or getattr(exc, "missing", False) or \
+            isinstance(exc.__cause__, FileNotFoundError) or "missing" in text.lower() or \
+            "not found" in text.lower() or "no such file" in text.lower()
+        if missing and not require:
+            return None, f"database {scenario} missing ({text}): solve-only mode"
+        raise StartupError(f"database {scenario}: {text}") from exc
+
+
+# -- parameters ----------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class PlannerParameters:
+    scenario: int
+    pickup_dwell_s: float
+    t_1: float
+    require_databases: bool
+    database_dir: str
+    status_period_s: float
+    joint_trajectory_points: int
+    watchdog_grace_s: float
+    max_standard_error_kg: float
+
+
+_PARAMETERS: tuple[tuple[str, Any, str], ...] = (
+    ("scenario", 5, "scenario 1..7"),
+    ("pickup_dwell_s", 1.25, "pick-up dwell (strapping) [s], as baggage_cell_sim cell.yaml"),
+    ("t_1", 0.2, "stage-1 correction time after t_0 [s]"),
+    ("require_databases", True, "refuse to start if the scenario's database is missing"),
+    ("database_dir", "", "folder of the databases (empty: the package's default)"),
+    ("status_period_s", 1.0, "period of /planner/status [s] (steady clock)"),
+    ("joint_trajectory_points", 100, "samples per /planner/joint_trajectory message"),
+    ("watchdog_grace_s", 0.1, "ROS time after t_0 + t_1 before a missing estimate is reported"),
+    ("max_standard_error_kg", 0.5, "estimates with a larger standard error are refused [kg]"),
+)
+
+
+def read_parameters(node: Any) -> PlannerParameters:
+    """Declare and validate the parameters; StartupError names the offending one."""
+    from rclpy.exceptions import InvalidParameterTypeException, ParameterException
+    from rcl_interfaces.msg import ParameterDescriptor
+
+    values: dict[str, Any] = {}
+    for name, default, description in _PARAMETERS:
+        try:
+            node.declare_parameter(name, default, ParameterDescriptor(description=description))
+        except InvalidParameterTypeException as exc:
+            raise StartupError(f"parameter '{name}' must be of type {type(default).__name__} "
+                               f"({description})") from exc
+        except ParameterException as exc:
+            raise StartupError(f"parameter '{name}': {exc}") from exc
+        values[name] = node.get_parameter(name).value
+
+    def check(name: str, ok: bool, what: str) -> None:
+        if not ok:
+            raise StartupError(f"parameter '{name}' must be {what}, got {values[name]!r}")
+
+    def finite(name: str) -> bool:
+        v = values[name]
+        return isinstance(v, float) and math.isfinite(v)
+
+    check("scenario", values["scenario"] in range(1, 8), "an integer 1..7")
+    check("pickup_dwell_s", finite("pickup_dwell_s") and 0.0 <= values["pickup_dwell_s"] <= 60.0,
+          "a number in [0, 60] s")
+    check("t_1", finite("t_1") and 0.0 < values["t_1"] < 1.0, "a number in (0, 1) s")
+    check("status_period_s", finite("status_period_s") and 0.01 <= values["status_period_s"]
+          <= 60.0, "a number in [0.01, 60] s")
+    check("joint_trajectory_points", 2 <= values["joint_trajectory_points"] <= 10000,
+          "an integer in [2, 10000]")
+    check("watchdog_grace_s", finite("watchdog_grace_s") and 0.0 <= values["watchdog_grace_s"]
+          <= 10.0, "a number in [0, 10] s")
+    check("max_standard_error_kg", finite("max_standard_error_kg")
+          and 0.0 < values["max_standard_error_kg"] <= 10.0, "a number in (0, 10] kg")
+    return PlannerParameters(**values)
+
+
+# -- the node ------------------------------------------------------------------------------------
+@dataclass
+class _Pending:
+    """A bag in motion whose stage-1 decision is due at t_0 + t_1 (ROS time, s)."""
+
+    t_0: float
+    deadline: float
+    decided: bool = False
+
+
+class PlannerNode:
+    """Factory wrapper: ``PlannerNode(context=..., parameter_overrides=...)`` builds the node.
+
+    The class is created lazily so that importing this module does not import rclpy.
+    """
+
+    def __new__(cls, *args: Any, **kwargs: Any):  # noqa: D102
+        return _node_class()(*args, **kwargs)
+
+
+_NODE_CLASS: type | None = None
+
+
+def _node_class() -> type:
+    global _NODE_CLASS
+    if _NODE_CLASS is not None:
+        return _NODE_CLASS
+    from aostp_msgs.msg import (
+        BagEvent,
+        BaggageSourceMessage,
+        EndPositionCorrection,
+        MassDistribution,
+        MassEstimate,
+        PlannerStatus,
+        SplineTrajectory,
+    )
+    from aostp_msgs.srv import PlanTrajectory
+    from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+    from rclpy.callback_groups import MutuallyExclusiveCallbackGroup
+    from rclpy.clock import Clock, ClockType
+    from rclpy.node import Node
+    from trajectory_msgs.msg import JointTrajectory
+
+    class _PlannerNode(Node):
+        """rclpy node of the planner; see the module docstring."""
+
+        def __init__(self, *, context: Any = None, parameter_overrides: Any = None,
+                     service: PlannerService | None = None,
+                     config: AostpConfig | None = None) -> None:
+            super().__init__("aostp_planner", context=context,
+                             parameter_overrides=parameter_overrides or [])
+            self.params = p = read_parameters(self)
+            self.config = config or default_config()
+            self.db_note = ""
+            if service is None:
+                db, self.db_note = load_database(p.scenario, self.config, p.database_dir,
+                                                 p.require_databases)
+                limits = ServiceLimits(max_standard_error_kg=p.max_standard_error_kg)
+                try:
+                    service = PlannerService(self.config, p.scenario,
+                                             {p.scenario: db} if db is not None else {},
+                                             t_1=p.t_1, limits=limits)
+                except Exception as exc:  # noqa: BLE001 - refuse with one line
+                    raise StartupError(f"planner service: {exc}") from exc
+                service.warm_up()
+            self.service = service
+            self._trajectory_id = 0
+            self._pickup: dict[str, float] = {}
+            self._pending: dict[str, _Pending] = {}
+            self._last_message = self.db_note
+
+            self._precompute = MutuallyExclusiveCallbackGroup()
+            self._planning = MutuallyExclusiveCallbackGroup()
+            self._serving = MutuallyExclusiveCallbackGroup()
+            self._status_group = MutuallyExclusiveCallbackGroup()
+
+            self.pub_reference = self.create_publisher(SplineTrajectory, topics.REFERENCE,
+                                                       topics.reference_qos())
+            self.pub_joint = self.create_publisher(JointTrajectory, topics.JOINT_TRAJECTORY,
+                                                   topics.joint_trajectory_qos())
+            self.pub_status = self.create_publisher(PlannerStatus, topics.PLANNER_STATUS,
+                                                    topics.planner_status_qos())
+            self.pub_diag = self.create_publisher(DiagnosticArray, topics.DIAGNOSTICS,
+                                                  topics.diagnostics_qos())
+            self.create_subscription(BaggageSourceMessage, topics.BSM, self._on_bsm,
+                                     topics.bsm_qos(), callback_group=self._precompute)
+            self.create_subscription(MassDistribution, topics.FLIGHT_STATS, self._on_flight,
+                                     topics.flight_stats_qos(), callback_group=self._precompute)
+            self.create_subscription(BagEvent, topics.BAG_EVENT, self._on_bag_event,
+                                     topics.bag_event_qos(), callback_group=self._planning)
+            self.create_subscription(MassEstimate, topics.MASS_ESTIMATE, self._on_estimate,
+                                     topics.mass_estimate_qos(), callback_group=self._planning)
+            self.create_subscription(EndPositionCorrection, topics.END_POSITION, self._on_vision,
+                                     topics.end_position_qos(), callback_group=self._planning)
+            self.create_service(PlanTrajectory, topics.PLAN_SERVICE, self._on_plan,
+                                callback_group=self._serving)
+            self.create_timer(p.status_period_s, self._publish_status,
+                              callback_group=self._status_group,
+                              clock=Clock(clock_type=ClockType.STEADY_TIME))
+            self.create_timer(0.01, self._watchdog, callback_group=self._status_group)
+            self.get_logger().info(
+                f"planner ready: scenario {p.scenario}, mode {service.mode}, dwell "
+                f"{p.pickup_dwell_s} s, t_1 {p.t_1} s" + (f" ({self.db_note})"
+                                                          if self.db_note else ""))
+            self._publish_status()
+
+        # -- helpers ------------------------------------------------------------------------
+        def _now(self) -> float:
+            return self.get_clock().now().nanoseconds * 1e-9
+
+        def _diagnose(self, level: bytes, message: str, **values: Any) -> None:
+            arr = DiagnosticArray()
+            arr.header.stamp = self.get_clock().now().to_msg()
+            st = DiagnosticStatus(level=level, name="aostp_planner", message=message[:500],
+                                  hardware_id="aostp_planner")
+            st.values = [KeyValue(key=str(k), value=str(v)) for k, v in values.items()]
+            arr.status = [st]
+            self.pub_diag.publish(arr)
+
+        def _publish_status(self, message: str | None = None) -> None:
+            svc = self.service
+            c = svc.counters
+            msg = PlannerStatus()
+            msg.header.stamp = self.get_clock().now().to_msg()
+            msg.scenario = self.params.scenario
+            msg.mode = svc.mode
+            msg.database_loaded = svc.database is not None
+            msg.lookups, msg.solves, msg.fallbacks = c.lookups, c.solves, c.fallbacks
+            msg.latency_p50_s = c.percentile(50)
+            msg.latency_p99_s = c.percentile(99)
+            if c.last_method:
+                msg.last_method = int(getattr(SplineTrajectory, c.last_method))
+            msg.message = self._last_message if message is None else message
+            self.pub_status.publish(msg)
+
+        def _report(self, out: PlanOutcome, start_time_s: float | None) -> None:
+            """Publish a verified outcome, or status + diagnostics for a fallback."""
+            p = self.params
+            if out.publishes and start_time_s is not None:
+                self._trajectory_id += 1
+                ref = outcome_to_msg(out, start_time_s, p.scenario, self._trajectory_id)
+                ref.header.stamp = self.get_clock().now().to_msg()
+                self.pub_reference.publish(ref)
+                self.pub_joint.publish(joint_trajectory_msg(
+                    out.solution.trajectory, start_time_s, out.solution.input.mass.mean,
+                    p.joint_trajectory_points))
+            text = (f"tag {out.tag} stage {out.stage}: {out.method}"
+                    f" ({out.knowledge}, {1e3 * out.latency_s:.1f} ms)")
+            if out.reason:
+                text += f" - {out.reason}"
+            if out.manual_handling:
+                text = f"tag {out.tag}: no reference, manual handling - {out.reason}"
+            self._last_message = text
+            if out.fallback or out.manual_handling or not out.publishes:
+                self.get_logger().warning(text)
+                self._diagnose(DiagnosticStatus.WARN, text, tag=out.tag, stage=out.stage,
+                               method=out.method, reason=out.reason)
+            else:
+                self.get_logger().info(text)
+            self._publish_status(text)
+
+        # -- callbacks ----------------------------------------------------------------------
+        def _on_bsm(self, msg: Any) -> None:
+            note = self.service.on_bsm({
+                "tag_number": msg.tag_number, "valid": msg.valid,
+                "weight_known": msg.weight_known, "weight_kg": msg.weight_kg,
+                "category": msg.category, "reject_reason": msg.reject_reason})
+            if note and self.params.scenario in (1, 2) or "manual handling" in note:
+                self._diagnose(DiagnosticStatus.WARN, f"tag {msg.tag_number}: {note}",
+                               tag=msg.tag_number)
+
+        def _on_flight(self, msg: Any) -> None:
+            note = self.service.on_flight_stats(msg.mean_kg, msg.stddev_kg, msg.sample_count,
+                                                msg.source or "flight_statistics")
+            if note:
+                self._diagnose(DiagnosticStatus.WARN, note)
+                self.get_logger().warning(note)
+
+        def _on_bag_event(self, msg: Any) -> None:
+            stamp = time_to_seconds(msg.stamp) or time_to_seconds(msg.header.stamp) or \
+                self._now()
+            tag = msg.tag_number
+            if msg.event == BagEvent.AT_PICKUP:
+                start = stamp + self.params.pickup_dwell_s
+                self._pickup[tag] = start
+                out = self.service.plan_stage0(tag)
+                self._report(out, start)
+            elif msg.event == BagEvent.PICKED:
+                t_0 = stamp
+                if self.params.scenario in (5, 6):
+                    self._pending[tag] = _Pending(t_0, t_0 + self.params.t_1)
+            elif msg.event in (BagEvent.DROPPED, BagEvent.MANUAL_HANDLING,
+                               BagEvent.PROTECTIVE_STOP):
+                self._pickup.pop(tag, None)
+                self._pending.pop(tag, None)
+                self.service.forget(tag)
+
+        def _t0(self, tag: str) -> float | None:
+            pend = self._pending.get(tag)
+            if pend is not None:
+                return pend.t_0
+            return self._pickup.get(tag)
+
+        def _stage1(self, tag: str, **kwargs: Any) -> None:
+            t_0 = self._t0(tag)
+            pend = self._pending.get(tag)
+            if pend is not None and pend.decided:
+                self.get_logger().warning(f"tag {tag}: stage 1 already decided, input ignored")
+                return
+            out = self.service.plan_stage1(tag, **kwargs)
+            if out is None:
+                return
+            if pend is not None:
+                pend.decided = True
+            self._report(out, None if t_0 is None else t_0 + self.params.t_1)
+
+        def _on_estimate(self, msg: Any) -> None:
+            if self.params.scenario != 5:
+                return
+            tag = msg.tag_number
+            t_0 = self._t0(tag)
+            late = t_0 is not None and time_to_seconds(msg.header.stamp) > \
+                t_0 + self.params.t_1 + 1e-9
+            self._stage1(tag, estimate={
+                "mean_kg": msg.mean_kg, "standard_error_kg": msg.standard_error_kg,
+                "valid": msg.valid, "late": late, "tag_number": tag})
+
+        def _on_vision(self, msg: Any) -> None:
+            tag = msg.tag_number
+            note = self.service.on_vision(tag, list(msg.joint_target), msg.reachable,
+                                          msg.applies, msg.reason)
+            if note:
+                self._diagnose(DiagnosticStatus.WARN, f"tag {tag}: {note}", tag=tag)
+            if self.params.scenario == 6 and msg.applies == EndPositionCorrection.MID_MOTION:
+                self._stage1(tag, correction={})
+
+        def _watchdog(self) -> None:
+            now = self._now()
+            for tag, pend in list(self._pending.items()):
+                if pend.decided or now <= pend.deadline + self.params.watchdog_grace_s:
+                    continue
+                pend.decided = True
+                what = "estimate" if self.params.scenario == 5 else "vision correction"
+                reason = f"no usable {what} by t_0 + t_1"
+                text = (f"tag {tag} stage 1: {PRINCIPLE_2}: {reason}" if self.params.scenario
+                        == 5 else f"tag {tag} stage 1: keeping the stage-0 reference: {reason}")
+                self.service.counters.fallbacks += 1
+                self._last_message = text
+                self.get_logger().warning(text)
+                self._diagnose(DiagnosticStatus.WARN, text, tag=tag, stage=1)
+                self._publish_status(text)
+
+        def _on_plan(self, request: Any, response: Any) -> Any:
+            out = self.service.plan_request(
+                scenario=int(request.scenario), stage=int(request.stage),
+                mass_mean_kg=float(request.mass_mean_kg),
+                mass_stddev_kg=float(request.mass_stddev_kg),
+                distribution=int(request.distribution),
+                target_joint_angles=list(request.target_joint_angles),
+                start_time_s=float(request.start_time_s),
+                start_state_theta=list(request.start_state_theta),
+                start_state_thetadot=list(request.start_state_thetadot),
+                start_path_parameter=float(request.start_path_parameter),
+                start_beta=float(request.start_beta))
+            response.success = out.publishes
+            if out.publishes:
+                self._trajectory_id += 1
+                response.trajectory = outcome_to_msg(out, float(request.start_time_s),
+                                                     int(request.scenario), self._trajectory_id)
+                response.trajectory.header.stamp = self.get_clock().now().to_msg()
+                response.message = (f"{out.method}: verified, t_f - t_j "
+                                    f"{out.solution.duration:.4f} s, "
+                                    f"{1e3 * out.latency_s:.1f} ms")
+            else:
+                response.message = out.reason
+                self._diagnose(DiagnosticStatus.WARN, f"plan request refused: {out.reason}")
+            return response
+
+    _NODE_CLASS = _PlannerNode
+    return _NODE_CLASS
+
+
+def main(args: list[str] | None = None) -> int:
+    """Console script ``aostp_planner_node``."""
+    import rclpy
+    from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor
+
+    rclpy.init(args=args)
+    try:
+        node = PlannerNode()
+    except StartupError as exc:
+        print(f"aostp_planner_node: error: {exc}", file=sys.stderr, flush=True)
+        rclpy.try_shutdown()
+        return 2
+    executor = MultiThreadedExecutor(num_threads=4)
+    executor.add_node(node)
+    try:
+        executor.spin()
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    finally:
+        executor.shutdown(timeout_sec=2.0)
+        node.destroy_node()
+        rclpy.try_shutdown()
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

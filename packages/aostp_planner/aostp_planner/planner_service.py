@@ -1,0 +1,793 @@
+"""What the planner knows per scenario and which method answers (no ROS imports).
+
+:class:`PlannerService` is the planner node's brain: it holds the scenario mode, the solver,
+the optional trajectory database, the caches (by tag, by flight distribution) and the robust
+reference trajectory theta_0R, and turns what is known about a bag into a verified trajectory
+or into a defined fallback with a reason. The ROS node (``planner_node``) only converts
+messages and calls it.
+
+Scenarios (dissertation section 8.1, the database issue's section 3 principles):
+
+===  ============================  =====================================================
+ #   what is known                 answer
+===  ============================  =====================================================
+ 1   BSM weight, early             solve when the BSM arrives (deterministic), cached by tag
+ 2   BSM weight, at pick-up        lookup in DB 2 (no DB: warm solve from the nearest
+                                   cached deterministic solution; principle 1 = solve)
+ 3   flight distribution           one robust solve per distribution (/cell/flight_stats,
+                                   else the category prior 7.5/2.5 kg), cached
+ 4   running flight statistics     lookup in DB 4 (fallback principle 3: keep the previous
+                                   trajectory; no DB: warm solve)
+ 5   estimate at t_1               theta_0R at pick-up, stage-1 lookup in DB 5 at t_1
+                                   (fallback principle 2: keep theta_0R; no DB: warm solve)
+ 6   vision correction at t_1      theta_0R at pick-up, stage-1 lookup in DB 6
+                                   (inside singularities: approximate anyway)
+ 7   vision correction before t_0  stage-0 lookup in DB 7 (no correction: theta_0R)
+===  ============================  =====================================================
+
+Bad input and its defined outcome (every answer is verified before it is returned; theta_0R,
+robust for mean 7.5 kg / sigma 2.5 kg at alpha 0.9973, i.e. for every bag the cell accepts,
+is the universal safe stage-0 answer):
+
+* BSM weight absent / invalid BSM / weight <= 0 or not finite (scenarios 1, 2): robust
+  planning on the category prior, reason "bsm weight ... : robust on the category prior";
+* BSM weight above the cell limit (``max_mass_kg``, 15 kg): **manual handling**. The planner
+  publishes no reference for that tag (``PlanOutcome.manual_handling``; the node reports it on
+  /planner/status and /diagnostics); the controller, which owns the bag events, gets no
+  reference for the tag and sends the bag to manual handling. Publishing an unverified
+  reference instead would put a trajectory on the wire that must never run.
+* flight statistics NaN/inf/negative/huge: ignored, the previous distribution (or the prior)
+  stays in force;
+* mass estimate invalid, NaN/inf, negative, above the limit, standard error negative/huge,
+  another tag, or published after t_0 + t_1 (late): no stage 1; "keeping theta_0R
+  (principle 2)";
+* vision correction unreachable, NaN, outside the joint limits or outside the database grid:
+  scenario 6 keeps the stage-0 reference to the nominal target (no stage 1); scenario 7 plans
+  to the nominal target (theta_0R) when unusable, and outside the grid (but within limits)
+  solves warm (principle 1: the bag is not moving yet);
+* a lookup whose answer does not verify, or a solve that fails: stage 0 falls back to
+  theta_0R, stage 1 keeps stage 0.
+"""
+
+from __future__ import annotations
+
+import math
+import threading
+import time
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from aostp_planner.config import AostpConfig, default_config
+from aostp_planner.errors import AostpError, InputError
+from aostp_planner.problem import MassModel, PlanningInput, StartState
+from aostp_planner.solve import AostpSolver, Solution, validate_input, validate_target
+from aostp_planner.trajectory import Trajectory
+
+#: Method names, as the SplineTrajectory constants.
+METHODS = ("ORDER0", "ORDER1", "SOLVE", "FALLBACK_KEEP_PREVIOUS", "FALLBACK_REFERENCE",
+           "NEIGHBOUR", "APPROXIMATE_IN_SINGULARITY", "CACHED_SOLVE")
+#: Database LookupResult.method -> SplineTrajectory method name.
+LOOKUP_METHODS = {
+    "order0": "ORDER0", "order1": "ORDER1", "neighbour": "NEIGHBOUR", "solve": "SOLVE",
+    "keep_previous": "FALLBACK_KEEP_PREVIOUS", "reference": "FALLBACK_REFERENCE",
+    "approximate_in_singularity": "APPROXIMATE_IN_SINGULARITY",
+}
+SCENARIOS = (1, 2, 3, 4, 5, 6, 7)
+DB_SCENARIOS = (2, 4, 5, 6, 7)
+PRINCIPLE_2 = "keeping theta_0R (principle 2)"
+
+
+@dataclass(frozen=True)
+class ServiceLimits:
+    """Input acceptance limits [kg]; outside them an input is refused with a reason."""
+
+    max_mass_kg: float = 15.0            # the cell's payload limit (heavier: manual handling)
+    max_flight_sigma_kg: float = 5.0     # flight statistics / robust planning
+    max_standard_error_kg: float = 0.5   # a mass estimate with a larger standard error is useless
+    min_standard_error_kg: float = 0.02  # estimates are planned with at least this sigma
+
+
+@dataclass
+class PlanOutcome:
+    """One answer of the planner for one bag and stage.
+
+    ``solution`` is None for fallbacks that publish nothing new (stage 1 keeps stage 0) and for
+    manual handling; otherwise it is verified (``Solution.verified``) or comes from a verified
+    database lookup. ``latency_s`` is the wall time of the decision (lookup/solve incl.
+    verification).
+    """
+
+    tag: str
+    stage: int
+    method: str
+    solution: Solution | None
+    mass_mean: float
+    mass_sigma: float
+    knowledge: str
+    source: str
+    latency_s: float
+    verified: bool
+    reason: str = ""
+    lookup: bool = False
+    solved: bool = False
+    fallback: bool = False
+    manual_handling: bool = False
+    theta_f: tuple[float, float, float] | None = None
+
+    @property
+    def trajectory(self) -> Trajectory | None:
+        return self.solution.trajectory if self.solution is not None else None
+
+    @property
+    def publishes(self) -> bool:
+        """True if this outcome carries a (verified) reference to publish."""
+        return self.solution is not None and self.verified and not self.manual_handling
+
+
+@dataclass
+class BagRecord:
+    """What the planner knows about one bag (by tag)."""
+
+    tag: str
+    weight_kg: float | None = None   # usable BSM weight, kg
+    weight_note: str = ""            # why the weight is not usable
+    category: int = 0
+    cached: PlanOutcome | None = None          # scenario 1: solved at BSM arrival
+    correction: tuple[float, float, float] | None = None  # usable vision target, rad
+    correction_applies: int | None = None      # 0 before start, 1 mid motion
+    correction_note: str = ""
+    stage0: PlanOutcome | None = None
+    stage1: PlanOutcome | None = None
+
+
+@dataclass
+class Counters:
+    lookups: int = 0
+    solves: int = 0
+    fallbacks: int = 0
+    latencies: list[float] = field(default_factory=list)
+    methods: dict[str, int] = field(default_factory=dict)
+    last_method: str = ""
+
+    def percentile(self, q: float) -> float:
+        return float(np.percentile(self.latencies, q)) if self.latencies else 0.0
+
+
+def _finite(value: Any) -> bool:
+    return isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)
+
+
+def _vec3(values: Any) -> tuple[float, float, float] | None:
+    try:
+        out = tuple(float(v) for v in values)
+    except (TypeError, ValueError):
+        return None
+    if len(out) != 3 or not all(math.isfinite(v) for v in out):
+        return None
+    return out  # type: ignore[return-value]
+
+
+class PlannerService:
+    """Scenario logic, caches and fallbacks of the planner (thread-safe, no ROS).
+
+    ``databases`` maps scenario -> loaded ``TrajectoryDatabase`` (or is empty: solve-only
+    mode). ``t_1`` [s] is the stage-1 correction time on the motion clock (t_0 = 0).
+    """
+
+    def __init__(self, config: AostpConfig | None, scenario: int,
+                 databases: dict[int, Any] | None = None, *, t_1: float | None = None,
+                 limits: ServiceLimits | None = None, solver: AostpSolver | None = None,
+                 grids: dict[int, Any] | None = None) -> None:
+        if scenario not in SCENARIOS:
+            raise InputError(f"scenario must be one of 1..7, got {scenario!r}")
+        self.config = config or default_config()
+        self.scenario = scenario
+        self.databases = dict(databases or {})
+        self.limits = limits or ServiceLimits()
+        nominal = self.config.problem.nominal
+        self.t_1 = float(t_1 if t_1 is not None else nominal.t_1)
+        self.prior = self._mass(nominal.prior_mean, nominal.prior_sigma)
+        self.theta_f_nominal = tuple(float(v) for v in nominal.theta_f)
+        self.solver = solver or AostpSolver(self.config)
+        if grids is None:
+            from aostp_planner.database.spec import default_grids
+            grids = default_grids()
+        self.grids = grids
+        self._lock = threading.RLock()
+        self.bags: dict[str, BagRecord] = {}
+        self.counters = Counters()
+        self.flight: tuple[float, float, int, str] = (self.prior.mean, self.prior.sigma, 0,
+                                                      "category_prior")
+        self._robust_cache: dict[tuple[float, float], Solution] = {}
+        self._det_cache: dict[float, Solution] = {}
+        self._stage1_seeds: list[Solution] = []
+        self._previous_stage0: Solution | None = None
+        self.theta_0r = self._reference()
+        self._robust_cache[self._key(self.prior.mean, self.prior.sigma)] = self.theta_0r
+
+    # -- set-up -------------------------------------------------------------------------------
+    @property
+    def database(self) -> Any | None:
+        return self.databases.get(self.scenario)
+
+    @property
+    def mode(self) -> str:
+        return "database" if self.database is not None else "solve"
+
+    def _mass(self, mean: float, sigma: float) -> MassModel:
+        chance = self.config.problem
+        return MassModel(float(mean), float(sigma), chance.distribution, chance.alpha_tau)
+
+    @staticmethod
+    def _key(mean: float, sigma: float) -> tuple[float, float]:
+        return (round(float(mean), 3), round(float(sigma), 3))
+
+    def _reference(self) -> Solution:
+        """theta_0R: from the stage-1 database when it has it, else one solve (about 1 s)."""
+        db = self.database
+        if db is not None and self.scenario in (5, 6):
+            try:
+                sol = db.reference_solution()
+            except Exception:  # noqa: BLE001 - a database without it: solve instead
+                sol = None
+            if sol is not None and sol.verified:
+                return sol
+        inp = self.solver.stage0_input(self.prior)
+        sol = self.solver.solve(inp)
+        if not sol.verified:
+            sol = self.solver.solve(inp, multistart=True)
+        if not sol.verified:
+            raise AostpError("theta_0R (robust 7.5/2.5 kg) did not verify; refusing to plan")
+        return sol
+
+    def grid_range(self, scenario: int, name: str) -> tuple[float, float] | None:
+        spec = self.grids.get(scenario)
+        if spec is None:
+            return None
+        for axis in spec.axes:
+            if axis.name == name:
+                return (axis.start, axis.stop)
+        return None
+
+    def _bag(self, tag: str) -> BagRecord:
+        bag = self.bags.get(tag)
+        if bag is None:
+            bag = self.bags[tag] = BagRecord(tag)
+        return bag
+
+    def forget(self, tag: str) -> None:
+        """Drop what is kept about a finished bag."""
+        with self._lock:
+            self.bags.pop(tag, None)
+
+    # -- inputs -------------------------------------------------------------------------------
+    def on_bsm(self, fields: dict[str, Any]) -> str:
+        """Record a BSM (tag_number, valid, weight_known, weight_kg, category, reject_reason).
+
+        Scenario 1 solves at once (deterministic, cached by tag). Returns a note ("" = usable
+        weight or none needed).
+        """
+        tag = str(fields.get("tag_number", ""))
+        if not tag:
+            return "bsm without tag number ignored"
+        with self._lock:
+            bag = self._bag(tag)
+            bag.category = int(fields.get("category", 0) or 0)
+            weight = fields.get("weight_kg")
+            if not fields.get("valid", True):
+                bag.weight_kg, bag.weight_note = None, (
+                    f"bsm rejected ({fields.get('reject_reason') or 'invalid'})")
+            elif not fields.get("weight_known", False):
+                bag.weight_kg, bag.weight_note = None, "bsm weight absent"
+            elif not _finite(weight) or weight <= 0.0:
+                bag.weight_kg, bag.weight_note = None, f"bsm weight {weight!r} kg is not usable"
+            elif weight > self.limits.max_mass_kg:
+                bag.weight_kg = float(weight)
+                bag.weight_note = (f"bsm weight {weight:g} kg above the cell limit "
+                                   f"{self.limits.max_mass_kg:g} kg: manual handling")
+            else:
+                bag.weight_kg, bag.weight_note = float(weight), ""
+            if self.scenario == 1 and bag.weight_kg is not None and not bag.weight_note:
+                bag.cached = self._deterministic(tag, bag.weight_kg, "bsm weight (early)")
+            return bag.weight_note
+
+    def on_flight_stats(self, mean: float, std: float, n: int, source: str = "flight_statistics"
+                        ) -> str:
+        """Update the running flight distribution; returns a note ("" = accepted).
+
+        Scenario 3 solves (and caches) the robust trajectory of a new distribution at once.
+        """
+        lim = self.limits
+        if not (_finite(mean) and 0.0 < mean <= lim.max_mass_kg):
+            return f"flight statistics ignored: mean {mean!r} kg not in (0, {lim.max_mass_kg:g}]"
+        if not (_finite(std) and 0.0 <= std <= lim.max_flight_sigma_kg):
+            return (f"flight statistics ignored: standard deviation {std!r} kg not in "
+                    f"[0, {lim.max_flight_sigma_kg:g}]")
+        with self._lock:
+            self.flight = (float(mean), float(std), int(n), source)
+            if self.scenario == 3:
+                self._robust(float(mean), float(std))
+        return ""
+
+    def on_vision(self, tag: str, theta_f: Any, reachable: bool, applies: int,
+                  reason: str = "") -> str:
+        """Record a vision correction (joint target [rad]); returns a note ("" = usable)."""
+        with self._lock:
+            bag = self._bag(tag)
+            bag.correction_applies = int(applies)
+            target = _vec3(theta_f)
+            note = ""
+            if not reachable:
+                note = f"vision correction unreachable ({reason or 'no reason given'})"
+            elif target is None:
+                note = f"vision correction not 3 finite joint angles: {list(theta_f)!r}"
+            else:
+                try:
+                    validate_target(target, self.config)
+                except InputError as exc:
+                    note = f"vision correction outside the joint limits: {exc}"
+            bag.correction = target if not note else None
+            bag.correction_note = note
+            return note
+
+    # -- helpers ------------------------------------------------------------------------------
+    def _record(self, out: PlanOutcome) -> PlanOutcome:
+        c = self.counters
+        c.lookups += int(out.lookup)
+        c.solves += int(out.solved)
+        c.fallbacks += int(out.fallback)
+        c.latencies.append(out.latency_s)
+        if len(c.latencies) > 100000:
+            del c.latencies[: len(c.latencies) - 100000]
+        c.methods[out.method] = c.methods.get(out.method, 0) + 1
+        c.last_method = out.method
+        return out
+
+    def _solve(self, inp: PlanningInput, seeds: list[Solution]) -> Solution | None:
+        """Warm from the first seed that verifies, else cold; None if nothing verifies."""
+        try:
+            validate_input(inp, self.config)
+        except InputError:
+            return None
+        for seed in seeds[:2]:
+            try:
+                sol = self.solver.solve(inp, warm=seed)
+            except (AostpError, RuntimeError):
+                continue
+            if sol.verified:
+                return sol
+        try:
+            sol = self.solver.solve(inp, x0=seeds[0].x if seeds else None)
+        except (AostpError, RuntimeError):
+            return None
+        return sol if sol.verified else None
+
+    def _nearest(self, cache: dict, key: Any, distance) -> list[Solution]:
+        return [cache[k] for k in sorted(cache, key=lambda k: distance(k, key))]
+
+    def _reference_outcome(self, tag: str, reason: str, started: float, *,
+                           fallback: bool = True) -> PlanOutcome:
+        return PlanOutcome(tag, 0, "FALLBACK_REFERENCE" if fallback else "CACHED_SOLVE",
+                           self.theta_0r, self.prior.mean, self.prior.sigma, "category prior",
+                           "category_prior", time.perf_counter() - started, True, reason,
+                           fallback=fallback, theta_f=self.theta_f_nominal)
+
+    def _deterministic(self, tag: str, weight: float, knowledge: str) -> PlanOutcome:
+        started = time.perf_counter()
+        key = round(weight, 4)
+        sol = self._det_cache.get(key)
+        method = "CACHED_SOLVE"
+        if sol is None:
+            seeds = self._nearest(self._det_cache, key, lambda a, b: abs(a - b))
+            sol = self._solve(self.solver.stage0_input(self._mass(weight, 0.0)),
+                              seeds + [self.theta_0r])
+            method = "SOLVE"
+            if sol is None:
+                return self._reference_outcome(
+                    tag, f"deterministic solve for {weight:g} kg failed: theta_0R", started)
+            self._det_cache[key] = sol
+        return PlanOutcome(tag, 0, method, sol, weight, 0.0, knowledge, "bsm",
+                           time.perf_counter() - started, True, solved=method == "SOLVE",
+                           theta_f=self.theta_f_nominal)
+
+    def _robust(self, mean: float, sigma: float) -> tuple[Solution | None, str]:
+        key = self._key(mean, sigma)
+        sol = self._robust_cache.get(key)
+        if sol is not None:
+            return sol, "CACHED_SOLVE"
+        seeds = self._nearest(self._robust_cache, key,
+                              lambda a, b: abs(a[0] - b[0]) + abs(a[1] - b[1]))
+        sol = self._solve(self.solver.stage0_input(self._mass(mean, sigma)), seeds)
+        if sol is not None:
+            self._robust_cache[key] = sol
+        return sol, "SOLVE"
+
+    def _lookup(self, values: dict[str, float], previous: Solution | None):
+        """(method name, solution or None, verified, error text) from the scenario's database."""
+        db = self.database
+        try:
+            result = db.lookup(values, previous=previous)
+        except Exception as exc:  # noqa: BLE001 - any lookup failure is a defined fallback
+            return None, None, False, f"lookup failed: {exc}"
+        method = LOOKUP_METHODS.get(str(result.method), "SOLVE")
+        return method, result.solution, bool(result.verified), ""
+
+    # -- stage 0 ------------------------------------------------------------------------------
+    def plan_stage0(self, tag: str) -> PlanOutcome:
+        """The stage-0 answer for the bag at pick-up (verified, or manual handling)."""
+        with self._lock:
+            started = time.perf_counter()
+            bag = self._bag(tag)
+            if bag.weight_kg is not None and bag.weight_kg > self.limits.max_mass_kg:
+                out = PlanOutcome(tag, 0, "FALLBACK_REFERENCE", None, bag.weight_kg, 0.0,
+                                  "bsm weight", "bsm", time.perf_counter() - started, False,
+                                  bag.weight_note, fallback=True, manual_handling=True)
+            else:
+                out = getattr(self, f"_stage0_s{self.scenario}")(tag, bag, started)
+                out.latency_s = time.perf_counter() - started
+            if out.solution is not None and not out.solution.verified and out.method not in (
+                    "FALLBACK_REFERENCE",):
+                out = self._reference_outcome(
+                    tag, f"{out.method} answer did not verify: theta_0R", started)
+            bag.stage0 = out
+            if out.publishes:
+                self._previous_stage0 = out.solution
+            return self._record(out)
+
+    def _prior_outcome(self, tag: str, bag: BagRecord, started: float) -> PlanOutcome:
+        note = bag.weight_note or "no bsm for this tag"
+        out = self._reference_outcome(tag, f"{note}: robust on the category prior", started)
+        out.knowledge = "category prior (weight unknown)"
+        return out
+
+    def _stage0_s1(self, tag: str, bag: BagRecord, started: float) -> PlanOutcome:
+        if bag.weight_kg is None:
+            return self._prior_outcome(tag, bag, started)
+        if bag.cached is not None:
+            out = bag.cached
+            bag.cached = None
+            return PlanOutcome(tag, 0, "CACHED_SOLVE" if out.solved or out.method == "CACHED_SOLVE"
+                               else out.method, out.solution, out.mass_mean, out.mass_sigma,
+                               out.knowledge, out.source, 0.0, out.verified, out.reason,
+                               fallback=out.fallback, theta_f=out.theta_f)
+        out = self._deterministic(tag, bag.weight_kg, "bsm weight (early)")
+        out.reason = out.reason or "not solved at bsm arrival: solved at pick-up"
+        return out
+
+    def _stage0_s2(self, tag: str, bag: BagRecord, started: float) -> PlanOutcome:
+        if bag.weight_kg is None:
+            return self._prior_outcome(tag, bag, started)
+        w = bag.weight_kg
+        if self.database is not None:
+            method, sol, verified, err = self._lookup({"mass": w}, None)
+            if sol is not None and verified:
+                return PlanOutcome(tag, 0, method, sol, w, 0.0, "bsm weight (at pick-up)", "bsm",
+                                   0.0, True, lookup=True, solved=method == "SOLVE",
+                                   theta_f=self.theta_f_nominal)
+            out = self._deterministic(tag, w, "bsm weight (at pick-up)")
+            out.reason = f"database 2: {err or 'no verified answer'}; solved (principle 1)"
+            out.lookup, out.fallback = True, True
+            return out
+        out = self._deterministic(tag, w, "bsm weight (at pick-up)")
+        out.reason = "solve-only mode (no database 2): warm solve from the nearest cached"
+        return out
+
+    def _flight_outcome(self, tag: str, sol: Solution, method: str, **kw: Any) -> PlanOutcome:
+        mean, std, n, source = self.flight
+        return PlanOutcome(tag, 0, method, sol, mean, std,
+                           f"flight distribution ({source}, n={n})", source, 0.0, True,
+                           theta_f=self.theta_f_nominal, **kw)
+
+    def _stage0_s3(self, tag: str, bag: BagRecord, started: float) -> PlanOutcome:
+        mean, std, _, _ = self.flight
+        sol, method = self._robust(mean, std)
+        if sol is None:
+            return self._reference_outcome(
+                tag, f"robust solve for {mean:.3f}/{std:.3f} kg failed: theta_0R", started)
+        return self._flight_outcome(tag, sol, method, solved=method == "SOLVE")
+
+    def _stage0_s4(self, tag: str, bag: BagRecord, started: float) -> PlanOutcome:
+        mean, std, _, _ = self.flight
+        previous = self._previous_stage0
+        if self.database is not None:
+            method, sol, verified, err = self._lookup({"mass_mean": mean, "mass_sigma": std},
+                                                      previous)
+            if sol is not None and verified:
+                return self._flight_outcome(tag, sol, method, lookup=True,
+                                            solved=method == "SOLVE")
+            keep = previous or self.theta_0r
+            return PlanOutcome(
+                tag, 0, "FALLBACK_KEEP_PREVIOUS", keep, keep.input.mass.mean,
+                keep.input.mass.sigma, "previous flight distribution", "flight_statistics",
+                0.0, True, f"database 4: {err or method or 'no verified answer'}; keeping the "
+                "previous trajectory (principle 3)", lookup=True, fallback=True,
+                theta_f=self.theta_f_nominal)
+        sol, method = self._robust(mean, std)
+        if sol is None:
+            keep = previous or self.theta_0r
+            return PlanOutcome(tag, 0, "FALLBACK_KEEP_PREVIOUS", keep, keep.input.mass.mean,
+                               keep.input.mass.sigma, "previous flight distribution",
+                               "flight_statistics", 0.0, True,
+                               "solve failed; keeping the previous trajectory (principle 3)",
+                               fallback=True, theta_f=self.theta_f_nominal)
+        return self._flight_outcome(tag, sol, method, solved=method == "SOLVE",
+                                    reason="solve-only mode (no database 4)")
+
+    def _theta_0r_outcome(self, tag: str, started: float, reason: str = "") -> PlanOutcome:
+        out = self._reference_outcome(tag, reason, started, fallback=False)
+        out.method = "FALLBACK_REFERENCE" if self.database is not None else "CACHED_SOLVE"
+        out.knowledge = "theta_0R (robust prior)"
+        return out
+
+    def _stage0_s5(self, tag: str, bag: BagRecord, started: float) -> PlanOutcome:
+        return self._theta_0r_outcome(tag, started)
+
+    def _stage0_s6(self, tag: str, bag: BagRecord, started: float) -> PlanOutcome:
+        return self._theta_0r_outcome(tag, started)
+
+    def _target_in_grid(self, scenario: int, target: tuple[float, float, float]) -> str:
+        for i, v in enumerate(target):
+            rng = self.grid_range(scenario, f"theta_f{i + 1}")
+            if rng is not None and not (rng[0] - 1e-9 <= v <= rng[1] + 1e-9):
+                return (f"theta_f{i + 1} = {v:.4f} rad outside the database {scenario} range "
+                        f"[{rng[0]:g}, {rng[1]:g}]")
+        return ""
+
+    def _stage0_s7(self, tag: str, bag: BagRecord, started: float) -> PlanOutcome:
+        if bag.correction is None or bag.correction_applies != 0:
+            note = bag.correction_note or "no vision correction before t_0"
+            out = self._reference_outcome(tag, f"{note}: nominal target (theta_0R)", started)
+            out.knowledge = "nominal end position"
+            return out
+        target = bag.correction
+        outside = self._target_in_grid(7, target)
+        knowledge = "vision correction (before t_0)"
+        if self.database is not None and not outside:
+            values = {f"theta_f{i + 1}": v for i, v in enumerate(target)}
+            method, sol, verified, err = self._lookup(values, None)
+            if sol is not None and verified:
+                return PlanOutcome(tag, 0, method, sol, self.prior.mean, self.prior.sigma,
+                                   knowledge, "vision", 0.0, True, lookup=True,
+                                   solved=method == "SOLVE", theta_f=target)
+            outside = f"database 7: {err or 'no verified answer'}"
+        sol = self._solve(self.solver.stage0_input(self.prior, theta_f=target), [self.theta_0r])
+        if sol is None:
+            out = self._reference_outcome(tag, "solve to the corrected target failed: "
+                                          "nominal target (theta_0R)", started)
+            return out
+        reason = f"{outside}; solved warm (principle 1)" if outside else (
+            "" if self.database is not None else "solve-only mode (no database 7)")
+        return PlanOutcome(tag, 0, "SOLVE", sol, self.prior.mean, self.prior.sigma, knowledge,
+                           "vision", 0.0, True, reason, solved=True, fallback=bool(outside),
+                           theta_f=target)
+
+    # -- stage 1 ------------------------------------------------------------------------------
+    def _keep(self, tag: str, started: float, reason: str, knowledge: str,
+              mean: float = math.nan, sigma: float = math.nan, **kw: Any) -> PlanOutcome:
+        return PlanOutcome(tag, 1, "FALLBACK_REFERENCE", None, mean, sigma, knowledge,
+                           kw.pop("source", "estimate"), time.perf_counter() - started, False,
+                           f"{PRINCIPLE_2}: {reason}" if self.scenario == 5 else
+                           f"keeping the stage-0 reference: {reason}", fallback=True, **kw)
+
+    def validate_estimate(self, tag: str, mean: Any, standard_error: Any, valid: bool = True,
+                          late: bool = False, estimate_tag: str | None = None) -> str:
+        """"" if a mass estimate is usable, else why not."""
+        lim = self.limits
+        if estimate_tag is not None and estimate_tag != tag:
+            return f"estimate for tag {estimate_tag!r}, not the bag in hand {tag!r}"
+        if not valid:
+            return "estimator reported no valid estimate"
+        if not _finite(mean):
+            return f"estimate mean {mean!r} kg is not finite"
+        if mean < 0.0 or mean > lim.max_mass_kg:
+            return f"estimate mean {mean:g} kg outside [0, {lim.max_mass_kg:g}]"
+        if not _finite(standard_error):
+            return f"standard error {standard_error!r} kg is not finite"
+        if standard_error < 0.0:
+            return f"standard error {standard_error:g} kg is negative"
+        if standard_error > lim.max_standard_error_kg:
+            return (f"standard error {standard_error:g} kg above "
+                    f"{lim.max_standard_error_kg:g} kg (huge)")
+        if late:
+            return f"estimate arrived after t_0 + t_1 = t_0 + {self.t_1:g} s (late)"
+        return ""
+
+    def plan_stage1(self, tag: str, estimate: dict[str, Any] | None = None,
+                    correction: dict[str, Any] | None = None) -> PlanOutcome | None:
+        """The stage-1 answer at t_1 (scenarios 5, 6); None where the scenario has no stage 1.
+
+        estimate: {mean_kg, standard_error_kg, valid, late, tag_number}; correction: the
+        vision correction is taken from :meth:`on_vision` (pass ``correction={}``).
+        A returned outcome without solution means "no stage 1, keep stage 0" with the reason.
+        """
+        if self.scenario not in (5, 6):
+            return None
+        with self._lock:
+            started = time.perf_counter()
+            bag = self._bag(tag)
+            stage0 = bag.stage0
+            if stage0 is None or stage0.solution is None:
+                out = self._keep(tag, started, "no stage-0 reference for this tag",
+                                 "no stage 0")
+                return self._record(out)
+            previous = stage0.solution
+            if self.scenario == 5:
+                out = self._stage1_estimate(tag, bag, previous, estimate or {}, started)
+            else:
+                out = self._stage1_vision(tag, bag, previous, started)
+            out.latency_s = time.perf_counter() - started
+            if out.solution is not None and not out.verified:
+                out = self._keep(tag, started, f"{out.method} answer did not verify",
+                                 out.knowledge, out.mass_mean, out.mass_sigma)
+            bag.stage1 = out
+            return self._record(out)
+
+    def _stage1_input(self, previous: Solution, mass: MassModel, theta_f=None) -> PlanningInput:
+        return self.solver.stage1_input(previous.trajectory, self.t_1, mass, theta_f=theta_f)
+
+    def _stage1_estimate(self, tag: str, bag: BagRecord, previous: Solution,
+                         est: dict[str, Any], started: float) -> PlanOutcome:
+        mean, se = est.get("mean_kg"), est.get("standard_error_kg")
+        why = self.validate_estimate(tag, mean, se, bool(est.get("valid", True)),
+                                     bool(est.get("late", False)), est.get("tag_number"))
+        knowledge = "estimate at t_1"
+        if why:
+            return self._keep(tag, started, why, knowledge,
+                              float(mean) if _finite(mean) else math.nan,
+                              float(se) if _finite(se) else math.nan)
+        sigma = max(float(se), self.limits.min_standard_error_kg)
+        mass = self._mass(float(mean), sigma)
+        if self.database is not None:
+            method, sol, verified, err = self._lookup({"mass_mean": float(mean),
+                                                       "mass_sigma": sigma}, previous)
+            if sol is not None and verified:
+                return PlanOutcome(tag, 1, method, sol, float(mean), sigma, knowledge,
+                                   "estimate", 0.0, True, lookup=True, solved=method == "SOLVE",
+                                   theta_f=self.theta_f_nominal)
+            return self._keep(tag, started, f"database 5: {err or method or 'no answer'}",
+                              knowledge, float(mean), sigma, lookup=True)
+        inp = self._stage1_input(previous, mass)
+        seeds = sorted(self._stage1_seeds, key=lambda s: abs(s.input.mass.mean - mass.mean))
+        sol = self._solve(inp, seeds + [previous])
+        if sol is None:
+            return self._keep(tag, started, "stage-1 solve failed", knowledge, float(mean), sigma,
+                              solved=True)
+        self._stage1_seeds.append(sol)
+        del self._stage1_seeds[:-50]
+        return PlanOutcome(tag, 1, "SOLVE", sol, float(mean), sigma, knowledge, "estimate", 0.0,
+                           True, "solve-only mode (no database 5)", solved=True,
+                           theta_f=self.theta_f_nominal)
+
+    def _stage1_vision(self, tag: str, bag: BagRecord, previous: Solution,
+                       started: float) -> PlanOutcome:
+        knowledge = "vision correction (at t_1)"
+        if bag.correction is None or bag.correction_applies != 1:
+            note = bag.correction_note or "no mid-motion vision correction"
+            return self._keep(tag, started, f"{note}; bag keeps its nominal target", knowledge,
+                              source="vision")
+        target = bag.correction
+        outside = self._target_in_grid(6, target)
+        if outside:
+            return self._keep(tag, started, f"{outside}; bag keeps its nominal target",
+                              knowledge, source="vision")
+        mean, sigma = self.prior.mean, self.prior.sigma
+        if self.database is not None:
+            values = {f"theta_f{i + 1}": v for i, v in enumerate(target)}
+            method, sol, verified, err = self._lookup(values, previous)
+            if sol is not None and verified:
+                return PlanOutcome(tag, 1, method, sol, mean, sigma, knowledge, "vision", 0.0,
+                                   True, lookup=True, solved=method == "SOLVE", theta_f=target)
+            return self._keep(tag, started, f"database 6: {err or method or 'no answer'}",
+                              knowledge, mean, sigma, source="vision", lookup=True)
+        inp = self._stage1_input(previous, self._mass(mean, sigma), theta_f=target)
+        sol = self._solve(inp, self._stage1_seeds[-1:] + [previous])
+        if sol is None:
+            return self._keep(tag, started, "stage-1 solve failed", knowledge, mean, sigma,
+                              source="vision", solved=True)
+        self._stage1_seeds.append(sol)
+        del self._stage1_seeds[:-50]
+        return PlanOutcome(tag, 1, "SOLVE", sol, mean, sigma, knowledge, "vision", 0.0, True,
+                           "solve-only mode (no database 6)", solved=True, theta_f=target)
+
+    def warm_up(self) -> None:
+        """Pre-compute a stage-1 seed at the prior (scenarios 5/6 without a database), s."""
+        if self.scenario in (5, 6) and self.database is None and not self._stage1_seeds:
+            with self._lock:
+                inp = self._stage1_input(self.theta_0r, self._mass(
+                    self.prior.mean, 0.04 if self.scenario == 5 else self.prior.sigma))
+                sol = self._solve(inp, [self.theta_0r])
+                if sol is not None:
+                    self._stage1_seeds.append(sol)
+
+    # -- the PlanTrajectory service -----------------------------------------------------------
+    def plan_request(self, *, scenario: int, stage: int, mass_mean_kg: float,
+                     mass_stddev_kg: float, distribution: int, target_joint_angles: Any,
+                     start_time_s: float, start_state_theta: Any, start_state_thetadot: Any,
+                     start_path_parameter: float, start_beta: float) -> PlanOutcome:
+        """Answer one PlanTrajectory request (fields as in the .srv).
+
+        Every field is validated first; a malformed request gives an outcome without solution
+        whose ``reason`` says which field is wrong (the node answers success=false).
+        """
+        started = time.perf_counter()
+
+        def refuse(reason: str) -> PlanOutcome:
+            return PlanOutcome("", int(stage) if isinstance(stage, int) else 0, "SOLVE", None,
+                               math.nan, math.nan, "service request", "service",
+                               time.perf_counter() - started, False, reason)
+
+        lim = self.limits
+        if scenario not in SCENARIOS:
+            return refuse(f"scenario must be 1..7, got {scenario}")
+        if stage not in (0, 1):
+            return refuse(f"stage must be 0 (STAGE_0) or 1 (STAGE_1), got {stage}")
+        if not (_finite(mass_mean_kg) and 0.0 <= mass_mean_kg <= lim.max_mass_kg):
+            return refuse(f"mass_mean_kg must be finite in [0, {lim.max_mass_kg:g}] kg, "
+                          f"got {mass_mean_kg}")
+        if not (_finite(mass_stddev_kg) and 0.0 <= mass_stddev_kg <= lim.max_flight_sigma_kg):
+            return refuse(f"mass_stddev_kg must be finite in [0, {lim.max_flight_sigma_kg:g}] "
+                          f"kg, got {mass_stddev_kg}")
+        if distribution not in (0, 1):
+            return refuse(f"distribution must be 0 (NORMAL) or 1 (UNIFORM), got {distribution}")
+        target = None
+        if len(target_joint_angles):
+            target = _vec3(target_joint_angles)
+            if target is None:
+                return refuse("target_joint_angles must be empty or 3 finite angles [rad], got "
+                              f"{list(target_joint_angles)}")
+            try:
+                validate_target(target, self.config)
+            except InputError as exc:
+                return refuse(f"target_joint_angles: {exc}")
+        if not (_finite(start_time_s) and start_time_s >= 0.0):
+            return refuse(f"start_time_s must be finite and >= 0 s, got {start_time_s}")
+        chance = self.config.problem
+        mass = MassModel(float(mass_mean_kg), float(mass_stddev_kg),
+                         "uniform" if distribution == 1 else "normal", chance.alpha_tau)
+        if stage == 0:
+            theta0 = None
+            if len(start_state_theta):
+                theta0 = _vec3(start_state_theta)
+                if theta0 is None:
+                    return refuse("start_state_theta must be empty or 3 finite angles at stage 0")
+            if len(start_state_thetadot) and (
+                    _vec3(start_state_thetadot) is None or any(start_state_thetadot)):
+                return refuse("stage 0 starts from rest: start_state_thetadot must be empty "
+                              "or zero")
+            if start_path_parameter != 0.0:
+                return refuse(f"start_path_parameter must be 0 at stage 0, got "
+                              f"{start_path_parameter}")
+            inp = self.solver.stage0_input(mass, theta_f=target, theta_0=theta0)
+            inp = PlanningInput(StartState(inp.start.theta, inp.start.thetadot, 0.0,
+                                           inp.start.beta, float(start_time_s), 0),
+                                inp.theta_f, mass)
+        else:
+            theta, thetadot = _vec3(start_state_theta), _vec3(start_state_thetadot)
+            if theta is None or thetadot is None:
+                return refuse("stage 1 needs start_state_theta and start_state_thetadot, "
+                              "3 finite values each")
+            if not (_finite(start_path_parameter) and 0.0 < start_path_parameter < 1.0):
+                return refuse(f"start_path_parameter must lie in (0, 1) at stage 1, got "
+                              f"{start_path_parameter}")
+            if not (_finite(start_beta) and start_beta > 0.0):
+                return refuse(f"start_beta must be finite and > 0 1/s^2, got {start_beta}")
+            inp = PlanningInput(StartState(theta, thetadot, float(start_path_parameter),
+                                           float(start_beta), float(start_time_s), 1),
+                                target or self.theta_f_nominal, mass)
+        try:
+            validate_input(inp, self.config)
+        except InputError as exc:
+            return refuse(str(exc))
+        with self._lock:
+            seeds = list(self._stage1_seeds[-1:]) if stage == 1 else []
+            seeds.append(self.theta_0r)
+            sol = self._solve(inp, seeds)
+        if sol is None:
+            return refuse("no verified solution for this request (solver failed)")
+        out = PlanOutcome("", stage, "SOLVE", sol, mass.mean, mass.sigma, "service request",
+                          "service", time.perf_counter() - started, True, solved=True,
+                          theta_f=tuple(inp.theta_f))
+        with self._lock:
+            return self._record(out)

@@ -1,0 +1,146 @@
+"""Topic names and QoS profiles of the baggage cell: the one table every node imports.
+
+Plain constants plus functions returning fresh ``rclpy.qos.QoSProfile`` objects (rclpy is
+imported lazily inside the functions, so this module imports without ROS). It lives in
+``aostp_planner`` because ``aostp_planner`` must not import ``baggage_cell_sim``; the
+check-in, vision, controller, estimator and planner nodes, the recorder and the launcher all
+take their names and QoS from here.
+
+| topic | type | publisher -> subscribers | QoS |
+|---|---|---|---|
+| /cell/bsm | aostp_msgs/BaggageSourceMessage | check-in -> planner, estimator | reliable, transient local, keep last 1000 |
+| /sim/bag_truth | aostp_msgs/BagTruth | check-in -> controller (sim only) | reliable, transient local, keep last 1000 |
+| /cell/bag_event | aostp_msgs/BagEvent | controller -> planner, estimator, vision | reliable, volatile, keep last 100 |
+| /cell/flight_stats | aostp_msgs/MassDistribution | estimator -> planner | reliable, transient local, keep last 1 |
+| /vision/end_position | aostp_msgs/EndPositionCorrection | vision -> planner | reliable, volatile, keep last 10 |
+| /r3/joint_states | sensor_msgs/JointState | controller -> estimator | reliable, volatile, keep last 50 |
+| /estimator/mass | aostp_msgs/MassEstimate | estimator -> planner | reliable, volatile, keep last 10 |
+| /planner/reference | aostp_msgs/SplineTrajectory | planner -> controller | reliable, transient local, keep last 10 |
+| /planner/joint_trajectory | trajectory_msgs/JointTrajectory | planner -> tools | reliable, transient local, keep last 1 |
+| /planner/status | aostp_msgs/PlannerStatus | planner -> controller (lockstep), tools | reliable, volatile, keep last 10 |
+| /cell/cycle_report | aostp_msgs/CycleReport | controller -> launcher, recorder | reliable, transient local, keep last 1000 |
+| /clock | rosgraph_msgs/Clock | controller (sim time) -> all | reliable, volatile, keep last 1 (subscribers: rclpy's best effort) |
+| /diagnostics | diagnostic_msgs/DiagnosticArray | all nodes | reliable, volatile, keep last 100 |
+| /planner/plan (service) | aostp_msgs/srv/PlanTrajectory | planner | services default |
+
+/planner/reference carries one message per (tag_number, stage); with transient local and
+depth 10 a controller that (re)joins gets the last few and must match tag and stage itself.
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from rclpy.qos import QoSProfile
+
+# -- names --------------------------------------------------------------------------------------
+BSM = "/cell/bsm"
+BAG_TRUTH = "/sim/bag_truth"
+BAG_EVENT = "/cell/bag_event"
+FLIGHT_STATS = "/cell/flight_stats"
+END_POSITION = "/vision/end_position"
+JOINT_STATES = "/r3/joint_states"
+MASS_ESTIMATE = "/estimator/mass"
+REFERENCE = "/planner/reference"
+JOINT_TRAJECTORY = "/planner/joint_trajectory"
+PLANNER_STATUS = "/planner/status"
+CYCLE_REPORT = "/cell/cycle_report"
+CLOCK = "/clock"
+DIAGNOSTICS = "/diagnostics"
+PLAN_SERVICE = "/planner/plan"
+
+# -- depths ---------------------------------------------------------------------------------------
+BSM_DEPTH = 1000
+BAG_TRUTH_DEPTH = 1000
+BAG_EVENT_DEPTH = 100
+FLIGHT_STATS_DEPTH = 1
+END_POSITION_DEPTH = 10
+JOINT_STATES_DEPTH = 50
+MASS_ESTIMATE_DEPTH = 10
+REFERENCE_DEPTH = 10
+JOINT_TRAJECTORY_DEPTH = 1
+PLANNER_STATUS_DEPTH = 10
+CYCLE_REPORT_DEPTH = 1000
+CLOCK_DEPTH = 1
+DIAGNOSTICS_DEPTH = 100
+
+JOINT_NAMES = ("joint_1", "joint_2", "joint_3")
+"""sensor_msgs/JointState names of the MANUTEC r3's three main axes, in order."""
+
+
+def _profile(depth: int, *, latched: bool) -> QoSProfile:
+    from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+
+    return QoSProfile(
+        history=HistoryPolicy.KEEP_LAST,
+        depth=depth,
+        reliability=ReliabilityPolicy.RELIABLE,
+        durability=DurabilityPolicy.TRANSIENT_LOCAL if latched else DurabilityPolicy.VOLATILE,
+    )
+
+
+def bsm_qos() -> QoSProfile:
+    """/cell/bsm: reliable, transient local, depth 1000 (a late joiner gets the flight)."""
+    return _profile(BSM_DEPTH, latched=True)
+
+
+def bag_truth_qos() -> QoSProfile:
+    """/sim/bag_truth: reliable, transient local, depth 1000 (sim-only ground truth)."""
+    return _profile(BAG_TRUTH_DEPTH, latched=True)
+
+
+def bag_event_qos() -> QoSProfile:
+    """/cell/bag_event: reliable, volatile, depth 100."""
+    return _profile(BAG_EVENT_DEPTH, latched=False)
+
+
+def flight_stats_qos() -> QoSProfile:
+    """/cell/flight_stats: reliable, transient local, depth 1 (the latest distribution)."""
+    return _profile(FLIGHT_STATS_DEPTH, latched=True)
+
+
+def end_position_qos() -> QoSProfile:
+    """/vision/end_position: reliable, volatile, depth 10."""
+    return _profile(END_POSITION_DEPTH, latched=False)
+
+
+def joint_states_qos() -> QoSProfile:
+    """/r3/joint_states: reliable, volatile, keep last 50 (>= 250 Hz sim time)."""
+    return _profile(JOINT_STATES_DEPTH, latched=False)
+
+
+def mass_estimate_qos() -> QoSProfile:
+    """/estimator/mass: reliable, volatile, depth 10."""
+    return _profile(MASS_ESTIMATE_DEPTH, latched=False)
+
+
+def reference_qos() -> QoSProfile:
+    """/planner/reference: reliable, transient local, depth 10 (one message per tag, stage)."""
+    return _profile(REFERENCE_DEPTH, latched=True)
+
+
+def joint_trajectory_qos() -> QoSProfile:
+    """/planner/joint_trajectory: reliable, transient local, depth 1."""
+    return _profile(JOINT_TRAJECTORY_DEPTH, latched=True)
+
+
+def planner_status_qos() -> QoSProfile:
+    """/planner/status: reliable, volatile, depth 10."""
+    return _profile(PLANNER_STATUS_DEPTH, latched=False)
+
+
+def cycle_report_qos() -> QoSProfile:
+    """/cell/cycle_report: reliable, transient local, depth 1000 (every bag of a run)."""
+    return _profile(CYCLE_REPORT_DEPTH, latched=True)
+
+
+def clock_qos() -> QoSProfile:
+    """/clock publisher: reliable, volatile, depth 1. rclpy's own /clock subscription (the
+    time source) is best effort depth 1, which matches a reliable publisher."""
+    return _profile(CLOCK_DEPTH, latched=False)
+
+
+def diagnostics_qos() -> QoSProfile:
+    """/diagnostics: reliable, volatile, depth 100."""
+    return _profile(DIAGNOSTICS_DEPTH, latched=False)
