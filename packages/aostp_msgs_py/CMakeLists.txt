@@ -10,6 +10,7 @@ find_package(std_msgs REQUIRED)
 rosidl_generate_interfaces(${PROJECT_NAME}
   "msg/BaggageSourceMessage.msg"
   "msg/BagEvent.msg"
+  "msg/BagTruth.msg"
   "msg/CycleReport.msg"
   "msg/EndPositionCorrection.msg"
   "msg/MassDistribution.msg"

@@ -17,6 +17,7 @@ from typing import Any
 import casadi as ca
 import numpy as np
 
+from aostp_planner.active_set_newton import ActiveSetNewton
 from aostp_planner.config import AostpConfig, default_config
 from aostp_planner.errors import InputError
 from aostp_planner.problem import (
@@ -28,7 +29,6 @@ from aostp_planner.problem import (
     coefficients,
 )
 from aostp_planner.solver_cache import library_folder
-from aostp_planner.active_set_newton import ActiveSetNewton
 from aostp_planner.trajectory import Trajectory, Verification
 
 _MAX_TIGHTENING = 4

@@ -98,7 +98,8 @@ def _run_units(client: Any, fn: Callable, keyed_args: Iterable[tuple[str, tuple]
         if cached is not None:
             results[key] = cached
         else:
-            pending[client.submit(fn, *args, pure=False, key=f"{phase}-{key}-{time.time_ns()}")] = key
+            task = f"{phase}-{key}-{time.time_ns()}"
+            pending[client.submit(fn, *args, pure=False, key=task)] = key
     points = sum(points_of(v) for v in results.values())
     progress(phase, len(results), len(items), points)
     for future in as_completed(list(pending)):

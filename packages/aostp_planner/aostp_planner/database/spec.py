@@ -158,7 +158,8 @@ def _spec(scenario: int, data: dict[str, Any], reference: ReferenceSpec,
                           "mass_sigma, as axes or fixed values")
     direction = str(data.get("direction"))
     if direction not in [a.name for a in axes]:
-        raise ConfigError(f"grid parameter '{where}.direction' must name an axis, got {direction!r}")
+        raise ConfigError(f"grid parameter '{where}.direction' must name an axis, "
+                          f"got {direction!r}")
     fallback = str(data.get("fallback"))
     if fallback not in FALLBACKS:
         raise ConfigError(f"grid parameter '{where}.fallback' must be one of {FALLBACKS}")
