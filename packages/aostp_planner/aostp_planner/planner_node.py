@@ -24,7 +24,6 @@ out of range, a corrupt or mismatching database, or a missing one while ``requir
 
 from __future__ import annotations
 
-import inspect
 import math
 import sys
 from dataclasses import dataclass
@@ -37,9 +36,13 @@ from aostp_planner.config import AostpConfig, default_config
 from aostp_planner.planner_service import (
     DB_SCENARIOS,
     PRINCIPLE_2,
+    VERDICT_MANUAL,
+    VERDICT_NO_CORRECTION,
+    VERDICT_REFERENCE,
     PlannerService,
     PlanOutcome,
     ServiceLimits,
+    status_text,
 )
 from aostp_planner.trajectory import Trajectory
 
@@ -170,11 +173,9 @@ def load_database(scenario: int, config: AostpConfig, directory: str, require: b
         return None, "database module not available: solve-only mode"
     kwargs: dict[str, Any] = {}
     if directory:
-        params = inspect.signature(TrajectoryDatabase.load).parameters
-        for name in ("directory", "database_dir", "path", "folder"):
-            if name in params:
-                kwargs[name] = directory
-                break
+        from aostp_planner.database.storage import default_path
+
+        kwargs["path"] = default_path(scenario, directory)
     try:
         return TrajectoryDatabase.load(scenario, config, **kwargs), ""
     except DatabaseError as exc:
@@ -216,8 +217,8 @@ _PARAMETERS: tuple[tuple[str, Any, str], ...] = (
 
 def read_parameters(node: Any) -> PlannerParameters:
     """Declare and validate the parameters; StartupError names the offending one."""
-    from rclpy.exceptions import InvalidParameterTypeException, ParameterException
     from rcl_interfaces.msg import ParameterDescriptor
+    from rclpy.exceptions import InvalidParameterTypeException, ParameterException
 
     values: dict[str, Any] = {}
     for name, default, description in _PARAMETERS:
@@ -261,6 +262,7 @@ class _Pending:
     t_0: float
     deadline: float
     decided: bool = False
+    in_progress: bool = False
 
 
 class PlannerNode:
@@ -280,6 +282,12 @@ def _node_class() -> type:
     global _NODE_CLASS
     if _NODE_CLASS is not None:
         return _NODE_CLASS
+    from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+    from rclpy.callback_groups import MutuallyExclusiveCallbackGroup
+    from rclpy.clock import Clock, ClockType
+    from rclpy.node import Node
+    from trajectory_msgs.msg import JointTrajectory
+
     from aostp_msgs.msg import (
         BagEvent,
         BaggageSourceMessage,
@@ -290,11 +298,6 @@ def _node_class() -> type:
         SplineTrajectory,
     )
     from aostp_msgs.srv import PlanTrajectory
-    from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
-    from rclpy.callback_groups import MutuallyExclusiveCallbackGroup
-    from rclpy.clock import Clock, ClockType
-    from rclpy.node import Node
-    from trajectory_msgs.msg import JointTrajectory
 
     class _PlannerNode(Node):
         """rclpy node of the planner; see the module docstring."""
@@ -385,7 +388,12 @@ def _node_class() -> type:
             msg.latency_p99_s = c.percentile(99)
             if c.last_method:
                 msg.last_method = int(getattr(SplineTrajectory, c.last_method))
-            msg.message = self._last_message if message is None else message
+            if message is None:  # periodic: a summary, never a stale per-tag verdict
+                methods = ", ".join(f"{k} {v}" for k, v in sorted(c.methods.items()))
+                message = f"{svc.mode} mode; methods: {methods or 'none yet'}"
+                if self.db_note:
+                    message += f"; {self.db_note}"
+            msg.message = message
             self.pub_status.publish(msg)
 
         def _report(self, out: PlanOutcome, start_time_s: float | None) -> None:
@@ -399,12 +407,18 @@ def _node_class() -> type:
                 self.pub_joint.publish(joint_trajectory_msg(
                     out.solution.trajectory, start_time_s, out.solution.input.mass.mean,
                     p.joint_trajectory_points))
-            text = (f"tag {out.tag} stage {out.stage}: {out.method}"
-                    f" ({out.knowledge}, {1e3 * out.latency_s:.1f} ms)")
+            detail = (f"stage {out.stage} {out.method} ({out.knowledge}, "
+                      f"{1e3 * out.latency_s:.1f} ms)")
             if out.reason:
-                text += f" - {out.reason}"
-            if out.manual_handling:
-                text = f"tag {out.tag}: no reference, manual handling - {out.reason}"
+                detail = f"{out.reason}; {detail}" if not out.publishes else \
+                    f"{detail}: {out.reason}"
+            if out.publishes:
+                verdict = VERDICT_REFERENCE
+            elif out.stage == 1:
+                verdict = VERDICT_NO_CORRECTION
+            else:
+                verdict = VERDICT_MANUAL
+            text = status_text(out.tag, verdict, detail)
             self._last_message = text
             if out.fallback or out.manual_handling or not out.publishes:
                 self.get_logger().warning(text)
@@ -462,10 +476,21 @@ def _node_class() -> type:
             if pend is not None and pend.decided:
                 self.get_logger().warning(f"tag {tag}: stage 1 already decided, input ignored")
                 return
-            out = self.service.plan_stage1(tag, **kwargs)
+            if pend is not None:
+                pend.in_progress = True
+            try:
+                out = self.service.plan_stage1(tag, **kwargs)
+            finally:
+                if pend is not None:
+                    pend.in_progress = False
             if out is None:
                 return
             if pend is not None:
+                if pend.decided:  # the watchdog already said "no correction"
+                    self.get_logger().warning(
+                        f"tag {tag}: stage-1 answer ({out.method}, {1e3 * out.latency_s:.0f} ms)"
+                        " came after t_0 + t_1 + grace; not published")
+                    return
                 pend.decided = True
             self._report(out, None if t_0 is None else t_0 + self.params.t_1)
 
@@ -496,9 +521,11 @@ def _node_class() -> type:
                     continue
                 pend.decided = True
                 what = "estimate" if self.params.scenario == 5 else "vision correction"
-                reason = f"no usable {what} by t_0 + t_1"
-                text = (f"tag {tag} stage 1: {PRINCIPLE_2}: {reason}" if self.params.scenario
-                        == 5 else f"tag {tag} stage 1: keeping the stage-0 reference: {reason}")
+                reason = (f"stage-1 planning of the {what} not finished by t_0 + t_1"
+                          if pend.in_progress else f"no usable {what} by t_0 + t_1")
+                keep = PRINCIPLE_2 if self.params.scenario == 5 else \
+                    "keeping the stage-0 reference"
+                text = status_text(tag, VERDICT_NO_CORRECTION, f"{keep}: {reason}; stage 1")
                 self.service.counters.fallbacks += 1
                 self._last_message = text
                 self.get_logger().warning(text)

@@ -73,10 +73,35 @@ LOOKUP_METHODS = {
     "order0": "ORDER0", "order1": "ORDER1", "neighbour": "NEIGHBOUR", "solve": "SOLVE",
     "keep_previous": "FALLBACK_KEEP_PREVIOUS", "reference": "FALLBACK_REFERENCE",
     "approximate_in_singularity": "APPROXIMATE_IN_SINGULARITY",
+    "out_of_range": "FALLBACK_REFERENCE",
 }
 SCENARIOS = (1, 2, 3, 4, 5, 6, 7)
 DB_SCENARIOS = (2, 4, 5, 6, 7)
 PRINCIPLE_2 = "keeping theta_0R (principle 2)"
+#: Verdicts of a /planner/status message about one tag (see :func:`status_text`).
+VERDICT_REFERENCE = "reference"
+VERDICT_NO_CORRECTION = "no correction"
+VERDICT_MANUAL = "manual handling"
+
+
+def status_text(tag: str, verdict: str, detail: str) -> str:
+    """PlannerStatus.message about one tag: ``"<verdict> for tag <tag>: <detail>"``.
+
+    verdict: "reference" (a reference was published), "no correction" (no stage 1 is coming:
+    the controller keeps stage 0) or "manual handling" (no reference is coming for this bag).
+    The controller matches ``(no correction|manual handling) ... <10-digit tag>: <detail>``.
+    """
+    return f"{verdict} for tag {tag}: {detail}"
+
+
+def parse_status(text: str) -> tuple[str, str, str] | None:
+    """(tag, verdict, detail) of a :func:`status_text` message, None for other messages."""
+    for verdict in (VERDICT_REFERENCE, VERDICT_NO_CORRECTION, VERDICT_MANUAL):
+        prefix = f"{verdict} for tag "
+        if text.startswith(prefix) and ": " in text:
+            tag, detail = text[len(prefix):].split(": ", 1)
+            return tag, verdict, detail
+    return None
 
 
 @dataclass(frozen=True)
@@ -412,7 +437,12 @@ class PlannerService:
         except Exception as exc:  # noqa: BLE001 - any lookup failure is a defined fallback
             return None, None, False, f"lookup failed: {exc}"
         method = LOOKUP_METHODS.get(str(result.method), "SOLVE")
-        return method, result.solution, bool(result.verified), ""
+        reason = getattr(result, "reason", "") or ""
+        if result.method == "out_of_range":
+            return method, None, False, f"outside the database range ({reason})"
+        if not result.verified:
+            return method, None, False, reason or f"{result.method}: not verified"
+        return method, result.solution, True, ""
 
     # -- stage 0 ------------------------------------------------------------------------------
     def plan_stage0(self, tag: str) -> PlanOutcome:
@@ -495,8 +525,11 @@ class PlannerService:
             method, sol, verified, err = self._lookup({"mass_mean": mean, "mass_sigma": std},
                                                       previous)
             if sol is not None and verified:
-                return self._flight_outcome(tag, sol, method, lookup=True,
-                                            solved=method == "SOLVE")
+                keep = method == "FALLBACK_KEEP_PREVIOUS"
+                return self._flight_outcome(
+                    tag, sol, method, lookup=True, solved=method == "SOLVE", fallback=keep,
+                    reason="database 4: no verified approximation; keeping the previous "
+                    "trajectory (principle 3)" if keep else "")
             keep = previous or self.theta_0r
             return PlanOutcome(
                 tag, 0, "FALLBACK_KEEP_PREVIOUS", keep, keep.input.mass.mean,

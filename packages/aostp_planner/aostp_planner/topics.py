@@ -6,22 +6,25 @@ imported lazily inside the functions, so this module imports without ROS). It li
 check-in, vision, controller, estimator and planner nodes, the recorder and the launcher all
 take their names and QoS from here.
 
-| topic | type | publisher -> subscribers | QoS |
-|---|---|---|---|
-| /cell/bsm | aostp_msgs/BaggageSourceMessage | check-in -> planner, estimator | reliable, transient local, keep last 1000 |
-| /sim/bag_truth | aostp_msgs/BagTruth | check-in -> controller (sim only) | reliable, transient local, keep last 1000 |
-| /cell/bag_event | aostp_msgs/BagEvent | controller -> planner, estimator, vision | reliable, volatile, keep last 100 |
-| /cell/flight_stats | aostp_msgs/MassDistribution | estimator -> planner | reliable, transient local, keep last 1 |
-| /vision/end_position | aostp_msgs/EndPositionCorrection | vision -> planner | reliable, volatile, keep last 10 |
-| /r3/joint_states | sensor_msgs/JointState | controller -> estimator | reliable, volatile, keep last 50 |
-| /estimator/mass | aostp_msgs/MassEstimate | estimator -> planner | reliable, volatile, keep last 10 |
-| /planner/reference | aostp_msgs/SplineTrajectory | planner -> controller | reliable, transient local, keep last 10 |
-| /planner/joint_trajectory | trajectory_msgs/JointTrajectory | planner -> tools | reliable, transient local, keep last 1 |
-| /planner/status | aostp_msgs/PlannerStatus | planner -> controller (lockstep), tools | reliable, volatile, keep last 10 |
-| /cell/cycle_report | aostp_msgs/CycleReport | controller -> launcher, recorder | reliable, transient local, keep last 1000 |
-| /clock | rosgraph_msgs/Clock | controller (sim time) -> all | reliable, volatile, keep last 1 (subscribers: rclpy's best effort) |
-| /diagnostics | diagnostic_msgs/DiagnosticArray | all nodes | reliable, volatile, keep last 100 |
-| /planner/plan (service) | aostp_msgs/srv/PlanTrajectory | planner | services default |
+QoS: R = reliable, TL = transient local, V = volatile; depth = keep last N.
+
+    topic                       type (publisher -> subscribers)                          QoS
+    /cell/bsm                   BaggageSourceMessage (check-in -> planner, estimator)    R TL 1000
+    /sim/bag_truth              BagTruth (check-in -> controller; sim only)              R TL 1000
+    /cell/bag_event             BagEvent (controller -> planner, estimator, vision)      R V 100
+    /cell/flight_stats          MassDistribution (estimator -> planner)                  R TL 1
+    /vision/end_position        EndPositionCorrection (vision -> planner)                R V 10
+    /r3/joint_states            sensor_msgs/JointState (controller -> estimator)         R V 50
+    /estimator/mass             MassEstimate (estimator -> planner)                      R V 10
+    /planner/reference          SplineTrajectory (planner -> controller)                 R TL 10
+    /planner/joint_trajectory   trajectory_msgs/JointTrajectory (planner -> tools)       R TL 1
+    /planner/status             PlannerStatus (planner -> controller, tools)             R V 10
+    /cell/cycle_report          CycleReport (controller -> launcher, recorder)           R TL 1000
+    /clock                      rosgraph_msgs/Clock (controller, sim time -> all)        R V 1 (*)
+    /diagnostics                diagnostic_msgs/DiagnosticArray (all nodes)              R V 100
+    /planner/plan (service)     PlanTrajectory (planner)                                 default
+
+(*) rclpy's own /clock subscription (the time source) is best effort, depth 1: it matches.
 
 /planner/reference carries one message per (tag_number, stage); with transient local and
 depth 10 a controller that (re)joins gets the last few and must match tag and stage itself.

@@ -15,6 +15,7 @@ import json
 import os
 import time
 import zipfile
+import zlib
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -31,6 +32,9 @@ from aostp_planner.problem import StartState
 
 DATA_DIR = Path(__file__).resolve().parent.parent / "data"
 FORMAT = "aostp-db/1"
+#: What a truncated or corrupted zip can raise while it is read.
+_CORRUPT = (zipfile.BadZipFile, KeyError, ValueError, OSError, EOFError, NotImplementedError,
+            zlib.error)
 
 
 class DatabaseError(InputError):
@@ -142,7 +146,7 @@ def read_manifest(path: Path | str) -> dict[str, Any]:
             return json.loads(bytes(data["manifest"]).decode())
     except FileNotFoundError as exc:
         raise DatabaseError(f"database {path} is missing (build it: aostp db build)") from exc
-    except (zipfile.BadZipFile, KeyError, ValueError, OSError, EOFError) as exc:
+    except _CORRUPT as exc:
         raise DatabaseError(f"database {path} is corrupt or truncated: {exc}") from exc
 
 
@@ -177,7 +181,7 @@ def load_database(path: Path | str, spec: GridSpec, config: AostpConfig) -> Data
                 duration=data["duration"], energy=data["energy"],
                 max_violation=data["max_violation"], status=data["status"], active=active,
                 active_lam=lam, margins=data["margins"], reference=reference)
-    except (zipfile.BadZipFile, KeyError, ValueError, OSError, EOFError) as exc:
+    except _CORRUPT as exc:
         raise DatabaseError(f"database {path} is corrupt or truncated: {exc}") from exc
     if contents.x.shape != (n, 21) or contents.inputs.shape[0] != n:
         raise DatabaseError(f"database {path} is inconsistent: {contents.x.shape} rows for "

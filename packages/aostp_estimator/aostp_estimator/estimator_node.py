@@ -1,0 +1,160 @@
+"""ROS 2 node: payload-mass estimator (scenario 5) and flight statistics (scenarios 3, 4).
+
+(a) Mass: on PICKED (stamp t_0) the :class:`PayloadMassEstimator` is reset and fed the
+controller's measured joint states (position = encoder angle, velocity = tachometer,
+effort = commanded torque) with stamps >= t_0 - recent samples are buffered, so a joint
+state that overtakes the PICKED event is not lost; at the first sample stamped
+>= t_0 + t_1 - delta one MassEstimate is published (valid flag and reason from the
+estimator; NaN/inf samples are rejected by it and counted).
+(b) Flight statistics: valid BSM weights (each tag once) update :class:`FlightStatistics`;
+a MassDistribution is published (transient local) at start-up (the prior) and whenever it
+moved by more than the threshold.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from collections import deque
+
+import numpy as np
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from rclpy.node import Node
+from sensor_msgs.msg import JointState
+
+from aostp_estimator.config import default_estimator_config
+from aostp_estimator.flight_statistics import FlightStatistics
+from aostp_estimator.mass_estimator import PayloadMassEstimator
+from aostp_msgs.msg import BagEvent, BaggageSourceMessage, MassDistribution, MassEstimate
+from aostp_planner import topics
+from aostp_planner.node_params import ParameterError, declare, run_node
+
+
+def _seconds(stamp) -> float:
+    return stamp.sec + 1e-9 * stamp.nanosec
+
+
+def _to_time(t: float):
+    from builtin_interfaces.msg import Time
+
+    ns = int(round(t * 1e9))
+    return Time(sec=ns // 1_000_000_000, nanosec=ns % 1_000_000_000)
+
+
+class EstimatorNode(Node):
+    """Mass estimate at t_1 - delta and running flight statistics."""
+
+    def __init__(self, **kwargs) -> None:
+        super().__init__("aostp_estimator", **kwargs)
+        cfg = default_estimator_config()
+        me = cfg.mass_estimator
+        self.t_1 = declare(self, "t_1", me.t_1, "estimate for t_0 + t_1, s",
+                           float_range=(0.01, 10.0))
+        self.delta = declare(self, "delta", 0.02, "publish at t_0 + t_1 - delta, s",
+                             float_range=(0.0, 1.0))
+        window = declare(self, "window_samples", 11,
+                         "Savitzky-Golay window (odd; 11 at 250 Hz = 40 ms)",
+                         int_range=(3, 1001))
+        if window % 2 == 0 or window <= me.poly_order:
+            raise ParameterError(f"parameter 'window_samples' must be odd and > poly_order "
+                                 f"{me.poly_order}, got {window}")
+        if self.delta >= self.t_1:
+            raise ParameterError(f"parameter 'delta' must be < t_1 = {self.t_1}, "
+                                 f"got {self.delta}")
+        self.estimator = PayloadMassEstimator(dataclasses.replace(me, window_samples=window))
+        self.stats = FlightStatistics(cfg.flight_statistics)
+        self.seen_tags: set[str] = set()
+        self.recent: deque[tuple[float, np.ndarray, np.ndarray, np.ndarray]] = deque(maxlen=200)
+        self.tag = ""
+        self.t0: float | None = None
+        self.published = True
+        self.rejected = 0
+
+        self.pub_mass = self.create_publisher(MassEstimate, topics.MASS_ESTIMATE,
+                                              topics.mass_estimate_qos())
+        self.pub_stats = self.create_publisher(MassDistribution, topics.FLIGHT_STATS,
+                                               topics.flight_stats_qos())
+        self.pub_diag = self.create_publisher(DiagnosticArray, topics.DIAGNOSTICS,
+                                              topics.diagnostics_qos())
+        self.create_subscription(JointState, topics.JOINT_STATES, self._on_joint_state,
+                                 topics.joint_states_qos())
+        self.create_subscription(BagEvent, topics.BAG_EVENT, self._on_event,
+                                 topics.bag_event_qos())
+        self.create_subscription(BaggageSourceMessage, topics.BSM, self._on_bsm, topics.bsm_qos())
+        self._publish_stats("category_prior")
+
+    # -- (a) mass ---------------------------------------------------------------------------
+    def _on_event(self, msg: BagEvent) -> None:
+        if msg.event != BagEvent.PICKED:
+            return
+        self.tag, self.t0, self.published = msg.tag_number, _seconds(msg.stamp), False
+        self.estimator.reset()
+        for sample in [s for s in self.recent if s[0] >= self.t0 - 1e-9]:
+            self._feed(*sample)
+
+    def _on_joint_state(self, msg: JointState) -> None:
+        try:
+            sample = (_seconds(msg.header.stamp), np.asarray(msg.position[:3], dtype=float),
+                      np.asarray(msg.velocity[:3], dtype=float),
+                      np.asarray(msg.effort[:3], dtype=float))
+        except (TypeError, ValueError):
+            self.rejected += 1
+            return
+        self.recent.append(sample)
+        if self.t0 is not None and not self.published and sample[0] >= self.t0 - 1e-9:
+            self._feed(*sample)
+
+    def _feed(self, t: float, q: np.ndarray, qd: np.ndarray, tau: np.ndarray) -> None:
+        if self.published:
+            return
+        self.estimator.update(t - self.t0, q, qd, tau)   # rejects NaN/inf and wrong shapes
+        if t >= self.t0 + self.t_1 - self.delta - 1e-9:
+            self._publish_estimate()
+
+    def _publish_estimate(self) -> None:
+        est = self.estimator.estimate()
+        msg = MassEstimate(tag_number=self.tag, mean_kg=float(est.mean),
+                           standard_error_kg=float(est.standard_error),
+                           estimate_time=_to_time(self.t0 + self.t_1),
+                           elapsed_since_t0_s=self.t_1, sample_count=est.samples,
+                           valid=est.valid)
+        msg.header.stamp = self.get_clock().now().to_msg()
+        self.pub_mass.publish(msg)
+        self.published = True
+        if not est.valid or est.rejected:
+            self._diagnose(DiagnosticStatus.WARN if not est.valid else DiagnosticStatus.OK,
+                           f"estimate for {self.tag}: {est.reason}, {est.rejected} samples "
+                           "rejected")
+
+    # -- (b) flight statistics ---------------------------------------------------------------------
+    def _on_bsm(self, msg: BaggageSourceMessage) -> None:
+        if not (msg.valid and msg.weight_known) or msg.tag_number in self.seen_tags:
+            return
+        self.seen_tags.add(msg.tag_number)
+        if self.stats.update(msg.weight_kg):
+            self._publish_stats("flight_statistics")
+
+    def _publish_stats(self, source: str) -> None:
+        mean, std, n = self.stats.distribution()
+        msg = MassDistribution(mean_kg=float(mean), stddev_kg=float(std), sample_count=n,
+                               distribution=MassDistribution.NORMAL,
+                               source=source if n >= self.stats.config.min_samples
+                               else "category_prior")
+        msg.header.stamp = self.get_clock().now().to_msg()
+        self.pub_stats.publish(msg)
+
+    def _diagnose(self, level: bytes, message: str) -> None:
+        status = DiagnosticStatus(level=level, name="aostp_estimator", message=message,
+                                  hardware_id="estimator",
+                                  values=[KeyValue(key="tag_number", value=self.tag)])
+        array = DiagnosticArray(status=[status])
+        array.header.stamp = self.get_clock().now().to_msg()
+        self.pub_diag.publish(array)
+
+
+def main(args: list[str] | None = None) -> None:
+    """Run the estimator node (exit 2 on a bad parameter)."""
+    raise SystemExit(run_node("aostp_estimator", EstimatorNode, args=args))
+
+
+if __name__ == "__main__":
+    main()

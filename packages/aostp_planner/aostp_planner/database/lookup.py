@@ -1,0 +1,350 @@
+"""Real-time answers from a database: lookup, first-order correction, verification (8.44-8.67).
+
+For a query p_E the containing grid interval along the direction axis is located (nearest
+nodes in the other axes). Outside singularity intervals the nearer node of the interval is
+expanded per coefficient to zeroth or first order as the decision criterion says
+(8.49)-(8.54); the full coefficient vector is assembled with the actual start state (8.60)-
+(8.66). Going beyond the dissertation, every candidate is verified at the query's own
+parameters before use (limits at both chance masses on the check grid, duration and
+objective), and inside a singularity interval both neighbours' predictions are verified and
+the one with the lower objective is taken. Only if no candidate verifies does the
+scenario's fallback apply: a warm-started CasADi solve, or (scenario 5) keeping theta_0R,
+or (scenario 4, with a previous trajectory) keeping that one.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, field
+from functools import cached_property
+from pathlib import Path
+
+import numpy as np
+
+from aostp_planner.config import AostpConfig, default_config
+from aostp_planner.database.build import STATUS_OK, margins_dict
+from aostp_planner.database.criteria import (
+    active_set_change,
+    first_order_flags,
+    singular_intervals,
+)
+from aostp_planner.database.spec import GridSpec, default_grids
+from aostp_planner.database.storage import (
+    DatabaseContents,
+    DatabaseError,
+    default_path,
+    load_database,
+)
+from aostp_planner.fast_verify import FastVerifier, QuickCheck
+from aostp_planner.problem import PlanningInput, StartState, coefficients
+from aostp_planner.solve import AostpSolver, Solution
+from aostp_planner.trajectory import Trajectory
+
+__all__ = ["DatabaseError", "LookupResult", "TrajectoryDatabase"]
+
+METHODS = ("order0", "order1", "neighbour", "solve", "keep_previous", "reference",
+           "approximate_in_singularity", "out_of_range")
+
+
+@dataclass
+class LookupResult:
+    """A database answer. ``verified`` is True only for a candidate that passed the check."""
+
+    method: str
+    input: PlanningInput | None
+    x: np.ndarray | None
+    check: QuickCheck | None
+    verified: bool
+    latency_s: float
+    singular: bool = False
+    reason: str = ""
+    _solution: Solution | None = field(default=None, repr=False)
+    _config: AostpConfig | None = field(default=None, repr=False)
+    _node: tuple[DatabaseContents, int] | None = field(default=None, repr=False)
+
+    @cached_property
+    def trajectory(self) -> Trajectory | None:
+        if self._solution is not None:
+            return self._solution.trajectory
+        if self.x is None or self.input is None:
+            return None
+        p = self.input.parameter_vector(self._config.problem.k_t, self._config.problem.k_e)
+        gb, gt = coefficients(_basis(self._config), self.x, p)
+        st = self.input.start
+        return Trajectory(gb, gt, st.t, st.s, self._config)
+
+    @cached_property
+    def solution(self) -> Solution | None:
+        """A full Solution (with the time-grid verification), built on demand."""
+        if self._solution is not None or self.trajectory is None:
+            return self._solution
+        traj = self.trajectory
+        ver = traj.verify(self.input.mass.interval)
+        assert self.check is not None
+        lam = np.zeros(0)
+        margins: dict[tuple[str, int], float] = {}
+        if self._node is not None:  # the node's active set: a warm start for later solves
+            contents, node = self._node
+            lam = np.where(contents.active[node], contents.active_lam[node], 0.0)
+            margins = margins_dict(contents.margins[node])
+        return Solution(
+            input=self.input, status=self.method, success=True, iterations=0,
+            solve_time_s=self.latency_s, x=self.x, lam_g=lam, lam_x=np.zeros(len(self.x)),
+            objective=self.check.objective, duration=self.check.duration,
+            energy=self.check.energy, trajectory=traj, verification=ver, margins=margins)
+
+
+_BASES: dict[int, object] = {}
+
+
+def _basis(config: AostpConfig):
+    from aostp_planner.spline import BSplineBasis
+
+    key = id(config)
+    if key not in _BASES:
+        _BASES[key] = BSplineBasis(config.problem.intervals, config.problem.order)
+    return _BASES[key]
+
+
+class TrajectoryDatabase:
+    """One scenario's database in memory, with its criteria precomputed."""
+
+    def __init__(self, spec: GridSpec, config: AostpConfig, contents: DatabaseContents,
+                 solver: AostpSolver | None = None) -> None:
+        self.spec = spec
+        self.config = config
+        self.contents = contents
+        self._solver = solver
+        self.verifier = FastVerifier(config)
+        self._values = [a.values for a in spec.axes]
+        self._d = spec.direction_index
+        self._sens_index = {name: i for i, name in enumerate(spec.sensitivities)}
+        self._compute_criteria()
+        prob = config.problem
+        self._k = (prob.k_t, prob.k_e)
+        self._distribution = prob.distribution
+        self._alpha = prob.alpha_tau
+
+    @classmethod
+    def load(cls, scenario: int, config: AostpConfig | None = None,
+             path: Path | str | None = None, solver: AostpSolver | None = None
+             ) -> TrajectoryDatabase:
+        """Load and validate the database of a scenario (DatabaseError on any problem)."""
+        config = config or default_config()
+        grids = default_grids()
+        if scenario not in grids:
+            raise DatabaseError(f"scenario {scenario} has no database (grids.yaml: "
+                                f"{sorted(grids)})")
+        spec = grids[scenario]
+        file = Path(path) if path is not None else default_path(scenario)
+        return cls(spec, config, load_database(file, spec, config), solver)
+
+    # -- precomputation ----------------------------------------------------------------------
+    def _compute_criteria(self) -> None:
+        spec, c = self.spec, self.contents
+        shape = spec.shape
+        d = self._d
+        x = np.moveaxis(c.x.reshape(*shape, -1), d, -2)          # (..., n, K)
+        p = self._values[d]
+        col = self._sens_index.get(spec.direction)
+        jac = np.moveaxis(c.jacobian.reshape(*shape, 21, -1), d, -3)  # (..., n, K, S)
+        der = jac[..., col]
+        act = np.moveaxis(c.active.reshape(*shape, -1), d, -2)
+        flat_x = x.reshape(-1, x.shape[-2], x.shape[-1])
+        flat_d = der.reshape(-1, der.shape[-2], der.shape[-1])
+        flat_a = act.reshape(-1, act.shape[-2], act.shape[-1])
+        sing, left, right, change = [], [], [], []
+        for xl, dl, al in zip(flat_x, flat_d, flat_a, strict=True):
+            sing.append(singular_intervals(xl, p))
+            fl, fr = first_order_flags(xl, dl, p)
+            left.append(fl)
+            right.append(fr)
+            change.append(active_set_change(al))
+        lead = x.shape[:-2]
+        self.singular = np.array(sing).reshape(*lead, -1)           # (..., n-1)
+        self.first_left = np.array(left).reshape(*lead, -1, 21)
+        self.first_right = np.array(right).reshape(*lead, -1, 21)
+        self.active_change = np.array(change).reshape(*lead, -1)
+        failed = c.status != STATUS_OK
+        if failed.any():  # an interval touching an unsolved point cannot be trusted
+            bad = np.moveaxis(failed.reshape(shape), d, -1)
+            self.singular |= bad[..., :-1] | bad[..., 1:]
+
+    # -- start state and reference -------------------------------------------------------------
+    def start_state(self) -> StartState:
+        if self.spec.stage == 1:
+            if self.contents.reference is None:
+                raise DatabaseError("stage-1 database without its reference trajectory")
+            return self.contents.reference.start
+        nominal = self.config.problem.nominal
+        return StartState(theta=nominal.theta_0, beta=self.config.problem.beta_start)
+
+    @property
+    def solver(self) -> AostpSolver:
+        if self._solver is None:
+            self._solver = AostpSolver(self.config)
+        return self._solver
+
+    def reference_solution(self) -> Solution:
+        """theta_0R of a stage-1 database, as a verified Solution."""
+        ref = self.contents.reference
+        if ref is None:
+            raise DatabaseError(f"database of scenario {self.spec.scenario} has no reference")
+        spec = self.spec.reference
+        from aostp_planner.problem import MassModel
+
+        mass = MassModel(spec.mass_mean, spec.mass_sigma, self._distribution, self._alpha)
+        inp = self.solver.stage0_input(mass)
+        return self.solver.solve(inp, x0=ref.x)
+
+    # -- lookup ---------------------------------------------------------------------------------
+    def input_for(self, values: dict[str, float], start: StartState | None = None
+                  ) -> PlanningInput:
+        nominal = self.config.problem.nominal
+        merged = {**dict(self.spec.fixed), **values}
+        return self.spec.planning_input(merged, start or self.start_state(), nominal.theta_f,
+                                        self._distribution, self._alpha)
+
+    def _locate(self, values: dict[str, float]) -> tuple[list[int], float] | str:
+        """Grid indices of the interval's left node (nearest in cross axes) and the fraction."""
+        idx: list[int] = []
+        frac = 0.0
+        for k, axis in enumerate(self.spec.axes):
+            v = values.get(axis.name)
+            if v is None or not math.isfinite(v):
+                return f"{axis.name} missing or not finite: {v}"
+            pos = (v - axis.start) / axis.step
+            tol = 1e-9
+            if pos < -tol or pos > axis.size - 1 + tol:
+                return (f"{axis.name} = {v} lies outside the database range "
+                        f"[{axis.start}, {axis.stop}]")
+            if k == self._d:
+                eta = int(min(max(math.floor(pos), 0), axis.size - 2))
+                frac = pos - eta
+                idx.append(eta)
+            else:
+                idx.append(int(min(max(round(pos), 0), axis.size - 1)))
+        return idx, frac
+
+    def _flat(self, idx: list[int]) -> int:
+        return int(np.ravel_multi_index(idx, self.spec.shape))
+
+    def _interval_key(self, idx: list[int]) -> tuple[int, ...]:
+        cross = [i for k, i in enumerate(idx) if k != self._d]
+        return (*cross, idx[self._d])
+
+    def predict(self, node: int, values: dict[str, float], flags: np.ndarray) -> np.ndarray:
+        """x at the query by (8.49)-(8.54) from a node: first order where flags says so."""
+        c = self.contents
+        point = c.inputs[node]
+        dp = np.array([values[a.name] - point[k] for k, a in enumerate(self.spec.axes)
+                       if a.name in self._sens_index])
+        cols = [self._sens_index[a.name] for a in self.spec.axes if a.name in self._sens_index]
+        correction = c.jacobian[node][:, cols] @ dp
+        return c.x[node] + np.where(flags, correction, 0.0)
+
+    def _candidate(self, inp: PlanningInput, x: np.ndarray) -> QuickCheck:
+        p = inp.parameter_vector(*self._k)
+        gb, gt = coefficients(self.verifier.basis, x, p)
+        m = inp.mass
+        return self.verifier.check(gb, gt, inp.start.s, m.interval, m.mean, m.sigma)
+
+    def lookup(self, values: dict[str, float], start: StartState | None = None,
+               previous: Solution | None = None, allow_solve: bool = True) -> LookupResult:
+        """Answer a query; see the module docstring for the order of attempts."""
+        started = time.perf_counter()
+        located = self._locate(values)
+        if isinstance(located, str):
+            return LookupResult("out_of_range", None, None, None, False,
+                                time.perf_counter() - started, reason=located,
+                                _config=self.config)
+        idx, frac = located
+        inp = self.input_for(values, start)
+        key = self._interval_key(idx)
+        singular = bool(self.singular[key])
+        left = self._flat(idx)
+        right_idx = list(idx)
+        right_idx[self._d] += 1
+        right = self._flat(right_idx)
+        fl, fr = self.first_left[key], self.first_right[key]
+        if not singular:
+            order = [(left, fl), (right, fr)] if frac <= 0.5 else [(right, fr), (left, fl)]
+            for n_try, (node, flags) in enumerate(order):
+                x = self.predict(node, values, flags)
+                check = self._candidate(inp, x)
+                if check.ok:
+                    method = ("order1" if flags.any() else "order0") if n_try == 0 else "neighbour"
+                    return LookupResult(method, inp, x, check, True,
+                                        time.perf_counter() - started, False,
+                                        _config=self.config, _node=(self.contents, node))
+        else:
+            best: tuple[float, np.ndarray, QuickCheck, int] | None = None
+            for node, flags in ((left, fl), (right, fr)):
+                for use in (flags, np.zeros_like(flags)):
+                    x = self.predict(node, values, use)
+                    check = self._candidate(inp, x)
+                    if check.ok and (best is None or check.objective < best[0]):
+                        best = (check.objective, x, check, node)
+            if best is not None:
+                method = ("approximate_in_singularity" if self.spec.fallback == "approximate"
+                          else "neighbour")
+                return LookupResult(method, inp, best[1], best[2], True,
+                                    time.perf_counter() - started, True, _config=self.config,
+                                    _node=(self.contents, best[3]))
+        return self._fallback(inp, values, left if frac <= 0.5 else right, previous,
+                              singular, started, allow_solve)
+
+    def _fallback(self, inp: PlanningInput, values: dict[str, float], node: int,
+                  previous: Solution | None, singular: bool, started: float,
+                  allow_solve: bool) -> LookupResult:
+        fb = self.spec.fallback
+        if fb == "reference":
+            return LookupResult("reference", inp, None, None, False,
+                                time.perf_counter() - started, singular,
+                                reason="no verified approximation: keep theta_0R (principle 2)",
+                                _config=self.config)
+        if fb == "keep_previous" and previous is not None:
+            return LookupResult("keep_previous", previous.input, previous.x, None,
+                                previous.verified, time.perf_counter() - started, singular,
+                                reason="no verified approximation: keep the previous "
+                                "trajectory (principle 3)", _solution=previous,
+                                _config=self.config)
+        if not allow_solve:
+            return LookupResult("solve", inp, None, None, False, time.perf_counter() - started,
+                                singular, reason="no verified approximation; solve not allowed",
+                                _config=self.config)
+        warm = self._stored_solution(node, inp)
+        sol = self.solver.solve(inp, warm=warm) if warm is not None else self.solver.solve(inp)
+        check = self._candidate(inp, sol.x) if sol.verified else None
+        return LookupResult("solve", inp, sol.x, check, sol.verified,
+                            time.perf_counter() - started, singular,
+                            reason="" if sol.verified else f"solve failed: {sol.status}",
+                            _solution=sol, _config=self.config)
+
+    def _stored_solution(self, node: int, inp: PlanningInput) -> Solution | None:
+        """The stored optimum of a node as a warm start for the query's input."""
+        c = self.contents
+        if c.status[node] != STATUS_OK:
+            return None
+        node_values = dict(zip(self.spec.axis_names, (float(v) for v in c.inputs[node]),
+                               strict=True))
+        node_inp = self.input_for(node_values, inp.start)
+        lam = np.zeros(c.active.shape[1])
+        lam[c.active[node]] = c.active_lam[node, c.active[node]]
+        traj = self.solver.trajectory(node_inp, c.x[node])
+        return Solution(
+            input=node_inp, status="stored", success=True, iterations=0, solve_time_s=0.0,
+            x=c.x[node].copy(), lam_g=lam, lam_x=np.zeros(21), objective=float(c.objective[node]),
+            duration=float(c.duration[node]), energy=float(c.energy[node]), trajectory=traj,
+            verification=traj.verify(node_inp.mass.interval), margins=margins_dict(c.margins[node]))
+
+    # -- reporting -------------------------------------------------------------------------------
+    def singularity_counts(self) -> dict[str, object]:
+        """Singularity intervals per line (Tables 8.1-8.4 form)."""
+        per_line = self.singular.reshape(-1, self.singular.shape[-1]).sum(axis=1)
+        total = int(per_line.sum())
+        intervals = int(self.singular.size)
+        return {"total": total, "intervals": intervals,
+                "percent": 100.0 * total / max(intervals, 1),
+                "per_line": per_line.tolist()}

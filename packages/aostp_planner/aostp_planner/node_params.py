@@ -1,0 +1,71 @@
+"""Parameter helpers shared by the cell's nodes (all packages): declare, validate, refuse.
+
+rclpy raises on a type mismatch of an override (``InvalidParameterTypeException``) or a value
+outside a descriptor's range (``InvalidParameterValueException``); :func:`run_node` turns
+those and :class:`ParameterError` into one line on stderr naming the parameter and exit
+code 2, without a traceback.
+"""
+
+from __future__ import annotations
+
+import sys
+from collections.abc import Callable, Sequence
+from typing import Any
+
+from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor
+
+
+class ParameterError(ValueError):
+    """A node parameter has a wrong type or an out-of-range value; the text names it."""
+
+
+def declare(node: Any, name: str, default: Any, description: str, *,
+            int_range: tuple[int, int] | None = None,
+            float_range: tuple[float, float] | None = None,
+            choices: Sequence[Any] | None = None) -> Any:
+    """Declare ``name`` with a descriptor (type from ``default``) and return its value."""
+    descriptor = ParameterDescriptor(description=description)
+    if int_range is not None:
+        descriptor.integer_range = [IntegerRange(from_value=int_range[0], to_value=int_range[1],
+                                                 step=0)]
+    if float_range is not None:
+        descriptor.floating_point_range = [FloatingPointRange(
+            from_value=float(float_range[0]), to_value=float(float_range[1]), step=0.0)]
+    value = node.declare_parameter(name, default, descriptor).value
+    if choices is not None and value not in choices:
+        raise ParameterError(f"parameter '{name}' must be one of {list(choices)}, got {value!r}")
+    return value
+
+
+def run_node(name: str, factory: Callable[[], Any], spin: Callable[[Any], int] | None = None,
+             args: list[str] | None = None) -> int:
+    """rclpy main: init, build the node (refusing bad parameters with exit 2), spin, shut down."""
+    import rclpy
+    from rclpy.exceptions import (
+        InvalidParameterTypeException,
+        InvalidParameterValueException,
+        ParameterException,
+    )
+    from rclpy.executors import ExternalShutdownException
+
+    rclpy.init(args=args)
+    node = None
+    code = 0
+    try:
+        try:
+            node = factory()
+        except (ParameterError, InvalidParameterTypeException, InvalidParameterValueException,
+                ParameterException) as exc:
+            print(f"{name}: {exc}", file=sys.stderr)
+            return 2
+        if spin is not None:
+            code = spin(node)
+        else:
+            rclpy.spin(node)
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    finally:
+        if node is not None:
+            node.destroy_node()
+        rclpy.try_shutdown()
+    return code

@@ -1,0 +1,522 @@
+"""The simulated cell as the controller node runs it: plant, joint controller, sensors and the
+per-bag sequence, advanced one control tick at a time (pure Python, no ROS).
+
+:mod:`baggage_cell_sim.cycle` simulates a whole cycle in one call with the references known in
+advance; here the references arrive while the simulation runs (from the planner over DDS), so
+the same pieces (:class:`Plant`, :class:`JointController`, :class:`ReferenceSchedule`,
+:class:`EffortIntegrator`, the protective stop) are driven tick by tick and the sequence is a
+small state machine. Per bag (times in s on the cell's clock, sim or wall):
+
+1. ``pickup``: AT_PICKUP at t_a; the arm holds theta_0 empty for the pick-up dwell (strapping).
+   A stage-0 reference for the tag is checked on arrival (:mod:`reference_check`).
+2. at t_a + dwell: an accepted reference starts at its start_time t_0 (PICKED at t_0); a
+   rejected one, none by t_a + dwell + grace, or a planner "manual handling" status sends the
+   bag to manual handling (MANUAL_HANDLING + report, the arm never moves).
+3. ``motion``: plant with the TRUE mass, feed-forward with the planned mass; in scenarios 5
+   and 6 a stage-1 reference that arrived and passed the checks before t_1 = t_0 + t_1_s takes
+   over at exactly t_1, else stage 0 continues and the bag is marked late_correction (unless
+   the planner said "no correction"). Lockstep (tests): the simulation pauses at t_1 - delta
+   until the stage-1 reference or a "no correction" status arrived (and at the end of the
+   dwell until the stage-0 reference arrived); the caller enforces a wall-clock timeout.
+4. DROPPED at t_f; ``drop`` dwell holding theta_f with the bag; release; ``return`` empty along
+   theta_R; the :class:`BagReport`.
+5. A protective stop brakes the arm to rest; PROTECTIVE_STOP, the report (protective_stop and
+   manual_handling set: the bag is taken off by hand), then the arm is recovered to theta_0 at
+   rest (simulated operator recovery) and the cell goes on.
+
+Sensors: the controller sees encoder angles and tachometer velocities
+(:class:`MeasurementSimulator`) and the plant receives the commanded torque plus actuator noise;
+joint-state samples carry the measured q, qd and the commanded torque averaged over the
+sample period (zero-order hold), every ``joint_state_every`` ticks.
+"""
+
+from __future__ import annotations
+
+import math
+from collections import deque
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from aostp_estimator.measurement import MeasurementSimulator
+from aostp_planner.config import AostpConfig
+from aostp_planner.trajectory import Trajectory
+from baggage_cell_sim.controller import JointController, ReferencePoint, ReferenceSchedule
+from baggage_cell_sim.cycle import CellConfig
+from baggage_cell_sim.plant import Plant, resolve_torque_limit
+from baggage_cell_sim.reference_check import (
+    CheckedReference,
+    ReferenceRejected,
+    check_reference,
+)
+
+_EPS = 1e-9
+
+AT_PICKUP, PICKED, DROPPED, MANUAL_HANDLING, PROTECTIVE_STOP = range(5)
+"""Event codes, equal to the BagEvent constants."""
+
+STAGE1_SCENARIOS = (5, 6)
+"""Scenarios whose bags expect a stage-1 reference at t_1."""
+
+
+@dataclass(frozen=True)
+class Event:
+    """A bag event: code (AT_PICKUP..PROTECTIVE_STOP), tag, time [s], reason."""
+
+    code: int
+    tag: str
+    t: float
+    reason: str = ""
+
+
+@dataclass(frozen=True)
+class JointSample:
+    """One joint-state sample: time [s], measured q [rad], qd [rad/s], commanded tau [N m]."""
+
+    t: float
+    q: np.ndarray
+    qd: np.ndarray
+    tau: np.ndarray
+
+
+@dataclass
+class BagReport:
+    """The figures of one bag (the CycleReport fields; times s, effort V^2 s)."""
+
+    tag: str
+    scenario: int
+    true_mass_kg: float
+    known_mass_mean_kg: float = math.nan
+    known_mass_stddev_kg: float = math.nan
+    knowledge: str = ""
+    method: int = 0
+    motion_time_s: float = 0.0
+    cycle_time_s: float = 0.0
+    control_effort: list[float] = field(default_factory=lambda: [0.0, 0.0, 0.0])
+    control_effort_total: float = 0.0
+    final_position_error_rad: list[float] = field(default_factory=lambda: [0.0, 0.0, 0.0])
+    peak_torque_ratio: float = 0.0
+    late_correction: bool = False
+    protective_stop: bool = False
+    manual_handling: bool = False
+    anomalies: list[str] = field(default_factory=list)
+    t_end: float = 0.0
+
+
+KNOWLEDGE = {1: "bsm weight (early)", 2: "bsm weight (late)", 3: "flight statistics",
+             4: "running flight statistics", 5: "prior (robust theta_0R)",
+             6: "nominal end position", 7: "vision correction before t_0"}
+KNOWLEDGE_STAGE1 = {5: "estimate at t_1", 6: "vision correction at t_1"}
+
+
+@dataclass
+class _Bag:
+    tag: str
+    true_mass: float
+    t_pickup: float
+    phase: str = "pickup"
+    stage0: CheckedReference | None = None
+    stage0_rejection: str = ""
+    stage1: CheckedReference | None = None
+    stage1_decided: bool = False   # stage 1 arrived (accepted) or "no correction" said
+    manual_reason: str = ""        # planner asked for manual handling
+    t0: float = math.nan
+    t1: float = math.nan
+    t_f: float = math.nan
+    schedule: ReferenceSchedule | None = None
+    report: BagReport | None = None
+    switched: bool = False
+    t_return_end: float = math.nan
+
+
+class _HoldSchedule(ReferenceSchedule):
+    """A schedule that only holds the end point of its trajectory (sampled once: speed)."""
+
+    def __init__(self, trajectory: Trajectory, planned_mass: float) -> None:
+        super().__init__(trajectory, planned_mass)
+        self._point = super().sample([trajectory.t_end + 1.0])[0]
+
+    def at(self, t: float) -> ReferencePoint:
+        return self._point
+
+    def prepare(self, times: np.ndarray) -> None:
+        return None
+
+
+class CellRuntime:
+    """Steps the simulated cell; the caller publishes what :meth:`step` returns."""
+
+    def __init__(self, *, cell: CellConfig, config: AostpConfig, return_trajectory: Trajectory,
+                 scenario: int, t_start: float, seed: int | None = 0, noise: bool = True,
+                 joint_state_every: int = 2, grace_s: float = 0.5, lockstep: bool = False,
+                 lockstep_delta_s: float = 0.02) -> None:
+        self.cell = cell
+        self.config = config
+        self.scenario = scenario
+        self.dt = 1.0 / cell.controller.rate_hz
+        self.grace_s = grace_s
+        self.lockstep = lockstep
+        self.delta_s = lockstep_delta_s
+        self.joint_state_every = joint_state_every
+        self.theta_0 = np.asarray(config.problem.nominal.theta_0, dtype=float)
+        self.return_trajectory = return_trajectory
+        self.tau_limit = np.minimum(resolve_torque_limit(cell.plant.torque_limit, config),
+                                    np.abs(np.asarray(config.robot.tau_per_volt))
+                                    * cell.controller.u_max)
+        self.sensors = MeasurementSimulator(seed=seed) if noise else None
+        self.queue: deque[tuple[str, float]] = deque()
+        self.queued: set[str] = set()
+        self.bag: _Bag | None = None
+        self.bags_done = 0
+        self.ticks = 0
+        self._phase_t0 = float(t_start)
+        self._phase_k = 0
+        self._js_acc: list[tuple[float, np.ndarray, np.ndarray, np.ndarray, float]] = []
+        self._samples_out: list[JointSample] = []
+        self.now = float(t_start)
+        self._reset_arm()
+
+    # -- arm -------------------------------------------------------------------------------------
+    def _reset_arm(self) -> None:
+        self.plant = Plant(0.0, self.theta_0, rate_hz=self.cell.plant.rate_hz,
+                           torque_limit=self.cell.plant.torque_limit, config=self.config,
+                           t0=self.now)
+        self.ctrl = JointController(self._hold_schedule(), self.cell.controller, self.config,
+                                    self.tau_limit)
+
+    def _hold_schedule(self) -> ReferenceSchedule:
+        """A reference holding theta_0 at rest, empty (the return trajectory's end point)."""
+        ret = self.return_trajectory
+        held = Trajectory(ret.gamma_beta, ret.gamma_theta, self.now - ret.duration - 1.0,
+                          0.0, self.config)
+        return _HoldSchedule(held, 0.0)
+
+    def _start_phase(self, schedule: ReferenceSchedule | None, t_until: float | None) -> None:
+        self._flush_samples()
+        self._phase_t0 = self.now
+        self._phase_k = 0
+        if schedule is not None:
+            self.ctrl.set_schedule(schedule)
+            if t_until is not None:
+                n = int(math.ceil((t_until - self.now) / self.dt)) + 2
+                schedule.prepare(self.now + np.arange(max(n, 1)) * self.dt)
+
+    # -- inputs ----------------------------------------------------------------------------------
+    @property
+    def busy(self) -> bool:
+        """True while a bag is in the cell or waiting."""
+        return self.bag is not None or bool(self.queue)
+
+    def enqueue(self, tag: str, true_mass_kg: float) -> bool:
+        """A bag arrives at the cell (once per tag); False for a duplicate."""
+        if not tag or tag in self.queued:
+            return False
+        self.queued.add(tag)
+        self.queue.append((tag, float(true_mass_kg)))
+        return True
+
+    def offer_reference(self, msg: Any) -> str:
+        """A SplineTrajectory-like message arrived; returns what was done with it (a note)."""
+        bag = self.bag
+        if bag is None or msg.tag_number != bag.tag:
+            return "ignored: not the bag in hand"
+        stage = int(msg.stage)
+        if stage == 0 and bag.phase == "pickup":
+            try:
+                bag.stage0 = check_reference(msg, config=self.config, tag_number=bag.tag,
+                                             stage=0, theta_start=self.plant.state.q)
+                bag.stage0_rejection = ""
+                return "stage 0 accepted"
+            except ReferenceRejected as exc:
+                bag.stage0, bag.stage0_rejection = None, f"stage-0 reference rejected: {exc}"
+                return bag.stage0_rejection
+        if stage == 1 and bag.phase == "motion" and not bag.stage1_decided:
+            if self.now > bag.t1 + _EPS:
+                self._anomaly(bag, "stage-1 reference arrived after t_1")
+                return "stage 1 too late"
+            assert bag.schedule is not None
+            th, qd, _ = bag.stage0.trajectory.kinematic_state(bag.t1)  # type: ignore[union-attr]
+            try:
+                bag.stage1 = check_reference(msg, config=self.config, tag_number=bag.tag,
+                                             stage=1, theta_start=th[:, 0],
+                                             thetadot_start=qd[:, 0], start_time_s=bag.t1)
+                bag.stage1_decided = True
+                return "stage 1 accepted"
+            except ReferenceRejected as exc:
+                self._anomaly(bag, f"stage-1 reference rejected: {exc}")
+                return f"stage-1 reference rejected: {exc}"
+        return f"ignored: stage {stage} during {bag.phase}"
+
+    def planner_says(self, tag: str, verdict: str, reason: str = "") -> None:
+        """The planner's status for a tag: "no correction" or "manual handling"."""
+        bag = self.bag
+        if bag is None or bag.tag != tag:
+            return
+        if verdict == "no correction" and bag.phase == "motion":
+            bag.stage1_decided = True
+        elif verdict == "manual handling" and bag.phase == "pickup":
+            bag.manual_reason = reason or "planner asked for manual handling"
+
+    # -- lockstep --------------------------------------------------------------------------------
+    @property
+    def paused(self) -> bool:
+        """Lockstep: the simulation waits here for the planner (the caller times out)."""
+        bag = self.bag
+        if not self.lockstep or bag is None:
+            return False
+        dwell_end = bag.t_pickup + self.cell.cycle.pickup_dwell_s
+        if bag.phase == "pickup" and self.now >= dwell_end - _EPS:
+            return bag.stage0 is None and not bag.stage0_rejection and not bag.manual_reason
+        # pause once the joint-state sample stamped t_1 - delta is out (one sample period
+        # after it), so the estimator can deliver at t_1 - delta
+        pause_at = min(bag.t1 - self.delta_s + self.joint_state_every * self.dt, bag.t1)
+        if (bag.phase == "motion" and self.scenario in STAGE1_SCENARIOS
+                and self.now >= pause_at - _EPS and self.now < bag.t1 + _EPS):
+            return not bag.stage1_decided
+        return False
+
+    def lockstep_timeout(self) -> None:
+        """The caller's wall-clock wait ran out: continue as without lockstep."""
+        bag = self.bag
+        if bag is None:
+            return
+        if bag.phase == "pickup" and bag.stage0 is None and not bag.stage0_rejection:
+            bag.manual_reason = "no reference (lockstep timeout)"
+        elif bag.phase == "motion":
+            bag.stage1_decided = True
+            self._anomaly(bag, "stage-1 reference missing at t_1 (lockstep timeout)")
+            if bag.report is not None:
+                bag.report.late_correction = True
+
+    # -- stepping --------------------------------------------------------------------------------
+    def step(self) -> tuple[list[Event], list[JointSample], list[BagReport]]:
+        """Advance by one control tick (or a sequence decision); what to publish."""
+        events: list[Event] = []
+        samples: list[JointSample] = []
+        reports: list[BagReport] = []
+        if self.paused:
+            return events, samples, reports
+        self._sequence(events, reports)
+        if self.paused:
+            return events, samples, reports
+        self._tick(samples, events, reports)
+        return events, samples, reports
+
+    def _next_time(self) -> float:
+        return self._phase_t0 + (self._phase_k + 1) * self.dt
+
+    def _tick(self, samples: list[JointSample], events: list[Event],
+              reports: list[BagReport]) -> None:
+        t = self.now
+        t_next = self._next_time()
+        bag = self.bag
+        limit = None
+        if bag is not None and bag.phase == "motion" and bag.schedule is not None:
+            limit = bag.schedule.t_end
+            if not bag.switched and math.isfinite(bag.t1) and t < bag.t1 - _EPS:
+                limit = min(limit, bag.t1)
+        if limit is not None and t_next > limit + _EPS and limit > t + _EPS:
+            t_next = limit
+        h = t_next - t
+        state = self.plant.state
+        if self.sensors is not None:
+            q_m, qd_m = self.sensors.measure(state.q, state.qd)
+        else:
+            q_m, qd_m = state.q, state.qd
+        out = self.ctrl.tick(t, q_m, qd_m, h)
+        tau = self.sensors.actuate(out.tau_cmd) if self.sensors is not None else out.tau_cmd
+        self.plant.step(tau, h)
+        self._js_acc.append((t, q_m, qd_m, out.tau_cmd, h))
+        if len(self._js_acc) >= self.joint_state_every:
+            self._flush_samples()
+        samples.extend(self._samples_out)
+        self._samples_out = []
+        self.ticks += 1
+        if abs(t_next - self._next_time()) < _EPS:
+            self._phase_k += 1
+            self.now = self._next_time() - self.dt
+        else:                    # a shortened tick: restart the grid at the exact time
+            self.now = t_next
+            self._phase_t0, self._phase_k = t_next, 0
+        if self.ctrl.stopped and self.ctrl.brakes_due(self.now, self.plant.state.qd):
+            self.ctrl.record_brakes(self.now, self.plant.state.q, self.plant.state.qd)
+            self.plant.engage_brakes()
+            if bag is not None:
+                self._protective_stop(bag, events, reports)
+            else:
+                self._reset_arm()
+
+    def _flush_samples(self) -> None:
+        """Close the current joint-state group: q, qd at its first tick, mean torque (ZOH)."""
+        acc = self._js_acc
+        if not acc:
+            return
+        weights = np.array([a[4] for a in acc])
+        tau_mean = sum(a[3] * a[4] for a in acc) / float(np.sum(weights))
+        self._samples_out.append(JointSample(acc[0][0], acc[0][1], acc[0][2], tau_mean))
+        self._js_acc = []
+
+    # -- the sequence ------------------------------------------------------------------------------
+    def _sequence(self, events: list[Event], reports: list[BagReport]) -> None:
+        if self.bag is None:
+            if not self.queue:
+                return
+            tag, mass = self.queue.popleft()
+            self.bag = _Bag(tag, mass, self.now)
+            events.append(Event(AT_PICKUP, tag, self.now))
+            self._start_phase(None, None)
+            return
+        bag = self.bag
+        dwell_end = bag.t_pickup + self.cell.cycle.pickup_dwell_s
+        if bag.phase == "pickup":
+            if bag.manual_reason:
+                self._manual(bag, bag.manual_reason, events, reports)
+            elif self.now < dwell_end - _EPS:
+                return
+            elif bag.stage0 is not None:
+                if bag.stage0.start_time_s < self.now - 0.5 * self.dt:
+                    self._manual(bag, f"stage-0 reference rejected: start_time "
+                                      f"{bag.stage0.start_time_s:.3f} s is in the past", events,
+                                 reports)
+                elif bag.stage0.start_time_s > dwell_end + 5.0:
+                    self._manual(bag, "stage-0 reference rejected: start_time "
+                                      f"{bag.stage0.start_time_s:.3f} s is more than 5 s after "
+                                      "the end of the dwell", events, reports)
+                elif bag.stage0.start_time_s <= self.now + 0.5 * self.dt:
+                    self._start_motion(bag, events)
+            elif bag.stage0_rejection:
+                self._manual(bag, bag.stage0_rejection, events, reports)
+            elif self.now >= dwell_end + self.grace_s - _EPS and not self.lockstep:
+                self._manual(bag, "no reference", events, reports)
+        elif bag.phase == "motion":
+            assert bag.schedule is not None
+            at_t1 = abs(self.now - bag.t1) < _EPS
+            if not bag.switched and at_t1 and self.scenario in STAGE1_SCENARIOS:
+                bag.switched = True       # decision taken at t_1, whatever it is
+                if bag.stage1 is not None:
+                    bag.schedule.accept(bag.stage1.trajectory, bag.stage1.planned_mass_kg, bag.t1)
+                    n = int(math.ceil((bag.schedule.t_end - self.now) / self.dt)) + 2
+                    bag.schedule.prepare(self._phase_t0 + (self._phase_k + np.arange(n)) * self.dt)
+                elif not bag.stage1_decided:
+                    assert bag.report is not None
+                    bag.report.late_correction = True
+                    self._anomaly(bag, "no stage-1 reference by t_1: kept stage 0")
+            if self.now >= bag.schedule.t_end - _EPS:
+                self._end_motion(bag, events)
+        elif bag.phase == "drop":
+            if self.now >= bag.t_f + self.cell.cycle.drop_dwell_s - _EPS:
+                self.plant.set_payload(0.0)
+                bag.phase = "return"
+                ret = self.return_trajectory
+                traj = Trajectory(ret.gamma_beta, ret.gamma_theta, self.now, 0.0, self.config)
+                self._collect_stats(bag)
+                self._start_phase(ReferenceSchedule(traj, 0.0), traj.t_end)
+                bag.t_return_end = traj.t_end
+        elif bag.phase == "return":
+            if self.now >= bag.t_return_end - _EPS:
+                self._collect_stats(bag)
+                self._finish(bag, reports)
+
+    def _report(self, bag: _Bag) -> BagReport:
+        if bag.report is None:
+            bag.report = BagReport(bag.tag, self.scenario, bag.true_mass)
+        return bag.report
+
+    def _anomaly(self, bag: _Bag, text: str) -> None:
+        self._report(bag).anomalies.append(text)
+
+    def _start_motion(self, bag: _Bag, events: list[Event]) -> None:
+        ref = bag.stage0
+        assert ref is not None
+        bag.phase = "motion"
+        bag.t0 = ref.start_time_s
+        bag.t1 = bag.t0 + self.cell.cycle.t_1_s
+        report = self._report(bag)
+        report.known_mass_mean_kg = ref.planned_mass_kg
+        report.known_mass_stddev_kg = ref.planned_stddev_kg
+        report.method = ref.method
+        report.knowledge = KNOWLEDGE.get(self.scenario, "")
+        self.plant.set_payload(bag.true_mass)
+        bag.schedule = ReferenceSchedule(ref.trajectory, ref.planned_mass_kg)
+        self.ctrl.reset_accounting()
+        self._start_phase(bag.schedule, ref.trajectory.t_end)
+        if self.scenario not in STAGE1_SCENARIOS:
+            bag.switched = True
+        events.append(Event(PICKED, bag.tag, self.now))
+
+    def _collect_stats(self, bag: _Bag) -> None:
+        report = self._report(bag)
+        report.peak_torque_ratio = max(report.peak_torque_ratio,
+                                       self.ctrl.stats.peak_torque_ratio)
+        self.ctrl.reset_accounting()
+
+    def _end_motion(self, bag: _Bag, events: list[Event]) -> None:
+        assert bag.schedule is not None
+        report = self._report(bag)
+        bag.t_f = self.now
+        effort = self.ctrl.effort
+        report.control_effort = effort.voltage.tolist()
+        report.control_effort_total = effort.total_voltage
+        report.motion_time_s = bag.t_f - bag.t0
+        err = self.plant.state.q - bag.schedule.theta_f
+        report.final_position_error_rad = err.tolist()
+        if len(bag.schedule.segments) > 1 and bag.stage1 is not None:
+            report.known_mass_mean_kg = bag.stage1.planned_mass_kg
+            report.known_mass_stddev_kg = bag.stage1.planned_stddev_kg
+            report.method = bag.stage1.method
+            report.knowledge = KNOWLEDGE_STAGE1.get(self.scenario, report.knowledge)
+        worst = int(np.argmax(np.abs(err)))
+        tol = self.cell.cycle.position_tolerance_rad
+        if abs(err[worst]) > tol:
+            self._anomaly(bag, f"final position error joint {worst + 1} {err[worst]:+.4f} rad "
+                               f"(> {tol} rad)")
+        if self.ctrl.stats.saturated_time > 0.0:
+            self._anomaly(bag, f"torque saturation for {1e3 * self.ctrl.stats.saturated_time:.0f}"
+                               " ms during the motion")
+        self._collect_stats(bag)
+        bag.phase = "drop"
+        self._start_phase(bag.schedule, self.now + self.cell.cycle.drop_dwell_s)
+        events.append(Event(DROPPED, bag.tag, self.now))
+
+    def _manual(self, bag: _Bag, reason: str, events: list[Event],
+                reports: list[BagReport]) -> None:
+        report = self._report(bag)
+        report.manual_handling = True
+        report.anomalies.append(f"manual handling: {reason}")
+        report.knowledge = "none (manual handling)"
+        events.append(Event(MANUAL_HANDLING, bag.tag, self.now, reason))
+        self._finish(bag, reports)
+
+    def _protective_stop(self, bag: _Bag, events: list[Event], reports: list[BagReport]) -> None:
+        stop = self.ctrl.stop
+        assert stop is not None
+        report = self._report(bag)
+        report.protective_stop = True
+        report.manual_handling = True
+        report.anomalies.append(f"protective stop: {stop.reason}")
+        if not stop.controlled:
+            report.anomalies.append(f"holding brakes engaged at {stop.speed_at_brakes:.3f} rad/s")
+        if bag.phase == "motion":
+            report.motion_time_s = self.now - bag.t0
+            report.control_effort = self.ctrl.effort.voltage.tolist()
+            report.control_effort_total = self.ctrl.effort.total_voltage
+            if bag.schedule is not None:
+                report.final_position_error_rad = (self.plant.state.q
+                                                   - bag.schedule.theta_f).tolist()
+        self._collect_stats(bag)
+        events.append(Event(PROTECTIVE_STOP, bag.tag, self.now, stop.reason))
+        self._finish(bag, reports)
+        self._reset_arm()           # simulated operator recovery: arm back at theta_0, at rest
+        self._start_phase(self._hold_schedule(), None)
+
+    def _finish(self, bag: _Bag, reports: list[BagReport]) -> None:
+        report = self._report(bag)
+        report.cycle_time_s = self.now - bag.t_pickup
+        report.t_end = self.now
+        reports.append(report)
+        self.bags_done += 1
+        self.bag = None
+        if not self.ctrl.stopped:
+            self.plant.set_payload(0.0)
+            self._start_phase(self._hold_schedule(), None)

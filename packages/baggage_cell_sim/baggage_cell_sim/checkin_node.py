@@ -1,0 +1,164 @@
+"""ROS 2 node: simulated check-in, publishing a flight's BSMs and the sim-only bag truth.
+
+Bags come from :func:`baggage_cell_sim.flights.generate_flight` (scenario, bags, seed,
+flight, category) or from a BSM file (``bsm_file``, parsed by :mod:`baggage_cell_sim.bsm`).
+Each bag: one BaggageSourceMessage on /cell/bsm, then its BagTruth on /sim/bag_truth
+(generated bags: the drawn mass; file bags: the BSM weight, or a draw from the category's
+truncated normal when the BSM carries none). A malformed file message is reported on
+/diagnostics with its reason and published with valid=false and weight unknown; it gets a
+bag (and a truth) only if a 10-digit tag can be read from its .N/ element. Paced by
+``interval_s`` on the node clock (sim time if use_sim_time), 0 = all at once.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from pathlib import Path
+
+import numpy as np
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from rclpy.node import Node
+
+from aostp_msgs.msg import BaggageSourceMessage, BagTruth
+from aostp_planner import topics
+from aostp_planner.node_params import ParameterError, declare, run_node
+from baggage_cell_sim.bsm import parse_bsm_stream
+from baggage_cell_sim.flights import (
+    bsm_for_bag,
+    default_checkin_config,
+    generate_flight,
+    reported_weight_kg,
+    truncated_normal,
+)
+
+_TAG_RE = re.compile(r"\.N/([0-9]{10})")
+
+
+class CheckinNode(Node):
+    """Publishes one BSM (+ truth) per bag, paced by ``interval_s``."""
+
+    def __init__(self, **kwargs) -> None:
+        super().__init__("aostp_checkin", **kwargs)
+        cfg = default_checkin_config()
+        self.scenario = declare(self, "scenario", 5, "scenario 1..7", int_range=(1, 7))
+        n_bags = declare(self, "bags", 20, "bags of the generated flight", int_range=(0, 999_999))
+        seed = declare(self, "seed", 0, "seed of the mass draws", int_range=(0, 2**31 - 1))
+        flight = declare(self, "flight", "", "flight designator, '' = checkin.yaml default")
+        category = declare(self, "category", 0, "bag category 1..3, 0 = the flight's",
+                           int_range=(0, 3))
+        interval = declare(self, "interval_s", 0.0, "time between BSMs, s (0 = all at once)",
+                           float_range=(0.0, 3600.0))
+        bsm_file = declare(self, "bsm_file", "", "publish the BSMs of this file instead")
+        if flight and not re.fullmatch(r"[A-Z0-9]{2,3}[0-9]{1,4}[A-Z]?", flight):
+            raise ParameterError(f"parameter 'flight' must be a flight designator such as "
+                                 f"'LH400', got {flight!r}")
+        self.rng = np.random.default_rng(seed)
+        self.max_mass = cfg.max_mass_kg
+        self.pub_bsm = self.create_publisher(BaggageSourceMessage, topics.BSM, topics.bsm_qos())
+        self.pub_truth = self.create_publisher(BagTruth, topics.BAG_TRUTH,
+                                               topics.bag_truth_qos())
+        self.pub_diag = self.create_publisher(DiagnosticArray, topics.DIAGNOSTICS,
+                                              topics.diagnostics_qos())
+        if bsm_file:
+            try:
+                text = Path(bsm_file).read_text(encoding="utf-8", errors="replace")
+            except OSError as exc:
+                raise ParameterError(f"parameter 'bsm_file': cannot read {bsm_file}: "
+                                     f"{exc.strerror}") from exc
+            self.items = self._from_file(text, category or 3)
+        else:
+            bags = generate_flight(self.rng, flight or None, n_bags, category or None,
+                                   scenario=self.scenario)
+            self.items = [(self._bag_msg(b), b.true_mass_kg) for b in bags]
+        self.sent = 0
+        if interval > 0.0:
+            self.timer = self.create_timer(interval, self._publish_next)
+        else:
+            self.timer = None
+            while not self.done:
+                self._publish_next()
+        self.get_logger().info(f"{len(self.items)} BSMs, scenario {self.scenario}")
+
+    @property
+    def done(self) -> bool:
+        """True once every BSM was published."""
+        return self.sent >= len(self.items)
+
+    # -- building the messages --------------------------------------------------------------------
+    def _bag_msg(self, bag) -> BaggageSourceMessage:
+        known = bag.weight_known_in_bsm
+        return BaggageSourceMessage(
+            raw_text=bsm_for_bag(bag), tag_number=bag.tag_number, flight=bag.flight,
+            flight_date=bag.flight_date, destination=bag.destination, pieces=1,
+            weight_known=known, weight_kg=reported_weight_kg(bag) if known else math.nan,
+            category=bag.category, valid=True)
+
+    def _draw(self, category: int) -> float:
+        params = default_checkin_config().categories[category]
+        return float(truncated_normal(self.rng, params.mean_kg, params.sigma_kg, 0.0,
+                                      self.max_mass, 1)[0])
+
+    def _from_file(self, text: str, default_category: int) -> list:
+        items = []
+        for result in parse_bsm_stream(text):
+            m = result.message
+            if m is not None:
+                single = m.tag_count == 1
+                msg = BaggageSourceMessage(
+                    raw_text=m.raw_text, tag_number=m.tag_number, flight=m.flight,
+                    flight_date=m.flight_date, destination=m.destination,
+                    pieces=m.pieces or 0, weight_known=m.weight_known and single,
+                    weight_kg=m.weight_kg if m.weight_known and single else math.nan,
+                    category=m.category, valid=True)
+                if not single:
+                    msg.reject_reason = f"{m.tag_count} tags in one BSM: only the first is used"
+                mass = m.weight_kg if msg.weight_known else self._draw(m.category)
+                items.append((msg, mass))
+                continue
+            tag = _TAG_RE.search(result.raw_text)
+            msg = BaggageSourceMessage(raw_text=result.raw_text, tag_number=tag[1] if tag else "",
+                                       weight_known=False, weight_kg=math.nan,
+                                       category=BaggageSourceMessage.CATEGORY_UNKNOWN,
+                                       valid=False, reject_reason=result.reason)
+            items.append((msg, self._draw(default_category) if tag else math.nan))
+        return items
+
+    # -- publishing -------------------------------------------------------------------------------
+    def _publish_next(self) -> None:
+        if self.done:
+            if self.timer is not None:
+                self.timer.cancel()
+            return
+        msg, mass = self.items[self.sent]
+        now = self.get_clock().now().to_msg()
+        msg.header.stamp = now
+        if not msg.valid:
+            self._diagnose(msg, self.sent)
+        self.pub_bsm.publish(msg)
+        if msg.tag_number and math.isfinite(mass):
+            truth = BagTruth(tag_number=msg.tag_number, true_mass_kg=float(mass))
+            truth.header.stamp = now
+            self.pub_truth.publish(truth)
+        self.sent += 1
+
+    def _diagnose(self, msg: BaggageSourceMessage, index: int) -> None:
+        status = DiagnosticStatus(
+            level=DiagnosticStatus.WARN, name="aostp_checkin: bsm",
+            message=f"malformed BSM #{index}: {msg.reject_reason}; handled as weight unknown",
+            hardware_id="checkin",
+            values=[KeyValue(key="index", value=str(index)),
+                    KeyValue(key="tag_number", value=msg.tag_number),
+                    KeyValue(key="reason", value=msg.reject_reason)])
+        array = DiagnosticArray(status=[status])
+        array.header.stamp = msg.header.stamp
+        self.pub_diag.publish(array)
+
+
+def main(args: list[str] | None = None) -> None:
+    """Run the check-in node (exit 2 on a bad parameter)."""
+    raise SystemExit(run_node("aostp_checkin", CheckinNode, args=args))
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,141 @@
+"""The controller's invariant checker for planned references (pure Python, no ROS).
+
+A reference reaches the controller as a SplineTrajectory message (aostp_msgs); this module
+reads it by attribute (duck typing, so tests can pass any object with the same fields) and
+either returns a :class:`CheckedReference` or a :class:`ReferenceRejected` with a one-line
+reason. The controller executes nothing that did not pass every check (issue 7, item 4):
+
+1. the planner's own figures: ``verified`` is true and ``max_violation`` is finite and
+   <= :data:`MAX_VIOLATION` (relative, as :meth:`Verification.ok`);
+2. identity: tag number and stage are the ones the controller waits for;
+3. shape: spline order and knots equal the configured basis (config/problem.yaml), every
+   coefficient array has K entries, all finite; the stage's path parameter s_j in [0, 1);
+4. the controller's own re-check: :meth:`Trajectory.verify` on the message's coefficients
+   with the configured limits, over the chance interval of the mass the reference was
+   planned for (mean, stddev, distribution) - figures on the message are not trusted;
+5. continuity: the reference starts where the arm (stage 0: at rest) or the active
+   reference (stage 1) is, within :data:`START_TOLERANCE_RAD` / ``_RAD_S``.
+
+Units: rad, rad/s, s, kg.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from aostp_planner.config import AostpConfig
+from aostp_planner.problem import chance_interval
+from aostp_planner.trajectory import Trajectory
+
+MAX_VIOLATION = 1e-6
+"""Largest relative limit violation a reference may carry (and the re-check may find)."""
+
+START_TOLERANCE_RAD = 0.01
+"""|theta_ref(t_j) - theta_actual| allowed at the start of a reference, rad."""
+
+START_TOLERANCE_RAD_S = 0.05
+"""|thetadot_ref(t_j) - thetadot_active(t_j)| allowed at a stage switch, rad/s."""
+
+DISTRIBUTIONS = {0: "normal", 1: "uniform"}
+"""MassDistribution.NORMAL / UNIFORM -> the name :func:`chance_interval` takes."""
+
+
+class ReferenceRejected(ValueError):
+    """A reference failed a check; ``str(err)`` is the one-line reason."""
+
+
+@dataclass(frozen=True)
+class CheckedReference:
+    """A reference that passed every check, ready for the controller."""
+
+    tag_number: str
+    stage: int
+    trajectory: Trajectory
+    start_time_s: float      # t_j, s (same clock as the controller's)
+    planned_mass_kg: float   # mean the feed-forward assumes, kg
+    planned_stddev_kg: float
+    method: int
+    max_violation: float     # of the controller's re-check, relative
+
+
+def time_to_seconds(stamp: Any) -> float:
+    """builtin_interfaces/Time (sec, nanosec) -> float seconds."""
+    return float(stamp.sec) + 1e-9 * float(stamp.nanosec)
+
+
+def _array(msg: Any, name: str, size: int) -> np.ndarray:
+    values = np.asarray(list(getattr(msg, name)), dtype=float)
+    if values.shape != (size,):
+        raise ReferenceRejected(f"{name} has {values.size} entries, expected {size}")
+    if not np.all(np.isfinite(values)):
+        raise ReferenceRejected(f"{name} is not finite")
+    return values
+
+
+def check_reference(msg: Any, *, config: AostpConfig, tag_number: str, stage: int,
+                    theta_start: np.ndarray, thetadot_start: np.ndarray | None = None,
+                    start_time_s: float | None = None, time_tolerance_s: float = 1e-6,
+                    alpha: float = 0.9973) -> CheckedReference:
+    """Check a SplineTrajectory-like ``msg``; raise :class:`ReferenceRejected` with the reason.
+
+    theta_start [rad] / thetadot_start [rad/s]: where the arm or the active reference is at
+    the reference's start; start_time_s [s]: the required t_j (stage 1: t_0 + t_1), None = any.
+    """
+    if msg.tag_number != tag_number:
+        raise ReferenceRejected(f"tag {msg.tag_number!r} is not the bag in hand {tag_number!r}")
+    if int(msg.stage) != stage:
+        raise ReferenceRejected(f"stage {msg.stage} where stage {stage} was expected")
+    if not msg.verified:
+        raise ReferenceRejected("the planner did not verify it (verified = false)")
+    violation = float(msg.max_violation)
+    if not math.isfinite(violation) or violation > MAX_VIOLATION:
+        raise ReferenceRejected(f"max_violation {violation:.3g} > {MAX_VIOLATION:g}")
+    t_j = time_to_seconds(msg.start_time)
+    if start_time_s is not None and abs(t_j - start_time_s) > time_tolerance_s:
+        raise ReferenceRejected(f"start_time {t_j:.6f} s is not the expected {start_time_s:.6f} s")
+    problem = config.problem
+    if int(msg.spline_order) != problem.order:
+        raise ReferenceRejected(f"spline_order {msg.spline_order} != configured {problem.order}")
+    basis_knots = Trajectory(np.zeros(problem.n_coefficients),
+                             np.zeros((3, problem.n_coefficients)), config=config).basis.knots
+    knots = np.asarray(list(msg.knots), dtype=float)
+    if knots.shape != basis_knots.shape or not np.allclose(knots, basis_knots, atol=1e-12):
+        raise ReferenceRejected("knots differ from the configured B-spline basis")
+    k = problem.n_coefficients
+    beta = _array(msg, "beta_coefficients", k)
+    theta = np.stack([_array(msg, f"theta{i}_coefficients", k) for i in (1, 2, 3)])
+    s_j = float(msg.start_path_parameter)
+    if not (math.isfinite(s_j) and 0.0 <= s_j < 1.0) or (stage == 0 and s_j != 0.0):
+        raise ReferenceRejected(f"start_path_parameter {s_j!r} is not valid for stage {stage}")
+    mean, std = float(msg.mass_mean_kg), float(msg.mass_stddev_kg)
+    if not (math.isfinite(mean) and mean >= 0.0 and math.isfinite(std) and std >= 0.0):
+        raise ReferenceRejected(f"planned mass N({mean!r}, {std!r}) kg is not valid")
+    dist = DISTRIBUTIONS.get(int(msg.distribution))
+    if dist is None:
+        raise ReferenceRejected(f"unknown mass distribution {msg.distribution}")
+    traj = Trajectory(beta, theta, t_j, s_j, config)
+    duration = traj.duration
+    if not (math.isfinite(duration) and duration > 0.0):
+        raise ReferenceRejected(f"duration {duration!r} s is not a positive number")
+    lo, hi = chance_interval(mean, std, dist, alpha)
+    check = traj.verify((max(lo, 0.0), hi))
+    if not check.ok:
+        worst = max(check.by_kind, key=lambda kind: check.by_kind[kind])
+        raise ReferenceRejected(f"re-check failed: {worst} limit exceeded by "
+                                f"{100 * check.max_violation:.3g} % "
+                                f"(min beta {check.min_beta:.3g})")
+    th0, qd0, _ = traj.kinematic_state(t_j)
+    gap = float(np.max(np.abs(th0[:, 0] - np.asarray(theta_start, dtype=float))))
+    if gap > START_TOLERANCE_RAD:
+        raise ReferenceRejected(f"starts {gap:.4f} rad away from the arm (> {START_TOLERANCE_RAD})")
+    if thetadot_start is not None:
+        gap_v = float(np.max(np.abs(qd0[:, 0] - np.asarray(thetadot_start, dtype=float))))
+        if gap_v > START_TOLERANCE_RAD_S:
+            raise ReferenceRejected(f"starts with a velocity {gap_v:.4f} rad/s off the active "
+                                    f"reference (> {START_TOLERANCE_RAD_S})")
+    return CheckedReference(tag_number, stage, traj, t_j, mean, std, int(msg.method),
+                            check.max_violation)

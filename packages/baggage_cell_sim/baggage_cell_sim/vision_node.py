@@ -1,0 +1,102 @@
+"""ROS 2 node: the vision system, publishing end-position corrections per bag.
+
+Scenario 7: at AT_PICKUP (before the motion, applies BEFORE_START); scenario 6: at
+t_0 + ``offset_s`` (t_0 = the PICKED event's stamp, offset < t_1; applies MID_MOTION);
+other scenarios: nothing. The correction (point + IK joint target, or reachable=false with
+the reason) comes from :class:`baggage_cell_sim.vision.VisionModel`.
+"""
+
+from __future__ import annotations
+
+import math
+
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from geometry_msgs.msg import Point
+from rclpy.node import Node
+
+from aostp_msgs.msg import BagEvent, EndPositionCorrection
+from aostp_planner import topics
+from aostp_planner.node_params import ParameterError, declare, run_node
+from baggage_cell_sim.vision import FAULTS, VisionModel, load_perturbations
+
+
+class VisionNode(Node):
+    """Publishes one EndPositionCorrection per bag in scenarios 6 and 7."""
+
+    def __init__(self, **kwargs) -> None:
+        super().__init__("aostp_vision", **kwargs)
+        from aostp_planner.config import default_config
+
+        config = default_config()
+        self.scenario = declare(self, "scenario", 7, "scenario 1..7 (corrections in 6, 7)",
+                                int_range=(1, 7))
+        box = declare(self, "box_rad", [0.005, 0.005, 0.005],
+                      "half-widths of the perturbation box per joint, rad")
+        seed = declare(self, "seed", 0, "seed of the perturbation draws", int_range=(0, 2**31 - 1))
+        self.offset_s = declare(self, "offset_s", 0.1, "scenario 6: publish at t_0 + offset, s",
+                                float_range=(0.0, 10.0))
+        path = declare(self, "perturbation_file", "", "rows of 3 perturbations, rad ('' = box)")
+        fault = declare(self, "fault", "none", "test fault: none, nan, unreachable", choices=FAULTS)
+        box = [float(v) for v in box]
+        if len(box) != 3 or not all(math.isfinite(v) and 0.0 <= v <= 0.5 for v in box):
+            raise ParameterError(f"parameter 'box_rad' must be 3 numbers in [0, 0.5] rad, "
+                                 f"got {box!r}")
+        t_1 = config.problem.nominal.t_1
+        if self.scenario == 6 and self.offset_s >= t_1:
+            raise ParameterError(f"parameter 'offset_s' must be < t_1 = {t_1} s, "
+                                 f"got {self.offset_s}")
+        try:
+            rows = load_perturbations(path) if path else None
+        except (OSError, ValueError) as exc:
+            raise ParameterError(f"parameter 'perturbation_file': {exc}") from exc
+        self.model = VisionModel(config, tuple(box), seed, rows, fault)
+        self.pending: list[tuple[float, str]] = []
+        self.pub = self.create_publisher(EndPositionCorrection, topics.END_POSITION,
+                                         topics.end_position_qos())
+        self.pub_diag = self.create_publisher(DiagnosticArray, topics.DIAGNOSTICS,
+                                              topics.diagnostics_qos())
+        self.create_subscription(BagEvent, topics.BAG_EVENT, self._on_event,
+                                 topics.bag_event_qos())
+        self.create_timer(0.002, self._on_timer)
+
+    def _on_event(self, msg: BagEvent) -> None:
+        if self.scenario == 7 and msg.event == BagEvent.AT_PICKUP:
+            self._publish(msg.tag_number, EndPositionCorrection.BEFORE_START)
+        elif self.scenario == 6 and msg.event == BagEvent.PICKED:
+            t0 = msg.stamp.sec + 1e-9 * msg.stamp.nanosec
+            self.pending.append((t0 + self.offset_s, msg.tag_number))
+
+    def _on_timer(self) -> None:
+        if not self.pending:
+            return
+        now = self.get_clock().now().nanoseconds * 1e-9
+        for item in [p for p in self.pending if p[0] <= now + 1e-9]:
+            self.pending.remove(item)
+            self._publish(item[1], EndPositionCorrection.MID_MOTION)
+
+    def _publish(self, tag: str, applies: int) -> None:
+        c = self.model.next()
+        msg = EndPositionCorrection(
+            tag_number=tag, applies=applies, reachable=c.reachable, reason=c.reason,
+            target_point=Point(x=float(c.point[0]), y=float(c.point[1]), z=float(c.point[2])),
+            joint_target=[float(v) for v in c.joint_target])
+        msg.header.stamp = self.get_clock().now().to_msg()
+        msg.header.frame_id = "r3_base"
+        self.pub.publish(msg)
+        if not c.reachable:
+            status = DiagnosticStatus(level=DiagnosticStatus.WARN, name="aostp_vision",
+                                      message=f"end position of {tag} not reachable: {c.reason}",
+                                      hardware_id="vision",
+                                      values=[KeyValue(key="tag_number", value=tag)])
+            array = DiagnosticArray(status=[status])
+            array.header.stamp = msg.header.stamp
+            self.pub_diag.publish(array)
+
+
+def main(args: list[str] | None = None) -> None:
+    """Run the vision node (exit 2 on a bad parameter)."""
+    raise SystemExit(run_node("aostp_vision", VisionNode, args=args))
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,297 @@
+"""PlannerService in solve-only mode: every scenario path with real solves, bad inputs, service.
+
+One service per scenario per module (theta_0R costs about 1 s); the session solver is shared.
+"""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+
+from aostp_planner.errors import InputError
+from aostp_planner.planner_service import PRINCIPLE_2, PlannerService
+
+TAG = "0220000001"
+
+
+@pytest.fixture(scope="module")
+def services(solver):
+    cache: dict[int, PlannerService] = {}
+
+    def get(scenario: int) -> PlannerService:
+        if scenario not in cache:
+            cache[scenario] = PlannerService(solver.config, scenario, {}, solver=solver)
+        return cache[scenario]
+
+    return get
+
+
+def _bsm(tag: str, weight: float | None, valid: bool = True) -> dict:
+    return {"tag_number": tag, "valid": valid, "weight_known": weight is not None,
+            "weight_kg": math.nan if weight is None else weight, "category": 1,
+            "reject_reason": "" if valid else "no .N element"}
+
+
+def _assert_verified(out, stage: int = 0) -> None:
+    assert out.publishes and out.verified and out.solution.verified, out.reason
+    assert out.stage == stage
+    assert out.solution.verification.max_violation <= 1e-6
+
+
+def test_unknown_scenario_refused(solver) -> None:
+    with pytest.raises(InputError, match="scenario"):
+        PlannerService(solver.config, 8, {}, solver=solver)
+
+
+def test_theta_0r_is_robust_prior(services) -> None:
+    svc = services(5)
+    m = svc.theta_0r.input.mass
+    assert (m.mean, m.sigma) == (7.5, 2.5) and svc.theta_0r.verified
+    assert svc.mode == "solve"
+
+
+def test_scenario1_solved_at_bsm_and_cached(services) -> None:
+    svc = services(1)
+    assert svc.on_bsm(_bsm(TAG, 8.2)) == ""
+    out = svc.plan_stage0(TAG)
+    _assert_verified(out)
+    assert out.method == "CACHED_SOLVE" and out.mass_mean == 8.2 and out.mass_sigma == 0.0
+    assert out.solution.input.mass.sigma == 0.0
+    assert out.latency_s < 0.01  # no solve at pick-up
+
+
+@pytest.mark.parametrize("weight, valid, note", [
+    (None, True, "bsm weight absent"),
+    (float("nan"), True, "not usable"),
+    (-3.0, True, "not usable"),
+    (0.0, True, "not usable"),
+    (7.0, False, "bsm rejected"),
+])
+def test_scenario1_without_usable_weight_plans_on_prior(services, weight, valid, note) -> None:
+    svc = services(1)
+    tag = "0220000009"
+    fields = _bsm(tag, weight, valid)
+    if weight is not None:
+        fields["weight_known"] = True
+    assert note in svc.on_bsm(fields)
+    out = svc.plan_stage0(tag)
+    _assert_verified(out)
+    assert out.method == "FALLBACK_REFERENCE" and out.fallback
+    assert "robust on the category prior" in out.reason and note in out.reason
+    assert (out.mass_mean, out.mass_sigma) == (7.5, 2.5)
+
+
+@pytest.mark.parametrize("scenario", [1, 2, 5])
+def test_heavy_bag_goes_to_manual_handling(services, scenario) -> None:
+    svc = services(scenario)
+    tag = "0220000666"
+    assert "manual handling" in svc.on_bsm(_bsm(tag, 17.5))
+    out = svc.plan_stage0(tag)
+    assert out.manual_handling and not out.publishes and out.solution is None
+    assert "above the cell limit" in out.reason
+
+
+def test_scenario2_warm_solve_from_nearest(services) -> None:
+    svc = services(2)
+    svc.on_bsm(_bsm("0220000201", 6.0))
+    first = svc.plan_stage0("0220000201")
+    _assert_verified(first)
+    assert first.method == "SOLVE" and "solve-only" in first.reason
+    svc.on_bsm(_bsm("0220000202", 6.4))
+    second = svc.plan_stage0("0220000202")
+    _assert_verified(second)
+    assert second.solution.input.mass.mean == 6.4
+    assert second.solution.t_f != first.solution.t_f
+
+
+def test_scenario3_one_solve_per_distribution(services) -> None:
+    svc = services(3)
+    prior = svc.plan_stage0("0220000301")
+    _assert_verified(prior)
+    assert prior.method == "CACHED_SOLVE" and prior.source == "category_prior"
+    assert svc.on_flight_stats(8.0, 2.0, 30) == ""
+    solves = svc.counters.solves
+    a = svc.plan_stage0("0220000302")
+    b = svc.plan_stage0("0220000303")
+    _assert_verified(a)
+    assert a.solution is b.solution and b.method == "CACHED_SOLVE"
+    assert (a.mass_mean, a.mass_sigma) == (8.0, 2.0)
+    assert svc.counters.solves == solves  # solved at the flight_stats, not at pick-up
+
+
+@pytest.mark.parametrize("mean, std", [(math.nan, 2.0), (8.0, math.inf), (-1.0, 2.0),
+                                       (8.0, -0.5), (8.0, 50.0), (40.0, 2.0)])
+def test_bad_flight_statistics_ignored(services, mean, std) -> None:
+    svc = services(3)
+    before = svc.flight
+    assert "flight statistics ignored" in svc.on_flight_stats(mean, std, 3)
+    assert svc.flight == before
+
+
+def test_scenario4_running_statistics(services) -> None:
+    svc = services(4)
+    svc.on_flight_stats(7.0, 2.2, 12)
+    out = svc.plan_stage0("0220000401")
+    _assert_verified(out)
+    assert out.solution.input.mass.mean == 7.0 and out.solution.input.mass.sigma == 2.2
+
+
+def test_scenario5_stage1_from_estimate(services) -> None:
+    svc = services(5)
+    svc.warm_up()
+    s0 = svc.plan_stage0(TAG)
+    _assert_verified(s0)
+    assert s0.solution is svc.theta_0r
+    s1 = svc.plan_stage1(TAG, estimate={"mean_kg": 10.2, "standard_error_kg": 0.03,
+                                        "valid": True, "tag_number": TAG})
+    _assert_verified(s1, stage=1)
+    traj = s1.solution.trajectory
+    assert traj.t_start == pytest.approx(svc.t_1)
+    # built from theta_0R's state at t_1
+    th_ref, qd_ref, _ = svc.theta_0r.trajectory.kinematic_state(svc.t_1)
+    th, qd, _ = traj.kinematic_state(svc.t_1)
+    assert th[:, 0] == pytest.approx(th_ref[:, 0], abs=1e-9)
+    assert qd[:, 0] == pytest.approx(qd_ref[:, 0], abs=1e-6)
+    assert traj.s_start == pytest.approx(svc.theta_0r.trajectory.global_path_parameter(0.2))
+    assert s1.mass_mean == 10.2 and s1.mass_sigma == pytest.approx(0.03)
+
+
+@pytest.mark.parametrize("estimate, why", [
+    ({"mean_kg": math.nan, "standard_error_kg": 0.03}, "not finite"),
+    ({"mean_kg": math.inf, "standard_error_kg": 0.03}, "not finite"),
+    ({"mean_kg": -2.0, "standard_error_kg": 0.03}, "outside"),
+    ({"mean_kg": 22.0, "standard_error_kg": 0.03}, "outside"),
+    ({"mean_kg": 8.0, "standard_error_kg": -0.1}, "negative"),
+    ({"mean_kg": 8.0, "standard_error_kg": 4.0}, "huge"),
+    ({"mean_kg": 8.0, "standard_error_kg": math.nan}, "not finite"),
+    ({"mean_kg": 8.0, "standard_error_kg": 0.03, "late": True}, "late"),
+    ({"mean_kg": 8.0, "standard_error_kg": 0.03, "valid": False}, "no valid estimate"),
+    ({"mean_kg": 8.0, "standard_error_kg": 0.03, "tag_number": "0220009999"}, "not the bag"),
+])
+def test_scenario5_bad_estimate_keeps_theta_0r(services, estimate, why) -> None:
+    svc = services(5)
+    tag = "0220000501"
+    svc.plan_stage0(tag)
+    fallbacks = svc.counters.fallbacks
+    out = svc.plan_stage1(tag, estimate=estimate)
+    assert out is not None and out.solution is None and not out.publishes
+    assert out.method == "FALLBACK_REFERENCE" and out.fallback
+    assert out.reason.startswith(PRINCIPLE_2) and why in out.reason
+    assert svc.counters.fallbacks == fallbacks + 1
+
+
+def test_stage1_without_stage0_or_in_other_scenarios(services) -> None:
+    assert services(3).plan_stage1(TAG, estimate={"mean_kg": 8.0}) is None
+    out = services(5).plan_stage1("0220000599", estimate={"mean_kg": 8.0,
+                                                           "standard_error_kg": 0.03})
+    assert out.solution is None and "no stage-0 reference" in out.reason
+
+
+def test_scenario6_vision_mid_motion(services) -> None:
+    svc = services(6)
+    tag = "0220000601"
+    _assert_verified(svc.plan_stage0(tag))
+    target = (2.352, 1.045, 0.788)
+    assert svc.on_vision(tag, target, True, 1) == ""
+    out = svc.plan_stage1(tag, correction={})
+    _assert_verified(out, stage=1)
+    assert out.solution.input.theta_f == pytest.approx(target)
+
+
+@pytest.mark.parametrize("target, reachable, why", [
+    ((2.352, 1.045, 0.788), False, "unreachable"),
+    ((math.nan, 1.045, 0.788), True, "not 3 finite"),
+    ((2.352, 1.045), True, "not 3 finite"),
+    ((9.0, 1.045, 0.788), True, "joint limits"),
+    ((2.40, 1.045, 0.788), True, "outside the database 6 range"),
+])
+def test_scenario6_bad_correction_keeps_stage0(services, target, reachable, why) -> None:
+    svc = services(6)
+    tag = "0220000602"
+    svc.plan_stage0(tag)
+    svc.on_vision(tag, target, reachable, 1, "beyond the cart")
+    out = svc.plan_stage1(tag, correction={})
+    assert out.solution is None and out.fallback
+    assert why in out.reason and "nominal target" in out.reason
+
+
+def test_scenario7_before_start(services) -> None:
+    svc = services(7)
+    tag = "0220000701"
+    target = (2.347, 1.050, 0.782)
+    assert svc.on_vision(tag, target, True, 0) == ""
+    out = svc.plan_stage0(tag)
+    _assert_verified(out)
+    assert out.solution.input.theta_f == pytest.approx(target) and out.source == "vision"
+    # none / unreachable: nominal target on theta_0R
+    out = svc.plan_stage0("0220000702")
+    _assert_verified(out)
+    assert out.solution is svc.theta_0r and "no vision correction" in out.reason
+    svc.on_vision("0220000703", target, False, 0, "occluded")
+    out = svc.plan_stage0("0220000703")
+    assert out.solution is svc.theta_0r and "unreachable" in out.reason
+    # outside the grid but inside the limits: solved warm (principle 1)
+    svc.on_vision("0220000704", (2.30, 1.047, 0.785), True, 0)
+    out = svc.plan_stage0("0220000704")
+    _assert_verified(out)
+    assert out.method == "SOLVE" and "principle 1" in out.reason
+
+
+def test_counters_and_latency(services) -> None:
+    c = services(5).counters
+    assert c.solves >= 1 and c.fallbacks >= 1 and c.latencies
+    assert 0.0 <= c.percentile(50) <= c.percentile(99)
+
+
+# -- the PlanTrajectory service -----------------------------------------------------------------
+def _request(**changes) -> dict:
+    req = {"scenario": 5, "stage": 0, "mass_mean_kg": 7.0, "mass_stddev_kg": 1.0,
+           "distribution": 0, "target_joint_angles": [], "start_time_s": 0.0,
+           "start_state_theta": [], "start_state_thetadot": [], "start_path_parameter": 0.0,
+           "start_beta": 0.0}
+    req.update(changes)
+    return req
+
+
+def test_plan_request_stage0_valid(services) -> None:
+    out = services(5).plan_request(**_request(target_joint_angles=[2.35, 1.05, 0.79]))
+    _assert_verified(out)
+    assert out.solution.input.theta_f == pytest.approx((2.35, 1.05, 0.79))
+
+
+def test_plan_request_stage1_valid(services) -> None:
+    svc = services(5)
+    ref = svc.theta_0r.trajectory
+    th, qd, _ = ref.kinematic_state(0.2)
+    out = svc.plan_request(**_request(
+        stage=1, mass_mean_kg=9.0, mass_stddev_kg=0.04, start_time_s=0.2,
+        start_state_theta=list(th[:, 0]), start_state_thetadot=list(qd[:, 0]),
+        start_path_parameter=ref.global_path_parameter(0.2), start_beta=ref.beta_at_time(0.2)))
+    _assert_verified(out, stage=1)
+
+
+@pytest.mark.parametrize("changes, field", [
+    ({"scenario": 9}, "scenario"),
+    ({"stage": 2}, "stage"),
+    ({"mass_mean_kg": math.nan}, "mass_mean_kg"),
+    ({"mass_mean_kg": -1.0}, "mass_mean_kg"),
+    ({"mass_mean_kg": 99.0}, "mass_mean_kg"),
+    ({"mass_stddev_kg": math.inf}, "mass_stddev_kg"),
+    ({"distribution": 7}, "distribution"),
+    ({"target_joint_angles": [1.0, 2.0]}, "target_joint_angles"),
+    ({"target_joint_angles": [1.0, math.nan, 0.5]}, "target_joint_angles"),
+    ({"target_joint_angles": [9.0, 1.0, 0.5]}, "target_joint_angles"),
+    ({"start_time_s": -1.0}, "start_time_s"),
+    ({"start_path_parameter": 0.3}, "start_path_parameter"),
+    ({"start_state_thetadot": [0.1, 0.0, 0.0]}, "start_state_thetadot"),
+    ({"stage": 1, "start_state_theta": [0.1, 0.2]}, "start_state_theta"),
+    ({"stage": 1, "start_state_theta": [0.1, 0.8, 1.5], "start_state_thetadot": [0, 0, 0],
+      "start_path_parameter": 1.2, "start_beta": 1.0}, "start_path_parameter"),
+    ({"stage": 1, "start_state_theta": [0.1, 0.8, 1.5], "start_state_thetadot": [0, 0, 0],
+      "start_path_parameter": 0.2, "start_beta": -1.0}, "start_beta"),
+])
+def test_plan_request_malformed(services, changes, field) -> None:
+    out = services(5).plan_request(**_request(**changes))
+    assert not out.publishes and out.solution is None
+    assert field in out.reason

@@ -1,0 +1,115 @@
+"""Check-in node: generated flights (weights per scenario), BSM files with malformed messages,
+bag truth, and refused parameters - real DDS, in-process executor with a probe node."""
+
+from __future__ import annotations
+
+import math
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+from ros_fixtures import child_env, spin_until
+
+pytest.importorskip("rclpy")
+
+from aostp_planner import topics  # noqa: E402
+
+DATA = Path(__file__).resolve().parent / "data" / "malformed"
+SAMPLE = (Path(__file__).resolve().parents[2] / "packages" / "baggage_cell_sim"
+          / "baggage_cell_sim" / "data" / "sample_flight.bsm")
+
+
+def _probe(make_node):
+    from diagnostic_msgs.msg import DiagnosticArray
+
+    from aostp_msgs.msg import BaggageSourceMessage, BagTruth
+
+    probe = make_node("checkin_probe")
+    got = {"bsm": [], "truth": [], "diag": []}
+    probe.create_subscription(BaggageSourceMessage, topics.BSM, got["bsm"].append,
+                              topics.bsm_qos())
+    probe.create_subscription(BagTruth, topics.BAG_TRUTH, got["truth"].append,
+                              topics.bag_truth_qos())
+    probe.create_subscription(DiagnosticArray, topics.DIAGNOSTICS, got["diag"].append,
+                              topics.diagnostics_qos())
+    return got
+
+
+def _start(ros_context, ros_executor, **params):
+    from rclpy.parameter import Parameter
+
+    from baggage_cell_sim.checkin_node import CheckinNode
+
+    node = CheckinNode(context=ros_context,
+                       parameter_overrides=[Parameter(k, value=v) for k, v in params.items()])
+    ros_executor.add_node(node)
+    return node
+
+
+@pytest.mark.parametrize("scenario, weighed", [(1, True), (5, False)])
+def test_generated_flight(make_node, ros_context, ros_executor, scenario, weighed):
+    got = _probe(make_node)
+    node = _start(ros_context, ros_executor, scenario=scenario, bags=6, seed=3)
+    try:
+        assert spin_until(ros_executor, lambda: len(got["bsm"]) == 6 and len(got["truth"]) == 6,
+                          10.0)
+        tags = [m.tag_number for m in got["bsm"]]
+        assert len(set(tags)) == 6 and [t.tag_number for t in got["truth"]] == tags
+        for bsm, truth in zip(got["bsm"], got["truth"], strict=True):
+            assert bsm.valid and bsm.raw_text.startswith("BSM")
+            assert 0.0 <= truth.true_mass_kg <= 15.0
+            assert bsm.weight_known is weighed
+            if weighed:
+                assert abs(bsm.weight_kg - truth.true_mass_kg) <= 0.05 + 1e-9
+                assert ".W/K/1/" in bsm.raw_text
+            else:
+                assert math.isnan(bsm.weight_kg) and ".W/" not in bsm.raw_text
+    finally:
+        node.destroy_node()
+
+
+def test_bsm_file_with_malformed_messages(make_node, ros_context, ros_executor, tmp_path):
+    text = (SAMPLE.read_text() + (DATA / "bad_tag.bsm").read_text()
+            + (DATA / "missing_flight.bsm").read_text())
+    path = tmp_path / "flight.bsm"
+    path.write_text(text)
+    got = _probe(make_node)
+    node = _start(ros_context, ros_executor, bsm_file=str(path), interval_s=0.01)
+    try:
+        assert spin_until(ros_executor, lambda: len(got["bsm"]) == 7 and len(got["diag"]) >= 2,
+                          10.0)
+        valid = [m for m in got["bsm"] if m.valid]
+        bad = [m for m in got["bsm"] if not m.valid]
+        assert len(valid) == 5 and len(bad) == 2
+        assert valid[0].weight_known and valid[0].weight_kg == 23.0
+        for m in bad:
+            assert m.reject_reason and not m.weight_known and math.isnan(m.weight_kg)
+            assert m.category == m.CATEGORY_UNKNOWN
+        assert "element .N/" in bad[0].reject_reason and bad[0].tag_number == ""
+        assert "element .F/" in bad[1].reject_reason and bad[1].tag_number == "0220123456"
+        reasons = [s.message for a in got["diag"] for s in a.status]
+        assert any("element .N/" in r for r in reasons) and any(".F/" in r for r in reasons)
+        # a bag whose tag can be read gets a truth (handled as weight unknown), one without not
+        assert spin_until(ros_executor, lambda: len(got["truth"]) == 6, 5.0)
+    finally:
+        node.destroy_node()
+
+
+def test_out_of_range_parameter_refused(ros_context):
+    from rclpy.exceptions import InvalidParameterValueException
+    from rclpy.parameter import Parameter
+
+    from baggage_cell_sim.checkin_node import CheckinNode
+
+    with pytest.raises(InvalidParameterValueException, match="scenario"):
+        CheckinNode(context=ros_context, parameter_overrides=[Parameter("scenario", value=9)])
+
+
+def test_wrong_type_exits_2_naming_the_parameter():
+    proc = subprocess.run(
+        [sys.executable, "-m", "baggage_cell_sim.checkin_node", "--ros-args", "-p", "bags:=many"],
+        env=child_env(), capture_output=True, text=True, timeout=30)
+    assert proc.returncode == 2
+    lines = proc.stderr.strip().splitlines()
+    assert len(lines) == 1 and "bags" in lines[0] and "Traceback" not in proc.stderr

@@ -1,0 +1,141 @@
+"""Controller node: one bag in sim time against a probe planner answering with the real
+solver's reference; doctored references go to manual handling without motion."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+from cell_probes import reference_msg, solved_stage0
+from ros_fixtures import spin_until
+
+pytest.importorskip("rclpy")
+
+from aostp_planner import topics  # noqa: E402
+
+TAG = "0220000007"
+TRUE_MASS = 9.3
+
+
+class Probe:
+    """Stands in for check-in (truth) and planner (reference at AT_PICKUP)."""
+
+    def __init__(self, make_node, doctor=None, dwell=1.25):
+        from rosgraph_msgs.msg import Clock
+        from sensor_msgs.msg import JointState
+
+        from aostp_msgs.msg import BagEvent, BagTruth, CycleReport, SplineTrajectory
+
+        self.sol = solved_stage0()
+        self.doctor = doctor or {}
+        self.dwell = dwell
+        node = make_node("controller_probe")
+        self.events: list = []
+        self.reports: list = []
+        self.joint_states: list = []
+        self.clock: list = []
+        truth = node.create_publisher(BagTruth, topics.BAG_TRUTH, topics.bag_truth_qos())
+        truth.publish(BagTruth(tag_number=TAG, true_mass_kg=TRUE_MASS))
+        self.ref_pub = node.create_publisher(SplineTrajectory, topics.REFERENCE,
+                                             topics.reference_qos())
+        node.create_subscription(BagEvent, topics.BAG_EVENT, self._on_event,
+                                 topics.bag_event_qos())
+        node.create_subscription(CycleReport, topics.CYCLE_REPORT, self.reports.append,
+                                 topics.cycle_report_qos())
+        deep = topics.joint_states_qos()
+        deep.depth = 2000          # the probe shares the executor with the controller
+        node.create_subscription(JointState, topics.JOINT_STATES, self.joint_states.append, deep)
+        node.create_subscription(Clock, topics.CLOCK, self.clock.append, topics.clock_qos())
+
+    def _on_event(self, msg) -> None:
+        self.events.append(msg)
+        if msg.event == msg.AT_PICKUP:
+            t = msg.stamp.sec + 1e-9 * msg.stamp.nanosec
+            self.ref_pub.publish(reference_msg(self.sol, msg.tag_number, t + self.dwell,
+                                               **self.doctor))
+
+
+def _controller(ros_context, ros_executor, **params):
+    from rclpy.parameter import Parameter
+
+    from baggage_cell_sim.controller_node import ControllerNode
+
+    defaults = {"scenario": 3, "bags": 1, "lockstep": True, "seed": 1}
+    defaults.update(params)
+    node = ControllerNode(context=ros_context, parameter_overrides=[
+        Parameter(k, value=v) for k, v in defaults.items()])
+    ros_executor.add_node(node)
+    return node
+
+
+def _t(stamp) -> float:
+    return stamp.sec + 1e-9 * stamp.nanosec
+
+
+def test_one_bag_in_sim_time(make_node, ros_context, ros_executor):
+    probe = Probe(make_node)
+    node = _controller(ros_context, ros_executor)
+    try:
+        assert spin_until(ros_executor, lambda: probe.reports, 20.0)
+        assert node.done
+        r = probe.reports[0]
+        assert r.tag_number == TAG and r.scenario == 3 and r.true_mass_kg == TRUE_MASS
+        assert not (r.manual_handling or r.protective_stop or r.late_correction), r.anomalies
+        assert r.known_mass_mean_kg == 7.5 and r.known_mass_stddev_kg == 2.5
+        assert r.method == 2                                           # SOLVE
+        assert abs(r.motion_time_s - probe.sol.duration) < 0.005
+        # pick-up dwell + motion + drop dwell + return (about 1.25 s)
+        assert 1.25 + r.motion_time_s + 0.45 + 0.8 < r.cycle_time_s < 1.25 + r.motion_time_s + 2.5
+        assert 0.0 < r.control_effort_total < 1.0 and len(r.control_effort) == 3
+        assert max(abs(e) for e in r.final_position_error_rad) < 0.01
+        assert 0.1 < r.peak_torque_ratio < 1.0
+        codes = [e.event for e in probe.events]
+        assert codes == [0, 1, 2]                                  # AT_PICKUP, PICKED, DROPPED
+        t_pickup, t0, t_f = (_t(e.stamp) for e in probe.events)
+        assert abs(t0 - (t_pickup + 1.25)) < 1e-6
+        assert abs(t_f - t0 - r.motion_time_s) < 1e-6
+        # 250 Hz joint states in sim time during the motion, effort = applied torque
+        motion = [j for j in probe.joint_states if t0 <= _t(j.header.stamp) < t_f]
+        assert abs(len(motion) - 250 * r.motion_time_s) <= 3
+        assert all(len(j.effort) == 3 and max(map(abs, j.effort)) > 1.0 for j in motion)
+        assert probe.clock and _t(probe.clock[-1].clock) >= t_f
+    finally:
+        node.destroy_node()
+
+
+@pytest.mark.parametrize("doctor, reason", [
+    ({"verified": False}, "verified = false"),
+    ({"max_violation": 0.01}, "max_violation"),
+    ("fast", "re-check failed"),
+    ({"tag_number": "0220999999"}, "no reference"),
+])
+def test_doctored_reference_goes_to_manual_handling(make_node, ros_context, ros_executor,
+                                                    doctor, reason):
+    if doctor == "fast":          # twice as fast: breaks the velocity/torque limits
+        sol = solved_stage0()
+        doctor = {"beta_coefficients": [4.0 * b for b in sol.trajectory.gamma_beta]}
+    probe = Probe(make_node, doctor, dwell=0.2)
+    node = _controller(ros_context, ros_executor, lockstep=False, grace_s=0.1,
+                       pickup_dwell_s=0.2)
+    try:
+        assert spin_until(ros_executor, lambda: probe.reports, 20.0)
+        r = probe.reports[0]
+        assert r.manual_handling and not r.protective_stop
+        assert any(reason in a for a in r.anomalies), r.anomalies
+        assert r.motion_time_s == 0.0 and r.control_effort_total == 0.0
+        codes = [e.event for e in probe.events]
+        assert codes == [0, 3]                                 # AT_PICKUP, MANUAL_HANDLING
+        assert reason in probe.events[1].reason
+        assert not math.isnan(r.true_mass_kg)
+    finally:
+        node.destroy_node()
+
+
+def test_out_of_range_parameter_refused(ros_context):
+    from rclpy.exceptions import InvalidParameterValueException
+    from rclpy.parameter import Parameter
+
+    from baggage_cell_sim.controller_node import ControllerNode
+
+    with pytest.raises(InvalidParameterValueException, match="scenario"):
+        ControllerNode(context=ros_context, parameter_overrides=[Parameter("scenario", value=0)])
