@@ -8,8 +8,9 @@ A. anchors: a multistart solve at every ``anchor_spacing``-th point of every gri
 B. continuation: every chunk of ``chunk`` consecutive points along a line is swept warm,
    starting from its nearest anchor; a point whose warm solve fails is retried from a
    multistart, and recorded as failed if that fails too (it is never trusted);
-C. best of: every point is re-solved warm from each neighbour along its line (both
-   directions) and keeps the best verified optimum; rounds repeat until nothing changes.
+C. best of: every grid line is swept forward and backward, each point re-solved warm from
+   the neighbour just swept and keeping the best verified optimum, so a better branch
+   propagates along the whole line in one round; rounds repeat until nothing changes.
 
 Every jump left in the grid is then a property of the problem, not of the sweep direction.
 """
@@ -30,9 +31,10 @@ from aostp_planner.solve import AostpSolver, Solution
 MARGIN_KEYS = tuple((k, j) for k in ("tau_lo", "tau_hi", "theta", "thetadot_sq", "beta")
                     for j in range(3))
 STATUS_OK, STATUS_FAILED = 0, 1
-#: Relative objective improvement that counts as a better optimum (IPOPT's relaxed bounds
-#: alone move the objective by ~1e-9 between solves of the same optimum).
-_BETTER = 1e-7
+#: Relative objective improvement that counts as a better optimum. The same optimum reached
+#: along different paths differs by up to ~1e-6 (IPOPT's relaxed bounds, different fine-grid
+#: tightening margins); distinct local optima differ by 1e-4 to 1e-2.
+_BETTER = 1e-5
 
 
 @dataclass

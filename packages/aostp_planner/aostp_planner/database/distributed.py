@@ -22,7 +22,6 @@ from aostp_planner.config import AostpConfig
 from aostp_planner.database.build import PointRecord
 from aostp_planner.database.pipeline import (
     BuildPlan,
-    neighbours_of_chunk,
     plan_units,
     reference_for,
     unit_anchor,
@@ -133,11 +132,9 @@ def build_with_dask(spec: GridSpec, config: AostpConfig, client: Any, checkpoint
     records: dict[int, PointRecord] = {r.flat: r for recs in chunks.values() for r in recs}
     changed_per_round = []
     for rnd in range(spec.build.best_of_rounds):
-        args = []
-        for i, chunk in enumerate(plan.chunks):
-            left, right = neighbours_of_chunk(spec, chunk, records)
-            args.append((f"best{rnd}-{i}", (spec, config, reference, chunk,
-                                            [records[f] for f in chunk], left, right)))
+        args = [(f"bestline{rnd}-{i}", (spec, config, reference, line,
+                                         [records[f] for f in line], None, None))
+                for i, line in enumerate(plan.lines)]
         out = _run_units(client, unit_best_of, args, checkpoint, progress, f"best_of {rnd + 1}",
                          lambda v: len(v[0]))
         changed = 0

@@ -37,6 +37,7 @@ class BuildPlan:
     anchors: list[int]
     chunks: list[list[int]]
     chunk_anchor: list[int]
+    lines: list[list[int]]
 
 
 def plan_units(spec: GridSpec) -> BuildPlan:
@@ -65,7 +66,7 @@ def plan_units(spec: GridSpec) -> BuildPlan:
             nearest = int(np.argmin(np.abs(anchor_idx - here).sum(axis=1)))
             chunks.append(chunk)
             chunk_anchor.append(anchors[nearest])
-    return BuildPlan(anchors, chunks, chunk_anchor)
+    return BuildPlan(anchors, chunks, chunk_anchor, [[int(v) for v in ln] for ln in lines])
 
 
 # -- work units (top level, picklable) -------------------------------------------------------
@@ -133,39 +134,20 @@ def build_serial(spec: GridSpec, config: AostpConfig,
                                                     "chunks": len(plan.chunks)}
 
 
-def neighbours_of_chunk(spec: GridSpec, chunk: list[int], records: dict[int, PointRecord]
-                        ) -> tuple[PointRecord | None, PointRecord | None]:
-    """The records just before and after a chunk on its grid line."""
-    d = spec.direction_index
-    shape = spec.shape
-    first = np.unravel_index(chunk[0], shape)
-    last = np.unravel_index(chunk[-1], shape)
-    left = right = None
-    if first[d] > 0:
-        idx = list(first)
-        idx[d] -= 1
-        left = records.get(int(np.ravel_multi_index(idx, shape)))
-    if last[d] < shape[d] - 1:
-        idx = list(last)
-        idx[d] += 1
-        right = records.get(int(np.ravel_multi_index(idx, shape)))
-    return left, right
-
-
 def best_of_rounds(spec: GridSpec, plan: BuildPlan, records: dict[int, PointRecord],
                    run: Callable, progress: Progress | None = None) -> list[int]:
-    """Phase C rounds until no point changes (at most ``best_of_rounds``)."""
+    """Phase C rounds over whole grid lines until no point changes (at most
+    ``best_of_rounds``)."""
     changed_per_round = []
     for _ in range(spec.build.best_of_rounds):
         changed = 0
-        for i, chunk in enumerate(plan.chunks):
-            left, right = neighbours_of_chunk(spec, chunk, records)
-            new, n = run(chunk, [records[f] for f in chunk], left, right)
+        for i, line in enumerate(plan.lines):
+            new, n = run(line, [records[f] for f in line], None, None)
             for rec in new:
                 records[rec.flat] = rec
             changed += n
             if progress:
-                progress("best_of", i + 1, len(plan.chunks))
+                progress("best_of", i + 1, len(plan.lines))
         changed_per_round.append(changed)
         if changed == 0:
             break

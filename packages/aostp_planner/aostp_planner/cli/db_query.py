@@ -1,0 +1,143 @@
+"""``aostp db lookup`` and ``aostp db jumps``: query a database and measure its quality."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import time
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from aostp_planner.errors import InputError
+
+
+def _finite(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError as exc:
+        raise argparse.ArgumentTypeError(f"not a number: {text!r}") from exc
+    if not math.isfinite(value):
+        raise argparse.ArgumentTypeError(f"not a finite number: {text!r}")
+    return value
+
+
+def register_query(sub: Any) -> None:
+    look = sub.add_parser("lookup", help="answer one query from a database (JSON)")
+    look.add_argument("--scenario", type=int, required=True, choices=(2, 4, 5, 6, 7))
+    look.add_argument("--mass", type=_finite)
+    look.add_argument("--mean", type=_finite)
+    look.add_argument("--sigma", type=_finite)
+    look.add_argument("--target", type=_finite, nargs=3, metavar=("Q1", "Q2", "Q3"))
+    look.add_argument("--start-state", type=_finite, nargs=6,
+                      metavar=("Q1", "Q2", "Q3", "QD1", "QD2", "QD3"),
+                      help="stage 1: measured angles [rad] and velocities [rad/s] at t_1 "
+                      "(default: theta_0R at t_1)")
+    look.add_argument("--repeat", type=int, default=1, help="measure latency over N calls")
+    look.add_argument("--no-solve", action="store_true", help="never fall back to a solve")
+    look.add_argument("--path", type=Path, default=None)
+    look.add_argument("--json", action="store_true", help="JSON output (the default)")
+    look.set_defaults(func=run_lookup)
+
+    jumps = sub.add_parser("jumps", help="jump heights (Tables 9.1-9.5) and off-grid error")
+    jumps.add_argument("--scenario", type=int, required=True, choices=(2, 4, 5, 6, 7))
+    jumps.add_argument("--offgrid", type=int, default=20, help="random off-grid points")
+    jumps.add_argument("--seed", type=int, default=0)
+    jumps.add_argument("--inside-limit", type=int, default=None,
+                       help="at most this many singular intervals are re-solved")
+    jumps.add_argument("--path", type=Path, default=None)
+    jumps.add_argument("--json", action="store_true")
+    jumps.set_defaults(func=run_jumps)
+
+
+def _query_values(args: argparse.Namespace, db) -> dict[str, float]:
+    names = db.spec.axis_names
+    values: dict[str, float] = {}
+    if "mass" in names:
+        if args.mass is None:
+            raise InputError("scenario 2 needs --mass")
+        values["mass"] = args.mass
+    if "mass_mean" in names:
+        if args.mean is None or args.sigma is None:
+            raise InputError(f"scenario {db.spec.scenario} needs --mean and --sigma")
+        values["mass_mean"], values["mass_sigma"] = args.mean, args.sigma
+    if "theta_f1" in names:
+        if args.target is None:
+            raise InputError(f"scenario {db.spec.scenario} needs --target Q1 Q2 Q3")
+        values.update({f"theta_f{i + 1}": v for i, v in enumerate(args.target)})
+    return values
+
+
+def _start(args: argparse.Namespace, db):
+    if args.start_state is None:
+        return None
+    if db.spec.stage != 1:
+        raise InputError("--start-state applies to the stage-1 databases (5, 6)")
+    from dataclasses import replace
+
+    ref = db.start_state()
+    return replace(ref, theta=tuple(args.start_state[:3]), thetadot=tuple(args.start_state[3:]))
+
+
+def run_lookup(args: argparse.Namespace) -> int:
+    from aostp_planner.database.lookup import TrajectoryDatabase
+
+    if args.repeat < 1:
+        raise InputError(f"--repeat must be >= 1, got {args.repeat}")
+    db = TrajectoryDatabase.load(args.scenario, path=args.path)
+    values = _query_values(args, db)
+    start = _start(args, db)
+    latencies = []
+    result = None
+    for _ in range(args.repeat):
+        t = time.perf_counter()
+        result = db.lookup(values, start=start, allow_solve=not args.no_solve)
+        latencies.append(time.perf_counter() - t)
+    assert result is not None
+    if result.method == "out_of_range":
+        raise InputError(result.reason)
+    gamma = result.trajectory.gamma.tolist() if result.trajectory is not None else None
+    check = result.check
+    out = {
+        "scenario": args.scenario,
+        "method": result.method,
+        "verified": result.verified,
+        "singular": result.singular,
+        "reason": result.reason,
+        "gamma": gamma,
+        "verification": {
+            "max_violation": check.max_violation if check else None,
+            "objective": check.objective if check else None,
+            "t_f": (result.input.start.t + check.duration) if check else None,
+        },
+        "latency_us": {"median": float(np.median(latencies) * 1e6),
+                       "p99": float(np.percentile(latencies, 99) * 1e6),
+                       "calls": len(latencies)},
+    }
+    print(json.dumps(out, indent=None if args.json else 2))
+    return 0 if result.verified or result.method in ("reference", "keep_previous") else 1
+
+
+def run_jumps(args: argparse.Namespace) -> int:
+    from aostp_planner.database.jumps import jump_report
+    from aostp_planner.database.lookup import TrajectoryDatabase
+
+    db = TrajectoryDatabase.load(args.scenario, path=args.path)
+    report = jump_report(db, offgrid_points=args.offgrid, seed=args.seed,
+                         inside_limit=args.inside_limit)
+    if args.json:
+        print(json.dumps(report))
+        return 0
+    print(f"scenario {report['scenario']}: {report['singular_intervals']} of "
+          f"{report['intervals']} intervals singular; verified fraction "
+          f"{100 * report['verified_fraction']:.2f} %")
+    print(f"{'':>10} {'coeff rel':>10} {'theta rad':>10} {'thd rad/s':>10} {'A m':>10} "
+          f"{'Adot m/s':>10} {'n':>6}")
+    for block in ("outside", "inside", "offgrid"):
+        b = report[block]
+        print(f"{block:>10} {b['coeff_rel_max']:10.4f} {b['theta_abs_rad']:10.5f} "
+              f"{b['thetadot_abs_radps']:10.5f} {b['A_abs_m']:10.5f} {b['Adot_abs_mps']:10.5f} "
+              f"{b['count']:6d}")
+    return 0

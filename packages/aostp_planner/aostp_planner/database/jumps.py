@@ -1,0 +1,159 @@
+"""Approximation quality of a database (chapter 9, Tables 9.1-9.5), and its real error.
+
+Outside singularity intervals, as the dissertation does: every grid point is approximated
+from its left neighbour along the direction axis (order per the decision criterion) and
+compared with its stored optimum: the largest relative coefficient jump (9.1)-(9.7) and the
+largest differences over time of the joint angles, velocities, TCP position and TCP
+velocity (9.8)-(9.23). Inside singularity intervals the figure is the error of what the
+planner actually does there: the lookup at the interval's midpoint (its verified neighbour
+choice, or the fallback) against a true optimum at the midpoint. ``offgrid`` compares the
+lookup with true solves at random points between the nodes, the approximation error the
+dissertation could not measure.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from aostp_planner.database.lookup import TrajectoryDatabase
+from aostp_planner.model.kinematics import tcp_position, tcp_velocity
+from aostp_planner.problem import coefficients
+from aostp_planner.solve import Solution
+from aostp_planner.trajectory import Trajectory
+
+FIELDS = ("coeff_rel_max", "theta_abs_rad", "thetadot_abs_radps", "A_abs_m", "Adot_abs_mps")
+_SAMPLES = 400
+
+
+@dataclass
+class JumpBlock:
+    """Maxima of the five jump heights over a set of comparisons."""
+
+    coeff_rel_max: float = 0.0
+    theta_abs_rad: float = 0.0
+    thetadot_abs_radps: float = 0.0
+    A_abs_m: float = 0.0
+    Adot_abs_mps: float = 0.0
+    count: int = 0
+
+    def add(self, jumps: dict[str, float]) -> None:
+        for key in FIELDS:
+            setattr(self, key, max(getattr(self, key), jumps[key]))
+        self.count += 1
+
+    def as_dict(self) -> dict[str, float]:
+        out = {k: float(getattr(self, k)) for k in FIELDS}
+        out["count"] = self.count
+        return out
+
+
+def compare(db: TrajectoryDatabase, x_true: np.ndarray, x_approx: np.ndarray,
+            values: dict[str, float]) -> dict[str, float]:
+    """Jump heights between two coefficient vectors for the same input."""
+    inp = db.input_for(values)
+    p = inp.parameter_vector(db.config.problem.k_t, db.config.problem.k_e)
+    trajs = []
+    for x in (x_true, x_approx):
+        gb, gt = coefficients(db.verifier.basis, x, p)
+        trajs.append(Trajectory(gb, gt, inp.start.t, inp.start.s, db.config))
+    t_end = max(t.t_end for t in trajs)
+    times = np.linspace(inp.start.t, t_end, _SAMPLES)
+    states = []
+    robot = db.config.robot
+    for traj in trajs:
+        th, qd, _ = traj.kinematic_state(times)
+        states.append((th, qd, tcp_position(robot, th), tcp_velocity(robot, th, qd)))
+    (th1, qd1, a1, v1), (th2, qd2, a2, v2) = states
+    denom = np.maximum(np.abs(x_true), 1e-12)
+    return {
+        "coeff_rel_max": float(np.max(np.abs(x_true - x_approx) / denom)),
+        "theta_abs_rad": float(np.max(np.abs(th1 - th2))),
+        "thetadot_abs_radps": float(np.max(np.abs(qd1 - qd2))),
+        "A_abs_m": float(np.max(np.linalg.norm(a1 - a2, axis=0))),
+        "Adot_abs_mps": float(np.max(np.linalg.norm(v1 - v2, axis=0))),
+    }
+
+
+def _line_nodes(db: TrajectoryDatabase) -> list[np.ndarray]:
+    return db.spec.lines()
+
+
+def _values(db: TrajectoryDatabase, flat: int) -> dict[str, float]:
+    return dict(zip(db.spec.axis_names, (float(v) for v in db.contents.inputs[flat]),
+                    strict=True))
+
+
+def _true_solution(db: TrajectoryDatabase, values: dict[str, float],
+                   seeds: list[int]) -> Solution | None:
+    """Best verified optimum at a query, warm from the stored neighbours."""
+    inp = db.input_for(values)
+    best = None
+    for node in seeds:
+        warm = db._stored_solution(node, inp)
+        if warm is None:
+            continue
+        sol = db.solver.solve(inp, warm=warm)
+        if sol.verified and (best is None or sol.objective < best.objective):
+            best = sol
+    return best
+
+
+def jump_report(db: TrajectoryDatabase, offgrid_points: int = 20, seed: int = 0,
+                inside_limit: int | None = None) -> dict[str, object]:
+    """Tables 9.1-9.5 (outside/inside) plus the off-grid error and the verified fraction."""
+    c = db.contents
+    d = db.spec.direction_index
+    outside, inside, offgrid = JumpBlock(), JumpBlock(), JumpBlock()
+    verified = total = 0
+    inside_done = 0
+    for line in _line_nodes(db):
+        for k in range(len(line) - 1):
+            left, right = int(line[k]), int(line[k + 1])
+            if c.status[left] != 0 or c.status[right] != 0:
+                continue
+            idx = list(np.unravel_index(left, db.spec.shape))
+            key = db._interval_key(idx)
+            mid = {n: 0.5 * (a + b) for n, a, b in zip(db.spec.axis_names, c.inputs[left],
+                                                       c.inputs[right], strict=True)}
+            result = db.lookup(mid, allow_solve=False)
+            total += 1
+            verified += result.verified and result.method not in ("solve", "reference",
+                                                                  "keep_previous")
+            if not db.singular[key]:
+                x_approx = db.predict(left, _values(db, right), db.first_left[key])
+                outside.add(compare(db, c.x[right], x_approx, _values(db, right)))
+            elif inside_limit is None or inside_done < inside_limit:
+                truth = _true_solution(db, mid, [left, right])
+                answer = result if result.verified else db.lookup(mid)
+                if truth is not None and answer.x is not None:
+                    inside.add(compare(db, truth.x, answer.x, mid))
+                    inside_done += 1
+    rng = np.random.default_rng(seed)
+    for _ in range(offgrid_points):
+        values = {}
+        for axis in db.spec.axes:
+            values[axis.name] = float(rng.uniform(axis.start, axis.stop))
+        result = db.lookup(values)
+        idx = db._locate(values)
+        if isinstance(idx, str) or result.x is None:
+            continue
+        nodes = [db._flat(idx[0])]
+        right_idx = list(idx[0])
+        right_idx[d] += 1
+        nodes.append(db._flat(right_idx))
+        truth = _true_solution(db, values, nodes)
+        if truth is not None:
+            offgrid.add(compare(db, truth.x, result.x, values))
+    counts = db.singularity_counts()
+    return {
+        "scenario": db.spec.scenario,
+        "singular_intervals": counts["total"],
+        "intervals": counts["intervals"],
+        "singular_per_line": counts["per_line"],
+        "verified_fraction": verified / max(total, 1),
+        "outside": outside.as_dict(),
+        "inside": inside.as_dict(),
+        "offgrid": offgrid.as_dict(),
+    }
