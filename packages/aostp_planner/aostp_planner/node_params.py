@@ -69,3 +69,35 @@ def run_node(name: str, factory: Callable[[], Any], spin: Callable[[Any], int] |
             node.destroy_node()
         rclpy.try_shutdown()
     return code
+
+
+def parse_fault_schedule(text: str, kinds: Sequence[str], name: str = "faults") -> dict[int, str]:
+    """``"3:nan,5:withhold"`` -> {3: "nan", 5: "withhold"} (bag numbers from 1).
+
+    A test and soak option of the cell's nodes: the n-th bag this node handles gets the fault.
+    ParameterError (naming ``name``) on a malformed item, a bag number < 1, a repeated bag or
+    a kind not in ``kinds``.
+    """
+    schedule: dict[int, str] = {}
+    for item in (part.strip() for part in str(text).split(",")):
+        if not item:
+            continue
+        number, sep, kind = item.partition(":")
+        if not sep or not number.strip().isdigit() or int(number) < 1:
+            raise ParameterError(f"parameter '{name}' must be 'BAG:KIND,...' with BAG >= 1, "
+                                 f"got item {item!r}")
+        kind = kind.strip()
+        if kind not in kinds:
+            raise ParameterError(f"parameter '{name}': fault {kind!r} (item {item!r}) is not "
+                                 f"one of {list(kinds)}")
+        if int(number) in schedule:
+            raise ParameterError(f"parameter '{name}': bag {int(number)} has two faults")
+        schedule[int(number)] = kind
+    return schedule
+
+
+def declare_faults(node: Any, kinds: Sequence[str]) -> dict[int, str]:
+    """Declare the string parameter ``faults`` (test/soak fault schedule) and parse it."""
+    text = declare(node, "faults", "", "test/soak fault schedule 'BAG:KIND,...' (bags from 1); "
+                   f"kinds: {', '.join(kinds)}; '' = none")
+    return parse_fault_schedule(text, kinds)

@@ -434,9 +434,11 @@ def _node_class() -> type:
                 "tag_number": msg.tag_number, "valid": msg.valid,
                 "weight_known": msg.weight_known, "weight_kg": msg.weight_kg,
                 "category": msg.category, "reject_reason": msg.reject_reason})
-            if note and self.params.scenario in (1, 2) or "manual handling" in note:
+            if note and (self.params.scenario in (1, 2) or "manual handling" in note
+                         or "duplicate" in note):
                 self._diagnose(DiagnosticStatus.WARN, f"tag {msg.tag_number}: {note}",
                                tag=msg.tag_number)
+                self.get_logger().warning(f"tag {msg.tag_number}: {note}")
 
         def _on_flight(self, msg: Any) -> None:
             note = self.service.on_flight_stats(msg.mean_kg, msg.stddev_kg, msg.sample_count,

@@ -78,6 +78,8 @@ LOOKUP_METHODS = {
 SCENARIOS = (1, 2, 3, 4, 5, 6, 7)
 DB_SCENARIOS = (2, 4, 5, 6, 7)
 PRINCIPLE_2 = "keeping theta_0R (principle 2)"
+FINISHED_TAGS_KEPT = 10000
+"""How many finished tags the planner remembers (to ignore their late duplicate BSMs)."""
 #: Verdicts of a /planner/status message about one tag (see :func:`status_text`).
 VERDICT_REFERENCE = "reference"
 VERDICT_NO_CORRECTION = "no correction"
@@ -165,6 +167,7 @@ class BagRecord:
     correction_note: str = ""
     stage0: PlanOutcome | None = None
     stage1: PlanOutcome | None = None
+    bsm_count: int = 0                         # BSMs seen for this tag (> 1: duplicates)
 
 
 @dataclass
@@ -222,6 +225,7 @@ class PlannerService:
         self.grids = grids
         self._lock = threading.RLock()
         self.bags: dict[str, BagRecord] = {}
+        self._finished: dict[str, None] = {}     # tags of finished bags, oldest first
         self.counters = Counters()
         self.flight: tuple[float, float, int, str] = (self.prior.mean, self.prior.sigma, 0,
                                                       "category_prior")
@@ -283,9 +287,13 @@ class PlannerService:
         return bag
 
     def forget(self, tag: str) -> None:
-        """Drop what is kept about a finished bag."""
+        """Drop what is kept about a finished bag (its tag is remembered, bounded)."""
         with self._lock:
             self.bags.pop(tag, None)
+            if tag not in self._finished:
+                self._finished[tag] = None
+                while len(self._finished) > FINISHED_TAGS_KEPT:
+                    del self._finished[next(iter(self._finished))]
 
     # -- inputs -------------------------------------------------------------------------------
     def on_bsm(self, fields: dict[str, Any]) -> str:
@@ -298,9 +306,26 @@ class PlannerService:
         if not tag:
             return "bsm without tag number ignored"
         with self._lock:
-            bag = self._bag(tag)
-            bag.category = int(fields.get("category", 0) or 0)
             weight = fields.get("weight_kg")
+            heavy = (bool(fields.get("valid", True)) and bool(fields.get("weight_known"))
+                     and _finite(weight) and weight > self.limits.max_mass_kg)
+            if tag in self._finished:
+                return f"duplicate bsm for tag {tag} ignored: the bag was already handled"
+            bag = self._bag(tag)
+            bag.bsm_count += 1
+            if bag.bsm_count > 1:
+                # A repeated tag number: the first announcement stands (a later, possibly
+                # malformed, message must not erase what is known) - except that a heavy
+                # weight in any of them sends the bag to manual handling (conservative).
+                if heavy:
+                    bag.weight_kg = float(weight)
+                    bag.weight_note = (f"duplicate bsm: weight {weight:g} kg above the cell "
+                                       f"limit {self.limits.max_mass_kg:g} kg: manual handling")
+                    bag.cached = None
+                    return bag.weight_note
+                return (f"duplicate bsm for tag {tag} ignored: the first announcement stands"
+                        + (f" ({bag.weight_note})" if bag.weight_note else ""))
+            bag.category = int(fields.get("category", 0) or 0)
             if not fields.get("valid", True):
                 bag.weight_kg, bag.weight_note = None, (
                     f"bsm rejected ({fields.get('reject_reason') or 'invalid'})")

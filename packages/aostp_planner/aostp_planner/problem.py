@@ -22,7 +22,7 @@ Formulation choices (see docs/aostp-formulation.md):
 from __future__ import annotations
 
 from dataclasses import dataclass
-from functools import cached_property
+from functools import cached_property, lru_cache
 from statistics import NormalDist
 
 import casadi as ca
@@ -113,6 +113,11 @@ class PlanningInput:
         )
 
 
+@lru_cache(maxsize=8)
+def _start_slope(basis: BSplineBasis) -> float:
+    return float(basis.evaluate(0.0, 1)[0, 1])
+
+
 def coefficients(basis: BSplineBasis, x: ca.SX | np.ndarray, p: ca.SX | np.ndarray):
     """The full coefficient matrices from free variables and parameters, (7.3)-(7.13).
 
@@ -120,7 +125,7 @@ def coefficients(basis: BSplineBasis, x: ca.SX | np.ndarray, p: ca.SX | np.ndarr
     """
     K = basis.size
     symbolic = isinstance(x, (ca.SX, ca.MX)) or isinstance(p, (ca.SX, ca.MX))
-    d0 = float(basis.evaluate(0.0, 1)[0, 1])  # B'_2(0) = -B'_1(0) = 16
+    d0 = _start_slope(basis)  # B'_2(0) = -B'_1(0) = 16
     c = 1.0 / (1.0 - p[P_INDEX["s_j"]])
     beta_j = p[P_INDEX["beta_j"]]
     n_beta = K - 2

@@ -120,6 +120,11 @@ class TrajectoryDatabase:
         self._values = [a.values for a in spec.axes]
         self._d = spec.direction_index
         self._sens_index = {name: i for i, name in enumerate(spec.sensitivities)}
+        self._axes = [(a.name, a.start, a.step, a.size) for a in spec.axes]
+        sens_axes = [(k, self._sens_index[a.name]) for k, a in enumerate(spec.axes)
+                     if a.name in self._sens_index]
+        self._sens_pos = np.array([k for k, _ in sens_axes], dtype=int)
+        self._sens_cols = np.array([col for _, col in sens_axes], dtype=int)
         self._compute_criteria()
         prob = config.problem
         self._k = (prob.k_t, prob.k_e)
@@ -210,21 +215,20 @@ class TrajectoryDatabase:
         """Grid indices of the interval's left node (nearest in cross axes) and the fraction."""
         idx: list[int] = []
         frac = 0.0
-        for k, axis in enumerate(self.spec.axes):
-            v = values.get(axis.name)
+        for k, (name, start, step, size) in enumerate(self._axes):
+            v = values.get(name)
             if v is None or not math.isfinite(v):
-                return f"{axis.name} missing or not finite: {v}"
-            pos = (v - axis.start) / axis.step
-            tol = 1e-9
-            if pos < -tol or pos > axis.size - 1 + tol:
-                return (f"{axis.name} = {v} lies outside the database range "
-                        f"[{axis.start}, {axis.stop}]")
+                return f"{name} missing or not finite: {v}"
+            pos = (v - start) / step
+            if pos < -1e-9 or pos > size - 1 + 1e-9:
+                return (f"{name} = {v} lies outside the database range "
+                        f"[{start}, {start + step * (size - 1):.6g}]")
             if k == self._d:
-                eta = int(min(max(math.floor(pos), 0), axis.size - 2))
+                eta = int(min(max(math.floor(pos), 0), size - 2))
                 frac = pos - eta
                 idx.append(eta)
             else:
-                idx.append(int(min(max(round(pos), 0), axis.size - 1)))
+                idx.append(int(min(max(round(pos), 0), size - 1)))
         return idx, frac
 
     def _flat(self, idx: list[int]) -> int:
@@ -237,11 +241,9 @@ class TrajectoryDatabase:
     def predict(self, node: int, values: dict[str, float], flags: np.ndarray) -> np.ndarray:
         """x at the query by (8.49)-(8.54) from a node: first order where flags says so."""
         c = self.contents
-        point = c.inputs[node]
-        dp = np.array([values[a.name] - point[k] for k, a in enumerate(self.spec.axes)
-                       if a.name in self._sens_index])
-        cols = [self._sens_index[a.name] for a in self.spec.axes if a.name in self._sens_index]
-        correction = c.jacobian[node][:, cols] @ dp
+        query = np.array([values[self._axes[k][0]] for k in self._sens_pos])
+        dp = query - c.inputs[node, self._sens_pos]
+        correction = c.jacobian[node][:, self._sens_cols] @ dp
         return c.x[node] + np.where(flags, correction, 0.0)
 
     def _candidate(self, inp: PlanningInput, x: np.ndarray) -> QuickCheck:

@@ -112,11 +112,15 @@ def _link_constants(p: RobotParameters) -> dict[str, float]:
     }
 
 
+def _trig(q: Any) -> tuple[Any, Any, Any, Any, Any, Any]:
+    """(sin q2, cos q2, sin q3, cos q3, sin(q2+q3), cos(q2+q3))."""
+    return (_sin(q[1]), _cos(q[1]), _sin(q[2]), _cos(q[2]), _sin(q[1] + q[2]),
+            _cos(q[1] + q[2]))
+
+
 def full_terms(p: RobotParameters, q: Any, m: Any) -> DynamicsTerms:
     """(4.17)-(4.29): the coefficients of the full model for payload mass m [kg]."""
-    s2, c2 = _sin(q[1]), _cos(q[1])
-    s3, c3 = _sin(q[2]), _cos(q[2])
-    s23, c23 = _sin(q[1] + q[2]), _cos(q[1] + q[2])
+    s2, c2, s3, c3, s23, c23 = _trig(q)
     s2x, _, s2z = p.s2
     s3x, _, s3z = p.s3
     a3, a4, g = p.a3, p.a4, p.g
@@ -156,11 +160,9 @@ def full_terms(p: RobotParameters, q: Any, m: Any) -> DynamicsTerms:
     return DynamicsTerms(J11, J12, J13, J22, J23, J33, G1, G2, G3, G4, G5, chi2, chi3)
 
 
-def mass_free_terms(p: RobotParameters, q: Any) -> DynamicsTerms:
+def mass_free_terms(p: RobotParameters, q: Any, trig: tuple | None = None) -> DynamicsTerms:
     """(4.36)-(4.48): the coefficients of tau0, Gamma_01 corrected (spec 3.6 item 1)."""
-    s2, c2 = _sin(q[1]), _cos(q[1])
-    s3, c3 = _sin(q[2]), _cos(q[2])
-    s23, c23 = _sin(q[1] + q[2]), _cos(q[1] + q[2])
+    s2, c2, s3, c3, s23, c23 = trig if trig is not None else _trig(q)
     s2x, _, s2z = p.s2
     s3x, _, s3z = p.s3
     a3, g = p.a3, p.g
@@ -191,14 +193,13 @@ def mass_free_terms(p: RobotParameters, q: Any) -> DynamicsTerms:
     return DynamicsTerms(J11, J12, J13, J22, J23, J33, G1, G2, G3, G4, G5, chi2, chi3)
 
 
-def mass_coefficient_terms(p: RobotParameters, q: Any) -> DynamicsTerms:
+def mass_coefficient_terms(p: RobotParameters, q: Any,
+                           trig: tuple | None = None) -> DynamicsTerms:
     """(4.52)-(4.64): the coefficients of tau1 (Gamma_13 = Gamma_14 = 0, J_112 = J_113 = 0).
 
     (4.49) as printed uses Gamma_4 where Gamma_14 = 0 belongs (spec 3.6 item 2).
     """
-    s2, c2 = _sin(q[1]), _cos(q[1])
-    s3, c3 = _sin(q[2]), _cos(q[2])
-    s23, c23 = _sin(q[1] + q[2]), _cos(q[1] + q[2])
+    s2, c2, s3, c3, s23, c23 = trig if trig is not None else _trig(q)
     a3, a4, g = p.a3, p.a4, p.g
     zero = 0.0 * s2
     arm = a3 * s2 + a4 * s23
@@ -235,8 +236,9 @@ def inverse_dynamics(p: RobotParameters, q: Any, qd: Any, qdd: Any, m: Any) -> A
 
 def torque_split(p: RobotParameters, q: Any, qd: Any, qdd: Any) -> tuple[Any, Any]:
     """(tau0, tau1) of tau = tau0 + m tau1, (4.30)-(4.64) [N m, N m/kg]."""
-    tau0 = _stack(mass_free_terms(p, q).torque(qd, qdd))
-    tau1 = _stack(mass_coefficient_terms(p, q).torque(qd, qdd))
+    trig = _trig(q)
+    tau0 = _stack(mass_free_terms(p, q, trig).torque(qd, qdd))
+    tau1 = _stack(mass_coefficient_terms(p, q, trig).torque(qd, qdd))
     return tau0, tau1
 
 
