@@ -168,6 +168,23 @@ if ! up_to_date solver "$solver_hash"; then
     stamp solver "$solver_hash"
 fi
 
+# --- 7. Debian chromium for the headless-browser test of `aostp report` --------------------
+# Only when the binary is missing; needs root and apt-get (CI runs as root). Without them the
+# test skips itself with the reason, and this prints how to install it.
+if ! command -v chromium >/dev/null 2>&1; then
+    if [[ "$(id -u)" == "0" ]] && command -v apt-get >/dev/null 2>&1; then
+        say "installing chromium (apt-get) for the report's headless-browser test"
+        log="$BUILD/apt-chromium.log"
+        : >"$log"
+        run_logged "$log" "apt-get update" apt-get update
+        run_logged "$log" "installing chromium" \
+            env DEBIAN_FRONTEND=noninteractive apt-get install -y chromium
+    else
+        echo "bootstrap: note: chromium is missing (the report's browser test will be skipped);" \
+            "install it with: sudo apt-get install chromium" >&2
+    fi
+fi
+
 if ((did_something)); then
     say "done in ${SECONDS} s"
 fi

@@ -137,7 +137,7 @@ def run_jumps(args: argparse.Namespace) -> int:
           f"{'Adot m/s':>10} {'n':>6}")
     for block in ("outside", "inside", "offgrid"):
         b = report[block]
-        print(f"{block:>10} {b['coeff_rel_max']:10.4f} {b['theta_abs_rad']:10.5f} "
-              f"{b['thetadot_abs_radps']:10.5f} {b['A_abs_m']:10.5f} {b['Adot_abs_mps']:10.5f} "
+        print(f"{block:>10} {b['coeff_rel_max']:10.2e} {b['theta_abs_rad']:10.2e} "
+              f"{b['thetadot_abs_radps']:10.2e} {b['A_abs_m']:10.2e} {b['Adot_abs_mps']:10.2e} "
               f"{b['count']:6d}")
     return 0
