@@ -71,6 +71,7 @@ def test_scenario1_solved_at_bsm_and_cached(services) -> None:
 def test_scenario1_without_usable_weight_plans_on_prior(services, weight, valid, note) -> None:
     svc = services(1)
     tag = "0220000009"
+    svc.bags.pop(tag, None)   # a fresh bag per case (repeated BSMs of a tag are duplicates)
     fields = _bsm(tag, weight, valid)
     if weight is not None:
         fields["weight_known"] = True

@@ -9,6 +9,12 @@ estimator; NaN/inf samples are rejected by it and counted).
 (b) Flight statistics: valid BSM weights (each tag once) update :class:`FlightStatistics`;
 a MassDistribution is published (transient local) at start-up (the prior) and whenever it
 moved by more than the threshold.
+
+Fault injection (tests, soak): ``faults`` = ``"BAG:KIND,..."`` (BAG counts AT_PICKUP events from
+1, i.e. the cell's bag number): ``nan`` / ``inf`` (mean), ``negative_se`` / ``huge_se``
+(standard error -0.1 / 1e6 kg), ``wrong_tag`` (another tag number), ``withhold`` (no estimate
+for that bag), ``late`` (published with a stamp after t_0 + t_1, once the first joint state >=
+t_0 + t_1 + 0.05 s is in).
 """
 
 from __future__ import annotations
@@ -26,7 +32,11 @@ from aostp_estimator.flight_statistics import FlightStatistics
 from aostp_estimator.mass_estimator import PayloadMassEstimator
 from aostp_msgs.msg import BagEvent, BaggageSourceMessage, MassDistribution, MassEstimate
 from aostp_planner import topics
-from aostp_planner.node_params import ParameterError, declare, run_node
+from aostp_planner.node_params import ParameterError, declare, declare_faults, run_node
+
+FAULT_KINDS = ("nan", "inf", "negative_se", "huge_se", "wrong_tag", "withhold", "late")
+LATE_BY_S = 0.05
+"""A ``late`` estimate is published this long after t_0 + t_1, s."""
 
 
 def _seconds(stamp) -> float:
@@ -60,6 +70,10 @@ class EstimatorNode(Node):
         if self.delta >= self.t_1:
             raise ParameterError(f"parameter 'delta' must be < t_1 = {self.t_1}, "
                                  f"got {self.delta}")
+        self.faults = declare_faults(self, FAULT_KINDS)
+        self.at_pickup = 0
+        self.fault_of: dict[str, str] = {}
+        self.fault = ""
         self.estimator = PayloadMassEstimator(dataclasses.replace(me, window_samples=window))
         self.stats = FlightStatistics(cfg.flight_statistics)
         self.seen_tags: set[str] = set()
@@ -84,9 +98,14 @@ class EstimatorNode(Node):
 
     # -- (a) mass ---------------------------------------------------------------------------
     def _on_event(self, msg: BagEvent) -> None:
+        if msg.event == BagEvent.AT_PICKUP:
+            self.at_pickup += 1
+            if self.at_pickup in self.faults:
+                self.fault_of[msg.tag_number] = self.faults[self.at_pickup]
         if msg.event != BagEvent.PICKED:
             return
         self.tag, self.t0, self.published = msg.tag_number, _seconds(msg.stamp), False
+        self.fault = self.fault_of.pop(msg.tag_number, "")
         self.estimator.reset()
         for sample in [s for s in self.recent if s[0] >= self.t0 - 1e-9]:
             self._feed(*sample)
@@ -107,7 +126,15 @@ class EstimatorNode(Node):
         if self.published:
             return
         self.estimator.update(t - self.t0, q, qd, tau)   # rejects NaN/inf and wrong shapes
-        if t >= self.t0 + self.t_1 - self.delta - 1e-9:
+        due = self.t0 + self.t_1 - self.delta
+        if self.fault == "late":
+            due = self.t0 + self.t_1 + LATE_BY_S
+        if t >= due - 1e-9:
+            if self.fault == "withhold":
+                self.published = True
+                self._diagnose(DiagnosticStatus.WARN, f"fault injected: estimate for {self.tag} "
+                               "withheld")
+                return
             self._publish_estimate()
 
     def _publish_estimate(self) -> None:
@@ -118,12 +145,31 @@ class EstimatorNode(Node):
                            elapsed_since_t0_s=self.t_1, sample_count=est.samples,
                            valid=est.valid)
         msg.header.stamp = self.get_clock().now().to_msg()
+        if self.fault:
+            self._inject(msg)
         self.pub_mass.publish(msg)
         self.published = True
         if not est.valid or est.rejected:
             self._diagnose(DiagnosticStatus.WARN if not est.valid else DiagnosticStatus.OK,
                            f"estimate for {self.tag}: {est.reason}, {est.rejected} samples "
                            "rejected")
+
+    def _inject(self, msg: MassEstimate) -> None:
+        """Apply this bag's injected fault to its estimate (tests, soak)."""
+        f = self.fault
+        if f == "nan":
+            msg.mean_kg = float("nan")
+        elif f == "inf":
+            msg.mean_kg = float("inf")
+        elif f == "negative_se":
+            msg.standard_error_kg = -0.1
+        elif f == "huge_se":
+            msg.standard_error_kg = 1e6
+        elif f == "wrong_tag":
+            msg.tag_number = "0000000000"
+        elif f == "late":
+            msg.header.stamp = _to_time(self.t0 + self.t_1 + LATE_BY_S)
+        self._diagnose(DiagnosticStatus.WARN, f"fault injected: {f} estimate for {self.tag}")
 
     # -- (b) flight statistics ---------------------------------------------------------------------
     def _on_bsm(self, msg: BaggageSourceMessage) -> None:

@@ -168,6 +168,7 @@ class CellRuntime:
         self.queue: deque[tuple[str, float]] = deque()
         self.queued: set[str] = set()
         self.bag: _Bag | None = None
+        self.hold_intake = False   # True: no new bag is taken (the planner is lost)
         self.bags_done = 0
         self.ticks = 0
         self._phase_t0 = float(t_start)
@@ -225,7 +226,8 @@ class CellRuntime:
         if stage == 0 and bag.phase == "pickup":
             try:
                 bag.stage0 = check_reference(msg, config=self.config, tag_number=bag.tag,
-                                             stage=0, theta_start=self.plant.state.q)
+                                             stage=0, theta_start=self.plant.state.q,
+                                             not_before_s=self.now - 0.5 * self.dt)
                 bag.stage0_rejection = ""
                 return "stage 0 accepted"
             except ReferenceRejected as exc:
@@ -240,7 +242,8 @@ class CellRuntime:
             try:
                 bag.stage1 = check_reference(msg, config=self.config, tag_number=bag.tag,
                                              stage=1, theta_start=th[:, 0],
-                                             thetadot_start=qd[:, 0], start_time_s=bag.t1)
+                                             thetadot_start=qd[:, 0], start_time_s=bag.t1,
+                                             not_before_s=self.now - 0.5 * self.dt)
                 bag.stage1_decided = True
                 return "stage 1 accepted"
             except ReferenceRejected as exc:
@@ -360,7 +363,7 @@ class CellRuntime:
     # -- the sequence ------------------------------------------------------------------------------
     def _sequence(self, events: list[Event], reports: list[BagReport]) -> None:
         if self.bag is None:
-            if not self.queue:
+            if not self.queue or self.hold_intake:
                 return
             tag, mass = self.queue.popleft()
             self.bag = _Bag(tag, mass, self.now)

@@ -8,6 +8,14 @@ truncated normal when the BSM carries none). A malformed file message is reporte
 /diagnostics with its reason and published with valid=false and weight unknown; it gets a
 bag (and a truth) only if a 10-digit tag can be read from its .N/ element. Paced by
 ``interval_s`` on the node clock (sim time if use_sim_time), 0 = all at once.
+
+Fault injection (tests, soak): ``faults`` = ``"BAG:KIND,..."`` changes the n-th generated bag:
+``malformed`` (garbled .W/ element), ``truncated`` (text cut after .N/, no ENDBSM),
+``non_ascii`` (garbage bytes in .P/), ``duplicate`` (an extra, valid BSM repeating the previous
+bag's tag number with another weight is published before this bag's), ``heavy`` (a bag of
+17-25 kg weighed at check-in: the BSM carries its weight in every scenario), ``absurd_mass``
+(true mass 60 kg while the BSM says what the flight generator drew: the controller must stop
+protectively), ``pounds`` (weight given in pounds, ``.W/L/``), ``absent_weight`` (no .W/).
 """
 
 from __future__ import annotations
@@ -22,8 +30,8 @@ from rclpy.node import Node
 
 from aostp_msgs.msg import BaggageSourceMessage, BagTruth
 from aostp_planner import topics
-from aostp_planner.node_params import ParameterError, declare, run_node
-from baggage_cell_sim.bsm import parse_bsm_stream
+from aostp_planner.node_params import ParameterError, declare, declare_faults, run_node
+from baggage_cell_sim.bsm import encode_bsm, parse_bsm_stream
 from baggage_cell_sim.flights import (
     bsm_for_bag,
     default_checkin_config,
@@ -33,6 +41,10 @@ from baggage_cell_sim.flights import (
 )
 
 _TAG_RE = re.compile(r"\.N/([0-9]{10})")
+
+FAULT_KINDS = ("malformed", "truncated", "non_ascii", "duplicate", "heavy", "absurd_mass",
+               "pounds", "absent_weight")
+ABSURD_MASS_KG = 60.0
 
 
 class CheckinNode(Node):
@@ -50,6 +62,10 @@ class CheckinNode(Node):
         interval = declare(self, "interval_s", 0.0, "time between BSMs, s (0 = all at once)",
                            float_range=(0.0, 3600.0))
         bsm_file = declare(self, "bsm_file", "", "publish the BSMs of this file instead")
+        faults = declare_faults(self, FAULT_KINDS)
+        if faults and bsm_file:
+            raise ParameterError("parameter 'faults' applies to generated flights, not to "
+                                 "'bsm_file'")
         if flight and not re.fullmatch(r"[A-Z0-9]{2,3}[0-9]{1,4}[A-Z]?", flight):
             raise ParameterError(f"parameter 'flight' must be a flight designator such as "
                                  f"'LH400', got {flight!r}")
@@ -70,7 +86,14 @@ class CheckinNode(Node):
         else:
             bags = generate_flight(self.rng, flight or None, n_bags, category or None,
                                    scenario=self.scenario)
-            self.items = [(self._bag_msg(b), b.true_mass_kg) for b in bags]
+            self.items = []
+            for number, b in enumerate(bags, start=1):
+                kind = faults.get(number)
+                if kind is None:
+                    self.items.append((self._bag_msg(b), b.true_mass_kg))
+                else:
+                    previous = bags[number - 2] if number > 1 else None
+                    self.items.extend(self._faulty(b, kind, previous))
         self.sent = 0
         if interval > 0.0:
             self.timer = self.create_timer(interval, self._publish_next)
@@ -93,6 +116,49 @@ class CheckinNode(Node):
             flight_date=bag.flight_date, destination=bag.destination, pieces=1,
             weight_known=known, weight_kg=reported_weight_kg(bag) if known else math.nan,
             category=bag.category, valid=True)
+
+    def _faulty(self, bag, kind: str, previous) -> list:
+        """(message, true mass) items of a generated bag with an injected fault."""
+        if kind == "duplicate":
+            items = []
+            if previous is not None:
+                text = re.sub(r"\.W/K/1/[0-9.]+", ".W/K/1/3",
+                              bsm_for_bag(previous, include_weight=True))
+                dup, _ = self._from_text(text, bag.category)[0]
+                items.append((dup, math.nan))          # no new bag: the same tag again
+            return items + [(self._bag_msg(bag), bag.true_mass_kg)]
+        if kind in ("heavy", "pounds", "absent_weight"):
+            mass = bag.true_mass_kg
+            if kind == "heavy":
+                mass = round(float(self.rng.uniform(17.0, 25.0)), 1)
+            unit = "L" if kind == "pounds" else "K"
+            weight = round(mass / 0.45359237) if kind == "pounds" else round(mass, 1)
+            text = encode_bsm(tag_number=bag.tag_number, flight=bag.flight,
+                              flight_date=bag.flight_date, destination=bag.destination,
+                              tag_count=1, pieces=None if kind == "absent_weight" else 1,
+                              weight=None if kind == "absent_weight" else weight,
+                              weight_unit=unit, travel_class="Y",
+                              airport=default_checkin_config().station, line_ending="\r\n")
+            msg, _ = self._from_text(text, bag.category)[0]
+            msg.category = bag.category
+            return [(msg, float(mass) if kind == "heavy" else bag.true_mass_kg)]
+        text = bsm_for_bag(bag, include_weight=True)
+        if kind == "malformed":
+            text = re.sub(r"\.W/K/1/[0-9.]+", ".W/K/1/7,5KG", text)
+        elif kind == "truncated":
+            text = text[: text.index(".N/") + len(".N/") + 13]
+        elif kind == "non_ascii":
+            lines = text.split("\r\n")
+            lines.insert(3, ".P/M\u00dcLLER\u20ac\u0000\ufffd")
+            text = "\r\n".join(lines)
+        mass = ABSURD_MASS_KG if kind == "absurd_mass" else bag.true_mass_kg
+        if kind == "absurd_mass":
+            return [(self._bag_msg(bag), mass)]
+        msg, _ = self._from_text(text, bag.category)[0]
+        return [(msg, mass)]
+
+    def _from_text(self, text: str, category: int) -> list:
+        return self._from_file(text, category or 3)
 
     def _draw(self, category: int) -> float:
         params = default_checkin_config().categories[category]

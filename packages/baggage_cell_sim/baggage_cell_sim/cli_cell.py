@@ -37,6 +37,16 @@ def register(subparsers: Any) -> None:
     p.add_argument("--allow-missing-databases", action="store_true",
                    help="let the planner run in solve-only mode if its database file is "
                    "missing (a corrupt or mismatching database is always refused)")
+    p.add_argument("--faults", default="", metavar="SPEC",
+                   help="test/soak fault injection, comma-separated ROLE:BAG:KIND items: "
+                   "checkin:BAG:{malformed,truncated,non_ascii,duplicate,heavy,absurd_mass,"
+                   "pounds,absent_weight}, estimator:BAG:{nan,inf,negative_se,huge_se,"
+                   "wrong_tag,withhold,late}, vision:BAG:{nan,unreachable,outside_limits,"
+                   "outside_range}, kill:BAG:{planner,estimator,vision}[@pickup] (SIGKILL "
+                   "when bag BAG is picked, or at its pick-up; the node is restarted)")
+    p.add_argument("--respawn", action="store_true",
+                   help="restart a planner, estimator, vision or recorder process that died "
+                   "(the run still fails if one died unexpectedly)")
     p.set_defaults(func=run)
 
 
@@ -54,7 +64,8 @@ def run(args: argparse.Namespace) -> int:
     options = Options(scenario=args.scenario, bags=args.bags, record=args.record,
                       sim_time=args.sim_time, seed=args.seed, lockstep=args.lockstep,
                       json_out=args.json_out, timeout_s=args.timeout,
-                      require_databases=not args.allow_missing_databases)
+                      require_databases=not args.allow_missing_databases,
+                      faults=args.faults, respawn=args.respawn)
     try:
         return CellLauncher(options).run()
     except LaunchError as exc:

@@ -5,6 +5,14 @@ effort, protective stop, sequence). In sim-time mode (``sim_time: true``) it own
 steps the plant as fast as possible (``real_time_factor`` caps it; 0 = no cap; while no bag
 is waiting it runs at 1x); otherwise it follows the wall clock. Topics and QoS:
 :mod:`aostp_planner.topics`.
+
+Planner lost: once a planner has been heard on /planner/status (periodic, steady clock), no
+new bag is taken while it has been silent for ``planner_timeout_s`` of wall time (killed,
+hung, restarting); the bag in hand finishes on its verified reference (or goes to manual
+handling when none comes), and intake resumes once the planner has been heard again for
+``PLANNER_SETTLE_S`` (its subscriptions need discovery time, else it would miss the next
+AT_PICKUP). Without this
+the cell would send the whole queue to manual handling ("no reference") during an outage.
 """
 
 from __future__ import annotations
@@ -39,6 +47,8 @@ from baggage_cell_sim.cell_runtime import BagReport, CellRuntime, Event, JointSa
 from baggage_cell_sim.cycle import CellConfigError, load_cell_config
 
 _RETURN_CACHE: dict[int, object] = {}
+PLANNER_SETTLE_S = 1.5
+"""After a planner outage, intake resumes once it has been heard again this long, wall s."""
 _STATUS_RE = re.compile(r"(no correction|manual handling)\D*(\d{10})\s*:?\s*(.*)")
 
 
@@ -130,6 +140,9 @@ class ControllerNode(Node):
         self._truth: dict[str, float] = {}
         self._bsm_order: list[str] = []
         self.reports_published = 0
+        self.planner_timeout_s = p["planner_timeout_s"]
+        self._planner_heard: float | None = None
+        self._heard_since: float | None = None     # start of hearing it again after a loss
 
         self.pub_clock = self.create_publisher(ClockMsg, topics.CLOCK, topics.clock_qos())
         self.pub_js = self.create_publisher(JointState, topics.JOINT_STATES,
@@ -180,6 +193,9 @@ class ControllerNode(Node):
         d("wait_for_planner", True, "sim time: hold the clock until a planner is connected")
         d("startup_timeout_s", 30.0, "sim time: wait for the planner at most, s",
           float_range=(0.0, 3600.0))
+        d("planner_timeout_s", 3.0, "take no new bag while the planner (once heard) has been "
+          "silent on /planner/status this long, wall s (0 = never hold)",
+          float_range=(0.0, 600.0))
         d("cell_config", "", "path of a cell.yaml ('' = the packaged one)")
         try:
             cell = load_cell_config(p["cell_config"] or None)
@@ -220,6 +236,10 @@ class ControllerNode(Node):
             self._diagnose(DiagnosticStatus.WARN, note, msg.tag_number)
 
     def _on_status(self, msg: PlannerStatus) -> None:
+        now = time.monotonic()
+        if self.runtime.hold_intake and self._heard_since is None:
+            self._heard_since = now
+        self._planner_heard = now
         match = _STATUS_RE.search(msg.message)
         if match:
             self.runtime.planner_says(match[2], match[1], match[3])
@@ -240,6 +260,7 @@ class ControllerNode(Node):
                 self.started = True
             return
         rt = self.runtime
+        self._check_planner()
         deadline = time.monotonic() + 0.005   # short batches: the executor stays responsive
         while time.monotonic() < deadline and not self.done:
             if rt.paused:
@@ -255,6 +276,24 @@ class ControllerNode(Node):
                 return
             events, samples, reports = rt.step()
             self._publish(events, samples, reports)
+
+    def _check_planner(self) -> None:
+        """Hold the bag intake while a planner that was heard is silent (see the docstring)."""
+        heard = self._planner_heard
+        now = time.monotonic()
+        silent = heard is not None and now - heard > self.planner_timeout_s
+        if silent:
+            self._heard_since = None
+        lost = self.planner_timeout_s > 0.0 and heard is not None and (
+            silent or (self.runtime.hold_intake and (
+                self._heard_since is None or now - self._heard_since < PLANNER_SETTLE_S)))
+        if lost != self.runtime.hold_intake:
+            self.runtime.hold_intake = lost
+            text = (f"planner silent for more than {self.planner_timeout_s:g} s: no new bag "
+                    "until it is back" if lost else "planner back: bag intake resumes")
+            self.get_logger().warning(text)
+            self._diagnose(DiagnosticStatus.WARN if lost else DiagnosticStatus.OK, text,
+                           self.runtime.bag.tag if self.runtime.bag else "")
 
     def _may_advance(self) -> bool:
         rt = self.runtime

@@ -15,6 +15,18 @@ one (1..200) when none is set.
 A bag is *finished* by its CycleReport, or by a MANUAL_HANDLING event (a bag that never moves).
 A bag is *lost* if check-in announced it (BSM) and it is not finished when the run ends; the
 run fails (exit 1) on a lost bag, a node that died, or the timeout.
+
+Faults and respawn (tests, soak; issue 7): ``faults`` is ``"ROLE:BAG:KIND,..."``. For the roles
+checkin, estimator and vision the items become that node's ``faults`` parameter (see the nodes;
+BAG is the cell's bag number: the n-th BSM, the n-th AT_PICKUP); ``kill:BAG:ROLE`` SIGKILLs ROLE
+(planner, estimator, vision) when bag BAG is PICKED (in motion), ``kill:BAG:ROLE@pickup`` at its
+AT_PICKUP, and the launcher restarts it (the restarted node gets the rest of its fault schedule,
+renumbered). With ``respawn`` any planner/estimator/vision/recorder process that dies
+unexpectedly is restarted as well, but still counted in ``nodes_died`` (the run fails). The
+summary counts the faults injected, the restarts, the planner's "no correction" verdicts
+(fallback at t_1: principle 2), the stage-1 corrections applied, per-tag CycleReports (exactly
+one expected), the RSS of every node process (psutil; first sample after the first finished bag,
+last, max) and the planner's latency per method (from its per-tag /planner/status texts).
 """
 
 from __future__ import annotations
@@ -38,6 +50,57 @@ from typing import Any
 
 from baggage_cell_sim.processes import child_env
 
+FAULT_ROLES = ("checkin", "estimator", "vision")
+KILLABLE = ("planner", "estimator", "vision")
+RESPAWNABLE = ("planner", "estimator", "vision", "recorder")
+_STATUS_DETAIL = None  # compiled lazily (re)
+
+
+def parse_faults(spec: str) -> tuple[dict[str, dict[int, str]], dict[int, list[tuple[str, str]]]]:
+    """(per-role node schedules {role: {bag: kind}}, kills {bag: [(role, event)]}).
+
+    LaunchError on a malformed item; the kinds of node faults are checked by the node itself
+    (it refuses to start naming its ``faults`` parameter).
+    """
+    node: dict[str, dict[int, str]] = {}
+    kills: dict[int, list[tuple[str, str]]] = {}
+    for item in (part.strip() for part in spec.split(",")):
+        if not item:
+            continue
+        parts = item.split(":")
+        if len(parts) != 3 or not parts[1].isdigit() or int(parts[1]) < 1:
+            raise LaunchError(f"--faults item {item!r} must be ROLE:BAG:KIND with BAG >= 1")
+        role, bag, kind = parts[0], int(parts[1]), parts[2]
+        if role == "kill":
+            target, _, event = kind.partition("@")
+            event = event or "picked"
+            if target not in KILLABLE or event not in ("picked", "pickup"):
+                raise LaunchError(f"--faults item {item!r}: kill:BAG:ROLE[@pickup] with ROLE "
+                                  f"one of {list(KILLABLE)}")
+            kills.setdefault(bag, []).append((target, event))
+        elif role in FAULT_ROLES:
+            if bag in node.setdefault(role, {}):
+                raise LaunchError(f"--faults: bag {bag} has two {role} faults")
+            node[role][bag] = kind
+        else:
+            raise LaunchError(f"--faults item {item!r}: ROLE must be one of "
+                              f"{[*FAULT_ROLES, 'kill']}")
+    return node, kills
+
+
+def _schedule_text(schedule: dict[int, str], shift: int = 0) -> str:
+    return ",".join(f"{b - shift}:{k}" for b, k in sorted(schedule.items()) if b > shift)
+
+
+def _rss_mb(pid: int) -> float | None:
+    try:
+        import psutil
+
+        return psutil.Process(pid).memory_info().rss / 2**20
+    except Exception:  # noqa: BLE001 - gone, or psutil missing
+        return None
+
+
 METHOD_NAMES = {0: "ORDER0", 1: "ORDER1", 2: "SOLVE", 3: "FALLBACK_KEEP_PREVIOUS",
                 4: "FALLBACK_REFERENCE", 5: "NEIGHBOUR", 6: "APPROXIMATE_IN_SINGULARITY",
                 7: "CACHED_SOLVE"}
@@ -59,6 +122,8 @@ class Options:
     timeout_s: float | None = None
     require_databases: bool = True
     quiet: bool = False
+    faults: str = ""
+    respawn: bool = False
 
 
 @dataclass(frozen=True)
@@ -102,6 +167,12 @@ class Child:
     proc: subprocess.Popen
     log: Path | None
     expected_exit: bool = False   # e.g. check-in may finish after announcing the flight
+    killed: bool = False          # SIGKILLed by an injected fault (restarted)
+    replaced: bool = False        # a restarted process took its place
+    rss_first_mb: float | None = None
+    rss_last_mb: float | None = None
+    rss_max_mb: float | None = None
+    rss_bags: int = 0             # bags finished while it was sampled
 
 
 @dataclass
@@ -109,6 +180,9 @@ class BagLine:
     tag: str
     report: Any | None = None
     manual_reason: str = ""
+    reports: int = 0              # CycleReports received (exactly one expected)
+    manual_events: int = 0
+    verdicts: list[str] = field(default_factory=list)   # planner per-tag status verdicts
 
 
 @dataclass
@@ -122,6 +196,9 @@ class Monitor:
     planner_ready: bool = False
     first_pickup_s: float | None = None
     last_end_s: float | None = None
+    picked: int = 0
+    latencies: dict[str, list[float]] = field(default_factory=dict)   # method -> ms
+    no_correction: set[str] = field(default_factory=set)
 
     @property
     def finished(self) -> list[str]:
@@ -153,13 +230,19 @@ class CellLauncher:
         self.summary: dict[str, Any] = {}
         self.died: list[str] = []
         self.log_dir = Path(tempfile.mkdtemp(prefix="aostp_cell_logs_"))
+        self.node_faults, self.kills = parse_faults(options.faults)
+        self.faults_injected: Counter[str] = Counter()
+        self.restarts: Counter[str] = Counter()
+        self.respawn = set(RESPAWNABLE) if options.respawn else set()
+        self.stopping = False
+        self.sigkilled = False
         from baggage_cell_sim.cycle import load_cell_config
 
         self.cell = load_cell_config()
         self.timeout_s = options.timeout_s or 60.0 + 30.0 * options.bags
 
     # -- processes ------------------------------------------------------------------------------
-    def _ros_args(self, role: str) -> list[str]:
+    def _ros_args(self, role: str, shift: int = 0) -> list[str]:
         o = self.o
         params: dict[str, Any] = {"scenario": o.scenario}
         if role != "controller" and role != "recorder":
@@ -176,19 +259,26 @@ class CellLauncher:
             params.update(sim_time=o.sim_time, lockstep=o.lockstep, bags=o.bags)
         if o.seed is not None and role in ("checkin", "controller", "vision", "estimator"):
             params["seed"] = int(o.seed)
+        if self.node_faults.get(role):
+            text = _schedule_text(self.node_faults[role], shift)
+            if text:
+                params["faults"] = text
         out = ["--ros-args"]
         for k, v in params.items():
             text = ("true" if v else "false") if isinstance(v, bool) else str(v)
             out += ["-p", f"{k}:={text}"]
         return out
 
-    def _start(self, spec: NodeSpec) -> Child:
+    def _start(self, spec: NodeSpec, shift: int = 0) -> Child:
         exe = console_script(spec.module)
         cmd = [str(exe)]
         if spec.role == "recorder":
             cmd += ["-o", str(self.o.record)]
-        cmd += self._ros_args(spec.role)
-        log = self.log_dir / f"{spec.role}.log"
+            if self.restarts[spec.role]:
+                cmd[-1] = str(self.o.record / f"restart{self.restarts[spec.role]}")
+        cmd += self._ros_args(spec.role, shift)
+        n = self.restarts[spec.role]
+        log = self.log_dir / (f"{spec.role}.log" if not n else f"{spec.role}.{n}.log")
         stderr = open(log, "w", encoding="utf-8")  # noqa: SIM115 - closed after the fork
         proc = subprocess.Popen(cmd, env=self.env, stdin=subprocess.DEVNULL, stdout=stderr,
                                 stderr=subprocess.STDOUT, start_new_session=True,
@@ -230,6 +320,7 @@ class CellLauncher:
 
         from aostp_msgs.msg import BagEvent, BaggageSourceMessage, CycleReport, PlannerStatus
         from aostp_planner import topics
+        from aostp_planner.planner_service import parse_status
 
         node = Node("aostp_cell_launcher", context=context)
         m = self.monitor
@@ -248,6 +339,17 @@ class CellLauncher:
             b = bag(msg.tag_number)
             if msg.event == BagEvent.AT_PICKUP and m.first_pickup_s is None:
                 m.first_pickup_s = _stamp(msg.stamp)
+            if msg.event == BagEvent.AT_PICKUP:
+                for role, when in self.kills.get(len(m.order), []):
+                    if when == "pickup":
+                        self._kill(role, msg.tag_number, "AT_PICKUP")
+            if msg.event == BagEvent.PICKED:
+                m.picked += 1
+                for role, when in self.kills.get(m.order.index(msg.tag_number) + 1, []):
+                    if when == "picked":
+                        self._kill(role, msg.tag_number, "PICKED")
+            if msg.event == BagEvent.MANUAL_HANDLING:
+                b.manual_events += 1
             if msg.event == BagEvent.MANUAL_HANDLING and b.report is None:
                 b.manual_reason = msg.reason or "manual handling"
                 m.last_end_s = _stamp(msg.stamp)
@@ -259,13 +361,26 @@ class CellLauncher:
             b = bag(msg.tag_number)
             first = b.report is None and not b.manual_reason
             b.report = msg
+            b.reports += 1
             m.last_end_s = _stamp(msg.header.stamp)
+            self._sample_rss()
             if first and not self.o.quiet:
                 print(self._live_line(msg, len(m.finished)), flush=True)
 
         def on_status(msg: Any) -> None:
             m.status = msg
             m.planner_ready = m.planner_ready or msg.mode != "starting"
+            parsed = parse_status(msg.message)
+            if parsed is None:
+                return
+            tag, verdict, detail = parsed
+            if tag in m.bags:
+                m.bags[tag].verdicts.append(verdict)
+            if verdict == "no correction":
+                m.no_correction.add(tag)
+            hit = _status_detail().search(detail)
+            if hit:
+                m.latencies.setdefault(hit[2], []).append(float(hit[3]))
 
         node.create_subscription(BaggageSourceMessage, topics.BSM, on_bsm, topics.bsm_qos())
         node.create_subscription(BagEvent, topics.BAG_EVENT, on_event, topics.bag_event_qos())
@@ -291,21 +406,63 @@ class CellLauncher:
                 f"{r.control_effort_total:.2f} V^2 s" + (f" [{'; '.join(flags)}]" if flags else ""))
 
     def _check_children(self, done: bool) -> None:
-        for c in self.children:
+        for c in list(self.children):
             rc = c.proc.poll()
-            if rc is None or c.role in self.died:
+            if rc is None or c.replaced or (c.role in self.died and not c.killed
+                                            and c.role not in self.respawn):
                 continue
             if c.expected_exit and rc == 0:
                 continue
-            self.died.append(c.role)
-            print(f"cell: node {c.role} exited with code {rc}: {self._tail(c)}",
-                  file=sys.stderr, flush=True)
+            if not c.killed:
+                if c.role not in self.died:
+                    self.died.append(c.role)
+                print(f"cell: node {c.role} exited with code {rc}: {self._tail(c)}",
+                      file=sys.stderr, flush=True)
+            if (c.killed or c.role in self.respawn) and not self.stopping and not done:
+                self._restart(c)
+
+    def _restart(self, child: Child) -> None:
+        """Start a new process for a dead ``child`` (the rest of its fault schedule)."""
+        child.replaced = True
+        self.restarts[child.role] += 1
+        spec = {s.role: s for s in NODES}[child.role]
+        new = self._start(spec, shift=len(self.monitor.order))
+        if not self.o.quiet:
+            print(f"cell: restarted {child.role} (pid {new.proc.pid}, restart "
+                  f"{self.restarts[child.role]})", flush=True)
+
+    def _kill(self, role: str, tag: str, event: str) -> None:
+        """Injected fault: SIGKILL the live process of ``role``."""
+        for c in self.children:
+            if c.role == role and not c.replaced and c.proc.poll() is None:
+                c.killed = True
+                self.sigkilled = True
+                c.proc.kill()
+                self.faults_injected[f"kill {role}"] += 1
+                if not self.o.quiet:
+                    print(f"cell: fault: SIGKILL {role} (pid {c.proc.pid}) at {event} of "
+                          f"{tag}", flush=True)
+                return
+
+    def _sample_rss(self) -> None:
+        for c in self.children:
+            if c.replaced or c.proc.poll() is not None:
+                continue
+            rss = _rss_mb(c.proc.pid)
+            if rss is None:
+                continue
+            if c.rss_first_mb is None:
+                c.rss_first_mb = rss
+            c.rss_last_mb = rss
+            c.rss_max_mb = max(rss, c.rss_max_mb or 0.0)
+            c.rss_bags += 1
 
     def _check_shutdown_codes(self) -> None:
         """After the stop: a node that crashed on the way out (not 0 / SIGINT / SIGTERM)."""
         for c in self.children:
             rc = c.proc.returncode
-            if c.role in self.died or rc in (0, -signal.SIGINT, -signal.SIGTERM, 130, 143):
+            if c.role in self.died or c.killed or rc in (0, -signal.SIGINT, -signal.SIGTERM,
+                                                         130, 143):
                 continue
             self.died.append(c.role)
             print(f"cell: node {c.role} ended with code {rc} on shutdown: {self._tail(c)}",
@@ -327,6 +484,11 @@ class CellLauncher:
         roles += ["checkin", "controller"]
         for role in roles:  # fail early, before anything starts
             console_script(specs[role].module)
+        for role, schedule in self.node_faults.items():
+            if role not in roles:
+                raise LaunchError(f"--faults: no {role} node runs in scenario {o.scenario}")
+            for kind in schedule.values():
+                self.faults_injected[f"{role} {kind}"] += 1
         if not o.quiet:
             print(f"cell: scenario {o.scenario}, {o.bags} bag(s), "
                   f"{'sim' if o.sim_time else 'real'} time{', lockstep' if o.lockstep else ''}, "
@@ -359,7 +521,7 @@ class CellLauncher:
             while True:
                 executor.spin_once(timeout_sec=0.1)
                 self._check_children(False)
-                if self.died:
+                if any(r not in self.respawn for r in self.died):
                     reason = f"node(s) died: {', '.join(self.died)}"
                     break
                 if len(self.monitor.finished) >= o.bags:
@@ -377,10 +539,15 @@ class CellLauncher:
             code = 130
         finally:
             signal.signal(signal.SIGINT, signal.SIG_IGN)
+            self.stopping = True
+            self._sample_rss()
             self._stop_all()
             for s, h in previous.items():
                 signal.signal(s, h)
             self._check_shutdown_codes()
+            if self.sigkilled or any(c.proc.returncode == -signal.SIGKILL
+                                     for c in self.children):
+                _shm_clean()
             executor.shutdown(timeout_sec=1.0)
             node.destroy_node()
             context.try_shutdown()
@@ -453,6 +620,23 @@ class CellLauncher:
             "protective_stops": sum(bool(r.protective_stop) for r in reports),
             "manual_handling": len(manual),
             "anomalies": anomalies,
+            "faults": {"spec": self.o.faults, "injected": dict(self.faults_injected),
+                       "total": sum(self.faults_injected.values())},
+            "restarts": dict(self.restarts),
+            "no_correction": len(m.no_correction),
+            "stage1_applied": sum(r.knowledge in ("estimate at t_1", "vision correction at t_1")
+                                  for r in moved),
+            "duplicate_records": [t for t in m.order
+                                  if m.bags[t].reports + (m.bags[t].manual_events
+                                                          if m.bags[t].reports == 0 else 0)
+                                  > 1],
+            "rss_mb": [{"role": c.role, "pid": c.proc.pid, "first": c.rss_first_mb,
+                        "last": c.rss_last_mb, "max": c.rss_max_mb, "samples": c.rss_bags,
+                        "killed": c.killed}
+                       for c in self.children if c.rss_first_mb is not None],
+            "planner_latency_by_method_ms": {
+                k: {"n": len(v), "p50": _percentile(v, 50), "p99": _percentile(v, 99),
+                    "max": max(v), "samples": list(v)} for k, v in sorted(m.latencies.items())},
             "bags": [_report_dict(m.bags[t]) for t in m.order],
             "record": str(self.o.record) if self.o.record else None,
         }
@@ -498,6 +682,10 @@ class CellLauncher:
             ("planner lookups/solves/fallbacks",
              f"{p.get('lookups', '-')}/{p.get('solves', '-')}/{p.get('fallbacks', '-')}"),
             ("late corrections", str(s["late_corrections"])),
+            ("no correction (principle 2)", str(s["no_correction"])),
+            ("stage-1 corrections applied", str(s["stage1_applied"])),
+            ("faults injected", str(s["faults"]["total"])),
+            ("restarts", ", ".join(f"{k} {v}" for k, v in s["restarts"].items()) or "0"),
             ("protective stops", str(s["protective_stops"])),
             ("manual handling", str(s["manual_handling"])),
             ("anomalies", str(len(s["anomalies"]))),
@@ -516,6 +704,31 @@ class CellLauncher:
 
 class _Abort(Exception):
     pass
+
+
+def _status_detail():
+    global _STATUS_DETAIL
+    if _STATUS_DETAIL is None:
+        import re
+
+        _STATUS_DETAIL = re.compile(r"stage (\d) ([A-Z_0-9]+) \(.*, ([0-9.]+) ms\)")
+    return _STATUS_DETAIL
+
+
+def _percentile(values: list[float], q: float) -> float | None:
+    if not values:
+        return None
+    import numpy as np
+
+    return float(np.percentile(values, q))
+
+
+def _shm_clean() -> None:
+    """Remove the shared-memory segments SIGKILLed Fast DDS participants left behind."""
+    exe = Path(sys.executable).parent / "fastdds"
+    if exe.exists():
+        subprocess.run([str(exe), "shm", "clean"], stdout=subprocess.DEVNULL,
+                       stderr=subprocess.DEVNULL, timeout=30, check=False)
 
 
 def _raise_interrupt(signum: int, frame: Any) -> None:

@@ -5,8 +5,10 @@ reads it by attribute (duck typing, so tests can pass any object with the same f
 either returns a :class:`CheckedReference` or a :class:`ReferenceRejected` with a one-line
 reason. The controller executes nothing that did not pass every check (issue 7, item 4):
 
-1. the planner's own figures: ``verified`` is true and ``max_violation`` is finite and
-   <= :data:`MAX_VIOLATION` (relative, as :meth:`Verification.ok`);
+1. the planner's own figures: ``verified`` is true, ``check_points`` > 0 (the figures are
+   present: a default-constructed message carries none), ``max_violation`` is finite and
+   <= :data:`MAX_VIOLATION` (relative, as :meth:`Verification.ok`) and ``peak_torque_ratio``
+   finite in [0, 1 + MAX_VIOLATION];
 2. identity: tag number and stage are the ones the controller waits for;
 3. shape: spline order and knots equal the configured basis (config/problem.yaml), every
    coefficient array has K entries, all finite; the stage's path parameter s_j in [0, 1);
@@ -14,7 +16,9 @@ reason. The controller executes nothing that did not pass every check (issue 7, 
    with the configured limits, over the chance interval of the mass the reference was
    planned for (mean, stddev, distribution) - figures on the message are not trusted;
 5. continuity: the reference starts where the arm (stage 0: at rest) or the active
-   reference (stage 1) is, within :data:`START_TOLERANCE_RAD` / ``_RAD_S``.
+   reference (stage 1) is, within :data:`START_TOLERANCE_RAD` / ``_RAD_S``;
+6. time: the start time is not in the past (``not_before_s``, the controller's clock now)
+   and, where required (stage 1: t_0 + t_1), equals the expected one.
 
 Units: rad, rad/s, s, kg.
 """
@@ -79,7 +83,8 @@ def _array(msg: Any, name: str, size: int) -> np.ndarray:
 def check_reference(msg: Any, *, config: AostpConfig, tag_number: str, stage: int,
                     theta_start: np.ndarray, thetadot_start: np.ndarray | None = None,
                     start_time_s: float | None = None, time_tolerance_s: float = 1e-6,
-                    alpha: float = 0.9973) -> CheckedReference:
+                    alpha: float = 0.9973, not_before_s: float | None = None
+                    ) -> CheckedReference:
     """Check a SplineTrajectory-like ``msg``; raise :class:`ReferenceRejected` with the reason.
 
     theta_start [rad] / thetadot_start [rad/s]: where the arm or the active reference is at
@@ -91,10 +96,20 @@ def check_reference(msg: Any, *, config: AostpConfig, tag_number: str, stage: in
         raise ReferenceRejected(f"stage {msg.stage} where stage {stage} was expected")
     if not msg.verified:
         raise ReferenceRejected("the planner did not verify it (verified = false)")
+    if int(msg.check_points) < 1:
+        raise ReferenceRejected("verification figures missing (check_points = 0)")
     violation = float(msg.max_violation)
     if not math.isfinite(violation) or violation > MAX_VIOLATION:
         raise ReferenceRejected(f"max_violation {violation:.3g} > {MAX_VIOLATION:g}")
+    peak = float(msg.peak_torque_ratio)
+    if not (math.isfinite(peak) and 0.0 <= peak <= 1.0 + MAX_VIOLATION):
+        raise ReferenceRejected(f"peak_torque_ratio {peak:.3g} not in [0, 1]")
     t_j = time_to_seconds(msg.start_time)
+    if not math.isfinite(t_j):
+        raise ReferenceRejected("start_time is not finite")
+    if not_before_s is not None and t_j < not_before_s - time_tolerance_s:
+        raise ReferenceRejected(f"start_time {t_j:.6f} s is in the past (now "
+                                f"{not_before_s:.6f} s)")
     if start_time_s is not None and abs(t_j - start_time_s) > time_tolerance_s:
         raise ReferenceRejected(f"start_time {t_j:.6f} s is not the expected {start_time_s:.6f} s")
     problem = config.problem

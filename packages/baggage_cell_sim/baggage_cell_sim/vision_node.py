@@ -4,20 +4,30 @@ Scenario 7: at AT_PICKUP (before the motion, applies BEFORE_START); scenario 6: 
 t_0 + ``offset_s`` (t_0 = the PICKED event's stamp, offset < t_1; applies MID_MOTION);
 other scenarios: nothing. The correction (point + IK joint target, or reachable=false with
 the reason) comes from :class:`baggage_cell_sim.vision.VisionModel`.
+
+Fault injection per bag (tests, soak): ``faults`` = ``"BAG:KIND,..."`` (BAG counts published
+AT_PICKUP events from 1, i.e. the cell's bag number): ``nan`` (NaN point), ``unreachable`` (a
+point 10 m away), and two that a faulty vision system could send as ``reachable``:
+``outside_limits`` (joint 2 target 10 rad) and ``outside_range`` (theta_f + 0.05 rad per joint:
+within the joint limits, outside the databases' +-0.005 rad grid).
 """
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
+import numpy as np
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from geometry_msgs.msg import Point
 from rclpy.node import Node
 
 from aostp_msgs.msg import BagEvent, EndPositionCorrection
 from aostp_planner import topics
-from aostp_planner.node_params import ParameterError, declare, run_node
+from aostp_planner.node_params import ParameterError, declare, declare_faults, run_node
 from baggage_cell_sim.vision import FAULTS, VisionModel, load_perturbations
+
+FAULT_KINDS = ("nan", "unreachable", "outside_limits", "outside_range")
 
 
 class VisionNode(Node):
@@ -37,6 +47,9 @@ class VisionNode(Node):
                                 float_range=(0.0, 10.0))
         path = declare(self, "perturbation_file", "", "rows of 3 perturbations, rad ('' = box)")
         fault = declare(self, "fault", "none", "test fault: none, nan, unreachable", choices=FAULTS)
+        self.faults = declare_faults(self, FAULT_KINDS)
+        self.at_pickup = 0
+        self.fault_of: dict[str, str] = {}
         box = [float(v) for v in box]
         if len(box) != 3 or not all(math.isfinite(v) and 0.0 <= v <= 0.5 for v in box):
             raise ParameterError(f"parameter 'box_rad' must be 3 numbers in [0, 0.5] rad, "
@@ -60,6 +73,10 @@ class VisionNode(Node):
         self.create_timer(0.002, self._on_timer)
 
     def _on_event(self, msg: BagEvent) -> None:
+        if msg.event == BagEvent.AT_PICKUP:
+            self.at_pickup += 1
+            if self.at_pickup in self.faults:
+                self.fault_of[msg.tag_number] = self.faults[self.at_pickup]
         if self.scenario == 7 and msg.event == BagEvent.AT_PICKUP:
             self._publish(msg.tag_number, EndPositionCorrection.BEFORE_START)
         elif self.scenario == 6 and msg.event == BagEvent.PICKED:
@@ -76,6 +93,18 @@ class VisionNode(Node):
 
     def _publish(self, tag: str, applies: int) -> None:
         c = self.model.next()
+        kind = self.fault_of.pop(tag, None)
+        if kind == "nan":
+            c = self.model.correct(np.full(3, math.nan))
+        elif kind == "unreachable":
+            c = self.model.correct(np.array([10.0, 0.0, 0.0]))
+        elif kind in ("outside_limits", "outside_range"):
+            target = np.array(self.model.theta_f, dtype=float)
+            if kind == "outside_limits":
+                target[1] = 10.0
+            else:
+                target += 0.05
+            c = dataclasses.replace(c, joint_target=target, reachable=True, reason="")
         msg = EndPositionCorrection(
             tag_number=tag, applies=applies, reachable=c.reachable, reason=c.reason,
             target_point=Point(x=float(c.point[0]), y=float(c.point[1]), z=float(c.point[2])),

@@ -1,0 +1,93 @@
+"""Faults injected into the running cell, every node its own process (issue 7, item 2).
+
+* the planner SIGKILLed while a bag is in motion and restarted by the launcher: the bag in
+  hand finishes on its verified stage-0 reference (the controller never executes anything
+  that is not a complete, verified reference for the bag in hand), the controller takes no
+  new bag while the planner is silent, the cell resumes with the restarted planner, no bag
+  is lost;
+* the estimator SIGKILLed in scenario 5: the bags go on on theta_0R ("no correction" /
+  late_correction counted), the restarted estimator delivers again;
+* bad estimates (NaN, huge standard error, withheld, late): the planner keeps theta_0R
+  (principle 2) and says so; counted in the summary;
+* bad vision corrections (scenarios 6 and 7): the bag keeps its nominal target.
+
+All are slow (``-m slow``: a cell run each, 50-100 s on 2 loaded cores); the default suite
+runs the bad-BSM cell run (test_bad_input_e2e.py) and the soak script covers kills at random.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+from cell_runs import assert_every_bag_has_one_record, nth, planner_log, run_cell
+
+
+def _moved(b: dict) -> bool:
+    return bool(b["report"]) and not b["manual_handling"]
+
+
+@pytest.mark.slow
+@pytest.mark.timeout(500)
+def test_planner_killed_mid_motion_and_restarted(tmp_path: Path) -> None:
+    bags = 5
+    summary, text = run_cell(tmp_path, 3, bags, "kill:2:planner")
+    assert summary["exit_code"] == 0, text[-4000:]
+    assert summary["restarts"] == {"planner": 1} and summary["nodes_died"] == []
+    assert summary["faults"]["injected"] == {"kill planner": 1}
+    assert_every_bag_has_one_record(summary, bags)
+    in_hand = nth(summary, 2)
+    # finished on its verified reference, no stop, no stale/partial reference executed
+    assert _moved(in_hand) and not in_hand["protective_stop"], in_hand
+    assert not any("rejected" in a for b in summary["bags"] for a in b.get("anomalies", []))
+    # the cell resumes: the last bags moved with references of the restarted planner
+    assert _moved(nth(summary, bags)), summary["bags"]
+    assert "planner silent" in (Path(summary["logs"]) / "controller.log").read_text()
+
+
+@pytest.mark.slow
+@pytest.mark.timeout(900)
+def test_estimator_killed_scenario5_continues_on_theta_0r(tmp_path: Path) -> None:
+    bags = 6
+    summary, text = run_cell(tmp_path, 5, bags, "kill:2:estimator")
+    assert summary["exit_code"] == 0, text[-4000:]
+    assert summary["restarts"] == {"estimator": 1}
+    assert_every_bag_has_one_record(summary, bags)
+    b = nth(summary, 2)
+    assert _moved(b) and b["knowledge"] == "prior (robust theta_0R)", b
+    assert b["late_correction"] or summary["no_correction"] >= 1
+
+
+@pytest.mark.slow
+@pytest.mark.timeout(900)
+def test_bad_estimates_keep_theta_0r_and_are_counted(tmp_path: Path) -> None:
+    bags = 5
+    faults = "estimator:1:nan,estimator:2:huge_se,estimator:3:withhold,estimator:4:late," \
+             "estimator:5:wrong_tag"
+    summary, text = run_cell(tmp_path, 5, bags, faults, "--lockstep")
+    assert summary["exit_code"] == 0, text[-4000:]
+    assert_every_bag_has_one_record(summary, bags)
+    for b in summary["bags"]:
+        assert _moved(b) and b["knowledge"] == "prior (robust theta_0R)", b
+    assert summary["stage1_applied"] == 0
+    assert summary["no_correction"] + summary["late_corrections"] >= bags
+    log = planner_log(summary)
+    assert "keeping theta_0R (principle 2)" in log
+    for why in ("not finite", "huge", "late", "not the bag in hand"):
+        assert why in log, why
+
+
+@pytest.mark.slow
+@pytest.mark.timeout(900)
+@pytest.mark.parametrize("scenario", [6, 7])
+def test_bad_vision_corrections_keep_the_nominal_target(tmp_path: Path, scenario: int) -> None:
+    bags = 4
+    faults = "vision:1:unreachable,vision:2:nan,vision:3:outside_limits,vision:4:outside_range"
+    summary, text = run_cell(tmp_path, scenario, bags, faults, "--lockstep")
+    assert summary["exit_code"] == 0, text[-4000:]
+    assert_every_bag_has_one_record(summary, bags)
+    for b in summary["bags"]:
+        assert _moved(b), b
+    log = planner_log(summary)
+    assert "unreachable" in log and "joint limits" in log
+    assert "outside the database" in log or "range" in log
