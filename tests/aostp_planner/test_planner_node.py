@@ -119,7 +119,9 @@ def test_pickup_nan_estimate_and_good_estimate(planner, make_node, ros_executor)
 
     # next bag: a good estimate -> stage 1 at t_0 + t_1, from s_1
     probe.event(probe.BagEvent.DROPPED, t_0 + 1.5)
-    T2 = t_0 + 3.0
+    # the next pickup from the clock as it is now (a loaded machine may have used up the
+    # first bag's times), so the estimate below is never late in wall time
+    T2 = max(t_0 + 3.0, planner.get_clock().now().nanoseconds * 1e-9 + 0.1)
     probe.event(probe.BagEvent.AT_PICKUP, T2)
     assert spin_until(ros_executor, lambda: len(probe.refs) >= 2, 10.0)
     t_02 = T2 + DWELL

@@ -31,6 +31,7 @@ class QuickCheck:
     duration: float
     energy: float
     objective: float
+    points: int = 0
 
     @property
     def ok(self) -> bool:
@@ -95,4 +96,4 @@ class FastVerifier:
         objective = prob.k_t * duration + prob.k_e * energy
         if not np.isfinite(violation):
             violation = float("inf")
-        return QuickCheck(violation, peak, min_beta, duration, energy, objective)
+        return QuickCheck(violation, peak, min_beta, duration, energy, objective, len(self.s))

@@ -42,8 +42,51 @@ class BSplineBasis:
         mu = np.searchsorted(t, s, side="right") - 1
         return np.clip(mu, self.degree, len(t) - self.order - 1)
 
+    @cached_property
+    def _power_table(self) -> np.ndarray:
+        """Per subinterval, the polynomial coefficients of every basis function in the local
+        coordinate u = (s - left edge) / h: shape (L, K, M), lowest power first."""
+        h = 1.0 / self.intervals
+        nodes = np.linspace(0.0, 1.0, self.order)
+        vander = np.vander(nodes, self.order, increasing=True)
+        table = np.zeros((self.intervals, self.size, self.order))
+        for j in range(self.intervals):
+            values = self.evaluate_recursive(j * h + h * nodes)  # (M, K), exact at the nodes
+            table[j] = np.linalg.solve(vander, values).T
+        return table
+
     def evaluate(self, s: np.ndarray | float, derivative: int = 0) -> np.ndarray:
-        """B_k^(derivative)(s) for all k: array of shape (len(s), K). s is clipped to [0, 1]."""
+        """B_k^(derivative)(s) for all k: array of shape (len(s), K). s is clipped to [0, 1].
+
+        Vectorised: each basis function is a polynomial of degree M-1 on each subinterval
+        (coefficients from :meth:`evaluate_recursive`, exact to rounding).
+        """
+        if derivative < 0 or derivative > self.degree:
+            raise ValueError(f"derivative must lie in [0, {self.degree}], got {derivative}")
+        s = np.clip(np.atleast_1d(np.asarray(s, dtype=float)), 0.0, 1.0)
+        L = self.intervals
+        j = np.minimum((s * L).astype(int), L - 1)
+        u = s * L - j
+        powers = np.arange(self.order)
+        table = self._power_table
+        if derivative:
+            falling = np.ones(self.order)
+            for k in range(derivative):
+                falling = falling * (powers - k)
+            shifted = np.clip(powers - derivative, 0, None)
+            basis_u = falling * u[:, None] ** shifted * (powers >= derivative)
+            scale = float(L) ** derivative
+        else:
+            basis_u = u[:, None] ** powers
+            scale = 1.0
+        out = np.empty((len(s), self.size))
+        for interval in range(L):
+            mask = j == interval
+            out[mask] = basis_u[mask] @ table[interval].T
+        return out * scale if scale != 1.0 else out
+
+    def evaluate_recursive(self, s: np.ndarray | float, derivative: int = 0) -> np.ndarray:
+        """The same by the Cox-de Boor recursion (the reference for :meth:`evaluate`)."""
         if derivative < 0 or derivative > self.degree:
             raise ValueError(f"derivative must lie in [0, {self.degree}], got {derivative}")
         s = np.clip(np.atleast_1d(np.asarray(s, dtype=float)), 0.0, 1.0)

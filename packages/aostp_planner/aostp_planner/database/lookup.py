@@ -39,7 +39,7 @@ from aostp_planner.database.storage import (
 from aostp_planner.fast_verify import FastVerifier, QuickCheck
 from aostp_planner.problem import PlanningInput, StartState, coefficients
 from aostp_planner.solve import AostpSolver, Solution
-from aostp_planner.trajectory import Trajectory
+from aostp_planner.trajectory import Trajectory, Verification
 
 __all__ = ["DatabaseError", "LookupResult", "TrajectoryDatabase"]
 
@@ -76,12 +76,14 @@ class LookupResult:
 
     @cached_property
     def solution(self) -> Solution | None:
-        """A full Solution (with the time-grid verification), built on demand."""
+        """A Solution built on demand; its verification is the quick check that accepted it
+        (the same limits on the path check grid), not repeated on a time grid."""
         if self._solution is not None or self.trajectory is None:
             return self._solution
         traj = self.trajectory
-        ver = traj.verify(self.input.mass.interval)
         assert self.check is not None
+        ver = Verification(self.check.max_violation, {}, {}, self.check.peak_torque_ratio,
+                           self.check.points, self.check.min_beta)
         lam = np.zeros(0)
         margins: dict[tuple[str, int], float] = {}
         if self._node is not None:  # the node's active set: a warm start for later solves
