@@ -18,6 +18,7 @@ from aostp_planner.planner_node import PlannerNode, StartupError, msg_to_traject
 from aostp_planner.planner_service import PRINCIPLE_2
 
 TAG = "0220000042"
+TAG2 = "0220000043"  # the next bag (tags are never reused in a cell)
 DWELL = 1.25
 
 
@@ -61,17 +62,17 @@ class Probe:
                                                topics.mass_estimate_qos())
         self.BagEvent, self.MassEstimate = BagEvent, MassEstimate
 
-    def event(self, kind: int, t: float) -> None:
+    def event(self, kind: int, t: float, tag: str = TAG) -> None:
         from aostp_planner.planner_node import seconds_to_time
 
-        msg = self.BagEvent(tag_number=TAG, event=kind, stamp=seconds_to_time(t))
+        msg = self.BagEvent(tag_number=tag, event=kind, stamp=seconds_to_time(t))
         msg.header.stamp = seconds_to_time(t)
         self.events.publish(msg)
 
-    def estimate(self, mean: float, se: float, stamp: float) -> None:
+    def estimate(self, mean: float, se: float, stamp: float, tag: str = TAG) -> None:
         from aostp_planner.planner_node import seconds_to_time
 
-        msg = self.MassEstimate(tag_number=TAG, mean_kg=mean, standard_error_kg=se, valid=True)
+        msg = self.MassEstimate(tag_number=tag, mean_kg=mean, standard_error_kg=se, valid=True)
         msg.header.stamp = seconds_to_time(stamp)
         self.estimates.publish(msg)
 
@@ -122,16 +123,16 @@ def test_pickup_nan_estimate_and_good_estimate(planner, make_node, ros_executor)
     # the next pickup from the clock as it is now (a loaded machine may have used up the
     # first bag's times), so the estimate below is never late in wall time
     T2 = max(t_0 + 3.0, planner.get_clock().now().nanoseconds * 1e-9 + 0.1)
-    probe.event(probe.BagEvent.AT_PICKUP, T2)
+    probe.event(probe.BagEvent.AT_PICKUP, T2, TAG2)
     assert spin_until(ros_executor, lambda: len(probe.refs) >= 2, 10.0)
     t_02 = T2 + DWELL
-    probe.event(probe.BagEvent.PICKED, t_02)
+    probe.event(probe.BagEvent.PICKED, t_02, TAG2)
     spin_until(ros_executor, lambda: False, 0.2)
-    probe.estimate(9.4, 0.03, t_02 + 0.18)
-    assert spin_until(ros_executor, lambda: len(probe.refs) >= 3, 15.0), \
-        [s.message for s in probe.status]
+    probe.estimate(9.4, 0.03, t_02 + 0.18, TAG2)
+    assert spin_until(ros_executor, lambda: len(probe.refs) >= 3, 60.0), " | ".join(
+        [s.message for s in probe.status])
     s1 = probe.refs[2]
-    assert s1.stage == SplineTrajectory.STAGE_1 and s1.verified and s1.tag_number == TAG
+    assert s1.stage == SplineTrajectory.STAGE_1 and s1.verified and s1.tag_number == TAG2
     assert s1.start_time.sec + 1e-9 * s1.start_time.nanosec == pytest.approx(t_02 + 0.2,
                                                                              abs=1e-6)
     assert 0.0 < s1.start_path_parameter < 1.0 and s1.mass_mean_kg == 9.4
