@@ -390,7 +390,8 @@ def _node_class() -> type:
                 msg.last_method = int(getattr(SplineTrajectory, c.last_method))
             if message is None:  # periodic: a summary, never a stale per-tag verdict
                 methods = ", ".join(f"{k} {v}" for k, v in sorted(c.methods.items()))
-                message = f"{svc.mode} mode; methods: {methods or 'none yet'}"
+                message = (f"{svc.mode} mode; methods: {methods or 'none yet'}; "
+                           f"bsms planned {svc.bsms_processed}")
                 if self.db_note:
                     message += f"; {self.db_note}"
             msg.message = message

@@ -210,6 +210,7 @@ class PlannerService:
                  grids: dict[int, Any] | None = None) -> None:
         if scenario not in SCENARIOS:
             raise InputError(f"scenario must be one of 1..7, got {scenario!r}")
+        self._bsms_processed = 0
         self.config = config or default_config()
         self.scenario = scenario
         self.databases = dict(databases or {})
@@ -295,6 +296,11 @@ class PlannerService:
                 while len(self._finished) > FINISHED_TAGS_KEPT:
                     del self._finished[next(iter(self._finished))]
 
+    @property
+    def bsms_processed(self) -> int:
+        """BSMs whose early planning (scenario 1: the bag's solve) is finished."""
+        return self._bsms_processed
+
     # -- inputs -------------------------------------------------------------------------------
     def on_bsm(self, fields: dict[str, Any]) -> str:
         """Record a BSM (tag_number, valid, weight_known, weight_kg, category, reject_reason).
@@ -302,6 +308,12 @@ class PlannerService:
         Scenario 1 solves at once (deterministic, cached by tag). Returns a note ("" = usable
         weight or none needed).
         """
+        try:
+            return self._on_bsm(fields)
+        finally:
+            self._bsms_processed += 1
+
+    def _on_bsm(self, fields: dict[str, Any]) -> str:
         tag = str(fields.get("tag_number", ""))
         if not tag:
             return "bsm without tag number ignored"

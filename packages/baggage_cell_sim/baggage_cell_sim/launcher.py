@@ -36,6 +36,7 @@ import json
 import math
 import os
 import random
+import re
 import shutil
 import signal
 import subprocess
@@ -51,6 +52,8 @@ from typing import Any
 from baggage_cell_sim.processes import child_env
 
 FAULT_ROLES = ("checkin", "estimator", "vision")
+#: Scenarios whose bag data are known long before loading (Table 2.1: "known early").
+EARLY_KNOWLEDGE = (1, 3)
 KILLABLE = ("planner", "estimator", "vision")
 RESPAWNABLE = ("planner", "estimator", "vision", "recorder")
 _STATUS_DETAIL = None  # compiled lazily (re)
@@ -194,6 +197,7 @@ class Monitor:
     order: list[str] = field(default_factory=list)
     status: Any | None = None
     planner_ready: bool = False
+    bsms_planned: int = 0
     first_pickup_s: float | None = None
     last_end_s: float | None = None
     picked: int = 0
@@ -370,6 +374,9 @@ class CellLauncher:
         def on_status(msg: Any) -> None:
             m.status = msg
             m.planner_ready = m.planner_ready or msg.mode != "starting"
+            planned = re.search(r"bsms planned (\d+)", msg.message)
+            if planned:
+                m.bsms_planned = max(m.bsms_planned, int(planned.group(1)))
             parsed = parse_status(msg.message)
             if parsed is None:
                 return
@@ -403,7 +410,7 @@ class CellLauncher:
                 f"knew {r.knowledge or '?'} ({r.known_mass_mean_kg:.2f}/"
                 f"{r.known_mass_stddev_kg:.2f} kg), {METHOD_NAMES.get(r.method, r.method)}, "
                 f"motion {r.motion_time_s:.3f} s, cycle {r.cycle_time_s:.3f} s, effort "
-                f"{r.control_effort_total:.2f} V^2 s" + (f" [{'; '.join(flags)}]" if flags else ""))
+                f"{r.control_effort_total:.3g} V^2 s" + (f" [{'; '.join(flags)}]" if flags else ""))
 
     def _check_children(self, done: bool) -> None:
         for c in list(self.children):
@@ -510,6 +517,11 @@ class CellLauncher:
                 child = self._start(specs[role])
                 if role == "recorder":
                     self._spin(executor, 1.5, lambda: False)
+                if role == "checkin" and o.scenario in EARLY_KNOWLEDGE:
+                    # Scenarios 1 and 3 know the flight early (Table 2.1): the planner gets
+                    # the BSMs planned before the first bag reaches the pickup.
+                    self._spin(executor, 30.0 + 5.0 * o.bags,
+                               lambda: self.monitor.bsms_planned >= o.bags)
                 if role == "planner":
                     ok = self._spin(executor, 90.0, lambda c=child: self.monitor.planner_ready
                                     or c.proc.poll() is not None)
