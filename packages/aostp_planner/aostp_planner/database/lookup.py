@@ -84,12 +84,15 @@ class LookupResult:
         assert self.check is not None
         ver = Verification(self.check.max_violation, {}, {}, self.check.peak_torque_ratio,
                            self.check.points, self.check.min_beta)
-        lam = np.zeros(0)
         margins: dict[tuple[str, int], float] = {}
         if self._node is not None:  # the node's active set: a warm start for later solves
             contents, node = self._node
             lam = np.where(contents.active[node], contents.active_lam[node], 0.0)
             margins = margins_dict(contents.margins[node])
+        else:
+            from aostp_planner.problem import AostpProblem
+
+            lam = np.zeros(len(AostpProblem(self._config).row_layout))
         return Solution(
             input=self.input, status=self.method, success=True, iterations=0,
             solve_time_s=self.latency_s, x=self.x, lam_g=lam, lam_x=np.zeros(len(self.x)),
@@ -194,7 +197,9 @@ class TrajectoryDatabase:
         return self._solver
 
     def reference_solution(self) -> Solution:
-        """theta_0R of a stage-1 database, as a verified Solution."""
+        """theta_0R of a stage-1 database exactly as stored (every point of the database
+        starts from its state at t_1), verified on the time grid; no re-solve, which could
+        land on another local optimum and so start stage 1 away from where the arm is."""
         ref = self.contents.reference
         if ref is None:
             raise DatabaseError(f"database of scenario {self.spec.scenario} has no reference")
@@ -203,7 +208,17 @@ class TrajectoryDatabase:
 
         mass = MassModel(spec.mass_mean, spec.mass_sigma, self._distribution, self._alpha)
         inp = self.solver.stage0_input(mass)
-        return self.solver.solve(inp, x0=ref.x)
+        traj = self.solver.trajectory(inp, ref.x)
+        verification = traj.verify(inp.mass.interval)
+        f, duration, energy = self.solver.evaluate(inp, ref.x)
+        if not verification.ok:
+            raise DatabaseError(f"the stored theta_0R of scenario {self.spec.scenario} does not "
+                                f"verify (max violation {verification.max_violation:.2e})")
+        return Solution(input=inp, status="stored", success=True, iterations=0,
+                        solve_time_s=0.0, x=ref.x.copy(),
+                        lam_g=np.zeros(len(self.solver.problem.row_layout)),
+                        lam_x=np.zeros(len(ref.x)), objective=f, duration=duration,
+                        energy=energy, trajectory=traj, verification=verification)
 
     # -- lookup ---------------------------------------------------------------------------------
     def input_for(self, values: dict[str, float], start: StartState | None = None
