@@ -255,6 +255,10 @@ def read_parameters(node: Any) -> PlannerParameters:
 
 
 # -- the node ------------------------------------------------------------------------------------
+#: Scenario 7: how long [s] of the pickup dwell stage 0 waits for the vision correction.
+VISION_WAIT_S = 0.5
+
+
 @dataclass
 class _Pending:
     """A bag in motion whose stage-1 decision is due at t_0 + t_1 (ROS time, s)."""
@@ -325,6 +329,8 @@ def _node_class() -> type:
             self._trajectory_id = 0
             self._pickup: dict[str, float] = {}
             self._pending: dict[str, _Pending] = {}
+            # scenario 7: tag -> deadline [s] until which stage 0 waits for the correction
+            self._awaiting_correction: dict[str, float] = {}
             self._last_message = self.db_note
 
             self._precompute = MutuallyExclusiveCallbackGroup()
@@ -455,6 +461,11 @@ def _node_class() -> type:
             if msg.event == BagEvent.AT_PICKUP:
                 start = stamp + self.params.pickup_dwell_s
                 self._pickup[tag] = start
+                if self.params.scenario == 7 and not self.service.has_correction(tag):
+                    # the end position is measured before t_0: give the vision node part of
+                    # the pickup dwell, then plan on whatever is known
+                    self._awaiting_correction[tag] = stamp + VISION_WAIT_S
+                    return
                 out = self.service.plan_stage0(tag)
                 self._report(out, start)
             elif msg.event == BagEvent.PICKED:
@@ -516,9 +527,14 @@ def _node_class() -> type:
                 self._diagnose(DiagnosticStatus.WARN, f"tag {tag}: {note}", tag=tag)
             if self.params.scenario == 6 and msg.applies == EndPositionCorrection.MID_MOTION:
                 self._stage1(tag, correction={})
+            if self._awaiting_correction.pop(tag, None) is not None:
+                self._report(self.service.plan_stage0(tag), self._pickup.get(tag))
 
         def _watchdog(self) -> None:
             now = self._now()
+            for tag, deadline in list(self._awaiting_correction.items()):
+                if now > deadline and self._awaiting_correction.pop(tag, None) is not None:
+                    self._report(self.service.plan_stage0(tag), self._pickup.get(tag))
             for tag, pend in list(self._pending.items()):
                 if pend.decided or now <= pend.deadline + self.params.watchdog_grace_s:
                     continue

@@ -281,6 +281,12 @@ class PlannerService:
                 return (axis.start, axis.stop)
         return None
 
+    def has_correction(self, tag: str) -> bool:
+        """Whether a vision correction (usable or not) for the tag has arrived."""
+        with self._lock:
+            bag = self.bags.get(tag)
+            return bag is not None and bag.correction_applies is not None
+
     def _bag(self, tag: str) -> BagRecord:
         bag = self.bags.get(tag)
         if bag is None:
