@@ -29,9 +29,9 @@ bootstrap:  ## create .venv, install pinned deps, build aostp_msgs, install the 
 	@bash $(ROOT)/scripts/bootstrap.sh
 
 # Sim time: the controller steps the plant as fast as it can (on 2 cores about 0.4x real time,
-# so real time would fall behind); --allow-missing-databases until database 5 is committed.
+# so real time would fall behind).
 run: bootstrap  ## the main job: scenario 5, a dozen bags, sim time, recorded to runs/<timestamp>/
-	@$(VENV)/bin/aostp cell --scenario 5 --bags 12 --sim-time --allow-missing-databases \
+	@$(VENV)/bin/aostp cell --scenario 5 --bags 12 --sim-time \
 	    --record runs/$$(date +%Y%m%d-%H%M%S)
 
 test: bootstrap  ## the test suite (pytest over tests/; exit code of pytest)
