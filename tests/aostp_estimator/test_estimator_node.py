@@ -81,8 +81,9 @@ def test_mass_estimate_at_t1(make_node, ros_context, ros_executor):
         assert 0.0 < est.standard_error_kg < 0.25
         assert abs(est.elapsed_since_t0_s - 0.2) < 1e-9
         assert abs(est.estimate_time.sec + 1e-9 * est.estimate_time.nanosec - t0 - 0.2) < 1e-6
-        # samples t_0 .. t_0 + 0.18 at 250 Hz, the NaN one rejected
-        assert 40 <= est.sample_count <= 46
+        # samples t_0 .. t_0 + t_1 - delta at 250 Hz, the NaN one rejected
+        expected = round((0.2 - node.delta) * 250)
+        assert expected - 4 <= est.sample_count <= expected + 2
         assert node.estimator.estimate().rejected == 1
     finally:
         node.destroy_node()

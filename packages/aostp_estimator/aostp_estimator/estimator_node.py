@@ -59,7 +59,9 @@ class EstimatorNode(Node):
         me = cfg.mass_estimator
         self.t_1 = declare(self, "t_1", me.t_1, "estimate for t_0 + t_1, s",
                            float_range=(0.01, 10.0))
-        self.delta = declare(self, "delta", 0.02, "publish at t_0 + t_1 - delta, s",
+        # 50 ms lead: the stage-1 lookup, its verification and the DDS hops must fit between
+        # the estimate and t_1 (20 ms was too short on a loaded 2-core machine)
+        self.delta = declare(self, "delta", 0.05, "publish at t_0 + t_1 - delta, s",
                              float_range=(0.0, 1.0))
         window = declare(self, "window_samples", 11,
                          "Savitzky-Golay window (odd; 11 at 250 Hz = 40 ms)",

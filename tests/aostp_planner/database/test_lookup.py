@@ -55,7 +55,7 @@ def test_answer_is_checked_against_the_solver_verification(database) -> None:
 
 
 def test_out_of_range_and_nan_are_refused(database) -> None:
-    for values in ({"mass": 9.0}, {"mass": 6.99}, {"mass": float("nan")}, {}):
+    for values in ({"mass": 9.0}, {"mass": 6.98}, {"mass": float("nan")}, {}):
         result = database.lookup(values)
         assert result.method == "out_of_range"
         assert not result.verified and result.x is None
@@ -83,3 +83,11 @@ def test_fallback_solves_when_no_candidate_verifies(database, monkeypatch) -> No
     result = database.lookup({"mass": 7.021})
     assert result.method == "solve"
     assert result.verified and result.solution.verified
+
+
+def test_slightly_outside_the_grid_is_extrapolated_and_verified(database) -> None:
+    """Up to 1.5 steps beyond the last node: expanded from the boundary node, verified."""
+    result = database.lookup({"mass": 7.048})
+    assert result.verified and result.method in ("order0", "order1")
+    np.testing.assert_allclose(result.x, database.predict(4, {"mass": 7.048},
+                                                          database.first_right[3]), atol=1e-12)

@@ -43,6 +43,10 @@ from aostp_planner.trajectory import Trajectory, Verification
 
 __all__ = ["DatabaseError", "LookupResult", "TrajectoryDatabase"]
 
+#: A query may lie up to this many grid steps outside the grid on any axis: it is expanded
+#: from the boundary node and, like every answer, verified at its own input before use.
+EXTRAPOLATE_STEPS = 1.5
+
 METHODS = ("order0", "order1", "neighbour", "solve", "keep_previous", "reference",
            "approximate_in_singularity", "out_of_range")
 
@@ -237,7 +241,7 @@ class TrajectoryDatabase:
             if v is None or not math.isfinite(v):
                 return f"{name} missing or not finite: {v}"
             pos = (v - start) / step
-            if pos < -1e-9 or pos > size - 1 + 1e-9:
+            if pos < -EXTRAPOLATE_STEPS - 1e-9 or pos > size - 1 + EXTRAPOLATE_STEPS + 1e-9:
                 return (f"{name} = {v} lies outside the database range "
                         f"[{start}, {start + step * (size - 1):.6g}]")
             if k == self._d:
