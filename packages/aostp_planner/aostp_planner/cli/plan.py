@@ -4,10 +4,10 @@ from __future__ import annotations
 
 import argparse
 import json
-import math
 import sys
 from typing import Any
 
+from aostp_planner.cli.args import finite_float as _finite
 from aostp_planner.errors import InputError
 
 SCENARIO_DEFAULTS = {
@@ -15,16 +15,6 @@ SCENARIO_DEFAULTS = {
     1: (0, False), 2: (0, False), 3: (0, True), 4: (0, True),
     5: (1, True), 6: (1, True), 7: (0, True),
 }
-
-
-def _finite(text: str) -> float:
-    try:
-        value = float(text)
-    except ValueError as exc:
-        raise argparse.ArgumentTypeError(f"not a number: {text!r}") from exc
-    if not math.isfinite(value):
-        raise argparse.ArgumentTypeError(f"not a finite number: {text!r}")
-    return value
 
 
 def register(subparsers: Any) -> None:
