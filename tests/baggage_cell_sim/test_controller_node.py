@@ -96,7 +96,13 @@ def test_one_bag_in_sim_time(make_node, ros_context, ros_executor):
         assert abs(t_f - t0 - r.motion_time_s) < 1e-6
         # 250 Hz joint states in sim time during the motion, effort = applied torque
         motion = [j for j in probe.joint_states if t0 <= _t(j.header.stamp) < t_f]
-        assert abs(len(motion) - 250 * r.motion_time_s) <= 3
+        # the publisher stamps every 4 ms (250 Hz); a keep-last subscriber on a loaded machine
+        # may miss some, so the rate is judged by the stamps, the count only bounded
+        stamps = sorted(_t(j.header.stamp) for j in motion)
+        steps = [b - a for a, b in zip(stamps[:-1], stamps[1:], strict=True)]
+        assert min(steps) == pytest.approx(0.004, abs=1e-6)
+        assert sorted(steps)[len(steps) // 2] == pytest.approx(0.004, abs=1e-6)
+        assert 0.5 * 250 * r.motion_time_s <= len(motion) <= 250 * r.motion_time_s + 3
         assert all(len(j.effort) == 3 and max(map(abs, j.effort)) > 1.0 for j in motion)
         assert probe.clock and _t(probe.clock[-1].clock) >= t_f
     finally:

@@ -83,7 +83,21 @@ class BSplineBasis:
         for interval in range(L):
             mask = j == interval
             out[mask] = basis_u[mask] @ table[interval].T
-        return out * scale if scale != 1.0 else out
+        if scale != 1.0:
+            out *= scale
+        # the clamped ends exactly (beta(1) = 0 must stay 0, not a rounding residue)
+        for end in (0.0, 1.0):
+            at = s == end
+            if at.any():
+                out[at] = self._end_values(end, derivative)
+        return out
+
+    def _end_values(self, end: float, derivative: int) -> np.ndarray:
+        key = (end, derivative)
+        cache = self.__dict__.setdefault("_end_cache", {})
+        if key not in cache:
+            cache[key] = self.evaluate_recursive(end, derivative)[0]
+        return cache[key]
 
     def evaluate_recursive(self, s: np.ndarray | float, derivative: int = 0) -> np.ndarray:
         """The same by the Cox-de Boor recursion (the reference for :meth:`evaluate`)."""
