@@ -11,7 +11,7 @@ import shutil
 import subprocess
 import sys
 import time
-from collections.abc import Callable, Iterator
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -29,18 +29,6 @@ OFFSETS_S = [0.0, 0.25, 0.5, 1.0, 1.25]
 """Recorded log times of the string messages (intervals 0.25, 0.25, 0.5, 0.25 s)."""
 
 
-@pytest.fixture
-def procs() -> Iterator[list[subprocess.Popen[str]]]:
-    """Processes started by a test; any still running at teardown is killed (no orphans)."""
-    started: list[subprocess.Popen[str]] = []
-    yield started
-    for proc in started:
-        if proc.poll() is None:
-            proc.kill()
-        try:
-            proc.communicate(timeout=5)
-        except (subprocess.TimeoutExpired, ValueError):
-            pass
 
 
 def _aostp(*args: str, timeout: float = 30.0) -> subprocess.CompletedProcess[str]:

@@ -25,18 +25,6 @@ LATCHED_TOPIC = "/probe/topic_latched"
 TAG = "0220123456"
 
 
-@pytest.fixture
-def procs() -> Iterator[list[subprocess.Popen[str]]]:
-    """Processes started by a test; any still running at teardown is killed (no orphans)."""
-    started: list[subprocess.Popen[str]] = []
-    yield started
-    for proc in started:
-        if proc.poll() is None:
-            proc.kill()
-        try:
-            proc.communicate(timeout=5)
-        except (subprocess.TimeoutExpired, ValueError):
-            pass
 
 
 @pytest.fixture
