@@ -59,7 +59,7 @@ BAG_TRUTH_DEPTH = 1000
 BAG_EVENT_DEPTH = 100
 FLIGHT_STATS_DEPTH = 1
 END_POSITION_DEPTH = 10
-JOINT_STATES_DEPTH = 50
+JOINT_STATES_DEPTH = 1000  # several seconds at 250 Hz: a busy subscriber catches up, no drops
 MASS_ESTIMATE_DEPTH = 10
 REFERENCE_DEPTH = 10
 JOINT_TRAJECTORY_DEPTH = 1
@@ -109,7 +109,7 @@ def end_position_qos() -> QoSProfile:
 
 
 def joint_states_qos() -> QoSProfile:
-    """/r3/joint_states: reliable, volatile, keep last 50 (>= 250 Hz sim time)."""
+    """/r3/joint_states: reliable, volatile, keep last 1000 (>= 250 Hz sim time)."""
     return _profile(JOINT_STATES_DEPTH, latched=False)
 
 
