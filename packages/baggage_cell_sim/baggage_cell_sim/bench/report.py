@@ -146,13 +146,7 @@ def run_report(run_dir: Path | str, out_dir: Path | str | None = None,
         for ax, y, unit, limit, label in ((axes[0], q, "rad", lim.theta_max, "angle"),
                                           (axes[1], qd, "rad/s", lim.thetadot_max, "velocity"),
                                           (axes[2], qdd, "rad/s^2", None, "acceleration")):
-            for i in range(3):
-                line, = ax.plot(t, y[i], lw=0.8, label=f"joint {i + 1}")
-                if limit is not None:
-                    ax.axhline(limit[i], color=line.get_color(), ls="--", lw=0.6)
-                    ax.axhline(-limit[i], color=line.get_color(), ls="--", lw=0.6)
-            ax.set_ylabel(f"{label} [{unit}]")
-            ax.legend(loc="upper right", fontsize=7, ncol=3)
+            _plot_joints(ax, t, y, limit, f"{label} [{unit}]")
         axes[0].set_title("Joint angles, velocities, accelerations (dashed: limits)")
         axes[2].set_xlabel("time since start of recording [s]")
         page.figure(fig, "joints", "Joint angles, velocities and accelerations against limits")
@@ -161,12 +155,7 @@ def run_report(run_dir: Path | str, out_dir: Path | str | None = None,
         u = tau / np.abs(np.asarray(cfg.robot.tau_per_volt))[:, None]
         for ax, y, limit, unit, label in ((axes[0], tau, lim.tau_max, "N m", "torque"),
                                           (axes[1], u, (7.5, 7.5, 7.5), "V", "voltage")):
-            for i in range(3):
-                line, = ax.plot(t, y[i], lw=0.8, label=f"joint {i + 1}")
-                ax.axhline(limit[i], color=line.get_color(), ls="--", lw=0.6)
-                ax.axhline(-limit[i], color=line.get_color(), ls="--", lw=0.6)
-            ax.set_ylabel(f"{label} [{unit}]")
-            ax.legend(loc="upper right", fontsize=7, ncol=3)
+            _plot_joints(ax, t, y, limit, f"{label} [{unit}]")
         axes[0].set_title("Applied torques and motor voltages u = tau/(rho V) (dashed: limits)")
         axes[1].set_xlabel("time since start of recording [s]")
         page.figure(fig, "torques", "Torques and voltages against limits")
@@ -404,3 +393,14 @@ def main(args: Any) -> int:
         path = run_report(args.run_dir, args.out, args.bench)
     print(f"report: {path}")
     return 0
+
+
+def _plot_joints(ax, t, y, limit, ylabel: str) -> None:
+    """Three joint curves, each with its +- limit dashed in the same colour (if a limit)."""
+    for i in range(3):
+        line, = ax.plot(t, y[i], lw=0.8, label=f"joint {i + 1}")
+        if limit is not None:
+            ax.axhline(limit[i], color=line.get_color(), ls="--", lw=0.6)
+            ax.axhline(-limit[i], color=line.get_color(), ls="--", lw=0.6)
+    ax.set_ylabel(ylabel)
+    ax.legend(loc="upper right", fontsize=7, ncol=3)
