@@ -73,7 +73,7 @@ def test_bias_torque_equals_closed_form(robot: pm.R3Model) -> None:
         assert _rel(h, dyn.bias_torque(P, q[k], qd[k], m[k])) < 1e-9
 
 
-def test_aba_forward_dynamics_equals_closed_form(robot: pm.R3Model) -> None:
+def test_forward_dynamics_equals_closed_form_and_aba(robot: pm.R3Model) -> None:
     q, qd, qdd, m = _states(13)
     rng = np.random.default_rng(14)
     for k in range(N):
@@ -81,6 +81,11 @@ def test_aba_forward_dynamics_equals_closed_form(robot: pm.R3Model) -> None:
         tau = rng.uniform(-500.0, 500.0, 3)
         ref = dyn.forward_dynamics(P, q[k], qd[k], tau, m[k])
         assert _rel(pm.forward_dynamics(robot, q[k], qd[k], tau), ref) < 1e-9
+        # ABA (an independent Pinocchio algorithm) with the exact coupling correction
+        minv = pin.computeMinverse(robot.model, robot.data, q[k])
+        minv = np.triu(minv) + np.triu(minv, 1).T
+        a0 = pm.aba_uncoupled(robot, q[k], qd[k], tau)
+        assert _rel(np.linalg.solve(np.eye(3) + minv @ robot.coupling, a0), ref) < 1e-9
         # round trip through the inverse dynamics
         acc = pm.forward_dynamics(
             robot, q[k], qd[k], dyn.inverse_dynamics(P, q[k], qd[k], qdd[k], m[k])
