@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import dataclasses
 import json
+import math
 import os
 import re
 import time
@@ -116,6 +117,8 @@ class ControllerNode(Node):
         self.exit_when_done = p["exit_when_done"]
         self.sim_time = p["sim_time"]
         self.rtf = p["real_time_factor"]
+        self.clock_period_s = p["clock_period_s"]
+        self._last_clock = -math.inf
         self.lockstep_timeout_s = p["lockstep_timeout_s"]
         self.startup_timeout_s = p["startup_timeout_s"]
         self.wait_for_planner = p["wait_for_planner"]
@@ -176,6 +179,8 @@ class ControllerNode(Node):
         d("sim_time", True, "true: own /clock and step as fast as possible; false: wall clock")
         d("real_time_factor", 0.0, "sim time: cap on sim/wall speed, 0 = none",
           float_range=(0.0, 1000.0))
+        d("clock_period_s", 0.005, "sim time: publish /clock every this much sim time "
+          "(and at every bag event), s", float_range=(0.0, 0.1))
         d("lockstep", False, "test option: pause sim time until the planner answered")
         d("lockstep_timeout_s", 10.0, "lockstep: wall-clock wait at most, s",
           float_range=(0.01, 600.0))
@@ -310,13 +315,23 @@ class ControllerNode(Node):
         return rt.now <= s0 + rtf * (wall - w0)
 
     # -- outputs ----------------------------------------------------------------------------------
-    def _publish_clock(self) -> None:
-        if self.sim_time:
-            self.pub_clock.publish(ClockMsg(clock=to_time(self.runtime.now)))
+    def _publish_clock(self, force: bool = True) -> None:
+        """Publish /clock (sim time): every ``clock_period_s`` of sim time, and at each event.
+
+        Every node with use_sim_time handles each /clock message in Python; at the 500 Hz
+        step rate that cost the check-in, estimator and planner nodes a third to half a core
+        each. Their timers and stamps need no finer grain than a few milliseconds.
+        """
+        if not self.sim_time:
+            return
+        now = self.runtime.now
+        if force or now - self._last_clock >= self.clock_period_s - 1e-12:
+            self.pub_clock.publish(ClockMsg(clock=to_time(now)))
+            self._last_clock = now
 
     def _publish(self, events: list[Event], samples: list[JointSample],
                  reports: list[BagReport]) -> None:
-        self._publish_clock()
+        self._publish_clock(force=bool(events or reports))
         for s in samples:
             js = JointState(name=list(topics.JOINT_NAMES), position=s.q.tolist(),
                             velocity=s.qd.tolist(), effort=s.tau.tolist())
