@@ -110,12 +110,33 @@ def test_one_bag_in_sim_time(make_node, ros_context, ros_executor):
         node.destroy_node()
 
 
+def test_first_bag_waits_for_every_named_listener(make_node, ros_context, ros_executor):
+    """wait_for_nodes: no bag (and no sim time) until each named node hears /cell/bag_event."""
+    from aostp_msgs.msg import BagEvent
+
+    probe = Probe(make_node)
+    node = _controller(ros_context, ros_executor, wait_for_nodes="late_listener")
+    try:
+        assert not spin_until(ros_executor, lambda: probe.events, 2.0)
+        assert not node.started
+        late = make_node("late_listener")
+        heard: list = []
+        late.create_subscription(BagEvent, topics.BAG_EVENT, heard.append,
+                                 topics.bag_event_qos())
+        assert spin_until(ros_executor, lambda: probe.reports, 30.0)
+        assert [e.event for e in heard][:1] == [0]         # the late node heard AT_PICKUP
+    finally:
+        ros_executor.remove_node(node)
+        node.destroy_node()
+
+
 @pytest.mark.parametrize("doctor, reason", [
     ({"verified": False}, "verified = false"),
     ({"max_violation": 0.01}, "max_violation"),
     ("fast", "re-check failed"),
     ({"tag_number": "0220999999"}, "no reference"),
 ])
+
 def test_doctored_reference_goes_to_manual_handling(make_node, ros_context, ros_executor,
                                                     doctor, reason):
     if doctor == "fast":          # twice as fast: breaks the velocity/torque limits

@@ -122,6 +122,7 @@ class ControllerNode(Node):
         self.lockstep_timeout_s = p["lockstep_timeout_s"]
         self.startup_timeout_s = p["startup_timeout_s"]
         self.wait_for_planner = p["wait_for_planner"]
+        self.wait_for_nodes = {n.strip() for n in p["wait_for_nodes"].split(",") if n.strip()}
         self.bag_source = p["bag_source"]
         self.scenario = p["scenario"]
         rate = self.cell.controller.rate_hz
@@ -196,6 +197,9 @@ class ControllerNode(Node):
           float_range=(1.0, 1000.0))
         d("sim_start_s", 100.0, "sim time at start-up, s", float_range=(0.0, 1e9))
         d("wait_for_planner", True, "sim time: hold the clock until a planner is connected")
+        d("wait_for_nodes", "", "sim time: comma-separated node names whose /cell/bag_event "
+          "subscription must be matched before the first bag ('' = any one subscriber; the "
+          "launcher names every node it starts, so none misses bag 1)")
         d("startup_timeout_s", 30.0, "sim time: wait for the planner at most, s",
           float_range=(0.0, 3600.0))
         d("planner_timeout_s", 3.0, "take no new bag while the planner (once heard) has been "
@@ -251,8 +255,12 @@ class ControllerNode(Node):
 
     # -- stepping ---------------------------------------------------------------------------------
     def _planner_connected(self) -> bool:
-        return (self.pub_event.get_subscription_count() > 0
-                and self.count_publishers(topics.REFERENCE) > 0)
+        """The planner publishes references and every awaited node hears the bag events."""
+        if self.count_publishers(topics.REFERENCE) == 0:
+            return False
+        listening = {info.node_name for info in
+                     self.get_subscriptions_info_by_topic(topics.BAG_EVENT)}
+        return self.wait_for_nodes <= listening and self.pub_event.get_subscription_count() > 0
 
     def _on_timer(self) -> None:
         if self.done:

@@ -136,6 +136,10 @@ class NodeSpec:
 
 
 #: role -> module whose console script starts it, in start order.
+NODE_NAMES = {"recorder": "aostp_recorder", "planner": "aostp_planner",
+              "estimator": "aostp_estimator", "vision": "aostp_vision"}
+"""ROS node names of the roles that listen to /cell/bag_event (the controller waits for them)."""
+
 NODES = (
     NodeSpec("recorder", "baggage_cell_sim.recorder_node"),
     NodeSpec("planner", "aostp_planner.planner_node"),
@@ -225,6 +229,7 @@ class CellLauncher:
         if options.bags < 1:
             raise LaunchError(f"--bags must be >= 1, got {options.bags}")
         self.o = options
+        self.roles: list[str] = []
         domain = os.environ.get("ROS_DOMAIN_ID", "").strip()
         self.domain = int(domain) if domain.isdigit() else random.randint(1, 200)
         self.env = child_env({"ROS_AUTOMATIC_DISCOVERY_RANGE": "LOCALHOST",
@@ -260,7 +265,9 @@ class CellLauncher:
         if role == "checkin":
             params["bags"] = o.bags
         if role == "controller":
-            params.update(sim_time=o.sim_time, lockstep=o.lockstep, bags=o.bags)
+            params.update(sim_time=o.sim_time, lockstep=o.lockstep, bags=o.bags,
+                          wait_for_nodes=",".join(
+                              NODE_NAMES[r] for r in self.roles if r in NODE_NAMES))
         if o.seed is not None and role in ("checkin", "controller", "vision", "estimator"):
             params["seed"] = int(o.seed)
         if self.node_faults.get(role):
@@ -489,6 +496,7 @@ class CellLauncher:
         if o.scenario in (6, 7):
             roles.append("vision")
         roles += ["checkin", "controller"]
+        self.roles = roles
         for role in roles:  # fail early, before anything starts
             console_script(specs[role].module)
         for role, schedule in self.node_faults.items():

@@ -99,8 +99,11 @@ def qos_profile_from_spec(spec: QosSpec) -> QoSProfile:
     return QoSProfile(**kwargs)
 
 
-def subscription_qos(offered: Sequence[QoSProfile], depth: int = 100) -> QoSProfile:
+def subscription_qos(offered: Sequence[QoSProfile], depth: int = 1000) -> QoSProfile:
     """The QoS to subscribe with, adapted to the publishers' ``offered`` profiles (rosbag2 rule).
+
+    Keep the last ``depth`` messages: 1000 lets a busy recorder catch up on the 250 Hz joint
+    states (4 s of them) instead of losing them (100 lost about a third in a sim-time run).
 
     Reliable only if every publisher is reliable (a reliable reader does not match a
     best-effort writer); transient-local only if every publisher is (to get latched data).
