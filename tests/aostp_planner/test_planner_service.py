@@ -1,4 +1,5 @@
-"""PlannerService in solve-only mode: every scenario path with real solves, bad inputs, service.
+"""PlannerService in solve-only mode: every scenario path with real solves, bad inputs, service;
+and the PlanTrajectory service with the real database 2 (lookup or online solve).
 
 One service per scenario per module (theta_0R costs about 1 s); the session solver is shared.
 """
@@ -9,8 +10,10 @@ import math
 
 import pytest
 
+from aostp_planner.database.lookup import TrajectoryDatabase
 from aostp_planner.errors import InputError
 from aostp_planner.planner_service import PRINCIPLE_2, PlannerService
+from aostp_planner.problem import MassModel
 
 TAG = "0220000001"
 
@@ -272,7 +275,7 @@ def test_plan_request_stage1_valid(services) -> None:
     _assert_verified(out, stage=1)
 
 
-@pytest.mark.parametrize("changes, field", [
+MALFORMED = [
     ({"scenario": 9}, "scenario"),
     ({"stage": 2}, "stage"),
     ({"mass_mean_kg": math.nan}, "mass_mean_kg"),
@@ -291,8 +294,121 @@ def test_plan_request_stage1_valid(services) -> None:
       "start_path_parameter": 1.2, "start_beta": 1.0}, "start_path_parameter"),
     ({"stage": 1, "start_state_theta": [0.1, 0.8, 1.5], "start_state_thetadot": [0, 0, 0],
       "start_path_parameter": 0.2, "start_beta": -1.0}, "start_beta"),
-])
+]
+
+
+@pytest.mark.parametrize("changes, field", MALFORMED)
 def test_plan_request_malformed(services, changes, field) -> None:
     out = services(5).plan_request(**_request(**changes))
     assert not out.publishes and out.solution is None
     assert field in out.reason
+
+
+# -- the PlanTrajectory service with database 2 ---------------------------------------------------
+@pytest.fixture(scope="module")
+def db_service(solver) -> PlannerService:
+    """Scenario 2 with the package's database 2 (known mass 0.15..15.10 kg, nominal target)."""
+    db = TrajectoryDatabase.load(2, solver.config, solver=solver)
+    return PlannerService(solver.config, 2, {2: db}, solver=solver)
+
+
+def _known_mass(**changes) -> dict:
+    return _request(**{"scenario": 2, "mass_stddev_kg": 0.0, **changes})
+
+
+def test_plan_request_in_db2_range_answered_by_lookup(services, db_service) -> None:
+    svc = db_service
+    before = (svc.counters.lookups, svc.counters.solves)
+    req = _known_mass(mass_mean_kg=3.337, start_time_s=2.5)
+    out = svc.plan_request(**req)
+    _assert_verified(out)
+    assert out.method in ("ORDER0", "ORDER1", "NEIGHBOUR"), out.method
+    assert out.lookup and not out.solved and not out.fallback and out.reason == ""
+    assert (svc.counters.lookups, svc.counters.solves) == (before[0] + 1, before[1])
+    assert svc.counters.last_method == out.method
+    assert out.latency_s < 0.5  # a lookup with its verification, no solve (about 1 s)
+    sol = out.solution
+    m = sol.input.mass
+    assert (m.mean, m.sigma) == (3.337, 0.0) and sol.input.theta_f == svc.theta_f_nominal
+    # the trajectory starts at start_time_s, as on the solve path
+    assert sol.trajectory.t_start == pytest.approx(2.5) and sol.input.start.t == 2.5
+    assert sol.t_f == pytest.approx(2.5 + sol.duration)
+    # the same request solved online (solve-only mode): the same answer
+    online = services(2).plan_request(**req)
+    _assert_verified(online)
+    assert online.method == "SOLVE" and online.solved and not online.lookup
+    assert online.solution.trajectory.t_start == pytest.approx(2.5)
+    assert sol.objective == pytest.approx(online.solution.objective, rel=1e-3)
+    assert sol.duration == pytest.approx(online.solution.duration, abs=5e-3)
+    assert sol.objective <= online.solution.objective * (1.0 + 1e-5)
+
+
+@pytest.mark.parametrize("changes", [
+    {"target_joint_angles": [2.35, 1.047, 0.785]},     # the nominal target, given
+    {"start_state_theta": [0.0, 0.785, 1.57]},         # the nominal start, given
+    {"distribution": 1, "mass_mean_kg": 11.02},        # sigma 0: the distribution does not enter
+    {"scenario": 5, "mass_mean_kg": 0.16},             # what is asked counts, not the label
+])
+def test_plan_request_covered_variants_answered_by_lookup(db_service, changes) -> None:
+    out = db_service.plan_request(**_known_mass(**changes))
+    _assert_verified(out)
+    assert out.method != "SOLVE" and out.lookup and not out.solved
+    m = out.solution.input.mass
+    assert m.sigma == 0.0 and m.mean == changes.get("mass_mean_kg", 7.0)
+    assert m.distribution == ("uniform" if changes.get("distribution") else "normal")
+
+
+@pytest.mark.parametrize("changes, why, looked_up", [
+    ({"mass_mean_kg": 0.1}, "outside the database range", True),
+    ({"mass_stddev_kg": 0.5}, "known masses", False),
+    ({"target_joint_angles": [2.352, 1.045, 0.788]}, "nominal target only", False),
+])
+def test_plan_request_outside_db2_solved_online(db_service, changes, why, looked_up) -> None:
+    svc = db_service
+    solves = svc.counters.solves
+    out = svc.plan_request(**_known_mass(**changes))
+    _assert_verified(out)
+    assert out.method == "SOLVE" and out.solved and svc.counters.solves == solves + 1
+    assert why in out.reason and "solved online" in out.reason
+    assert out.lookup == looked_up and out.fallback == looked_up
+    m = out.solution.input.mass
+    assert (m.mean, m.sigma) == (changes.get("mass_mean_kg", 7.0),
+                                 changes.get("mass_stddev_kg", 0.0))
+
+
+@pytest.mark.parametrize("changes, field", MALFORMED)
+def test_plan_request_malformed_with_database(db_service, changes, field) -> None:
+    counted = (db_service.counters.lookups, db_service.counters.solves)
+    out = db_service.plan_request(**_known_mass(**changes))
+    assert not out.publishes and out.solution is None
+    assert field in out.reason
+    assert (db_service.counters.lookups, db_service.counters.solves) == counted
+
+
+@pytest.mark.parametrize("scenario, covered, outside", [
+    (4, {"mass_mean_kg": 7.2, "mass_stddev_kg": 2.2},
+     [({"mass_mean_kg": 7.2, "mass_stddev_kg": 2.2, "distribution": 1}, "normal mass"),
+      ({"mass_mean_kg": 7.2, "mass_stddev_kg": 2.2,
+        "target_joint_angles": [2.347, 1.050, 0.782]}, "nominal target only")]),
+    (7, {"mass_mean_kg": 7.5, "mass_stddev_kg": 2.5, "target_joint_angles": [2.347, 1.050, 0.782]},
+     [({"mass_mean_kg": 7.0, "mass_stddev_kg": 2.5}, "differs from the fixed"),
+      ({"mass_mean_kg": 7.5, "mass_stddev_kg": 0.0}, "differs from the fixed")]),
+])
+def test_plan_request_coverage_read_from_the_spec(solver, scenario, covered, outside) -> None:
+    """DB 4 (mean, sigma; normal; nominal target), DB 7 (targets at 7.5/2.5 kg)."""
+    db = TrajectoryDatabase.load(scenario, solver.config, solver=solver)
+    svc = PlannerService(solver.config, scenario, {scenario: db}, solver=solver)
+    out = svc.plan_request(**_request(scenario=scenario, **covered))
+    _assert_verified(out)
+    assert out.method != "SOLVE" and out.lookup and not out.solved
+    target = covered.get("target_joint_angles")
+    assert out.solution.input.theta_f == pytest.approx(target or svc.theta_f_nominal)
+    assert out.solution.input.mass.sigma == covered["mass_stddev_kg"]
+    for changes, why in outside:  # the decision only (each would be a 1 s solve)
+        req = {**covered, **changes}
+        mass = MassModel(req["mass_mean_kg"], req["mass_stddev_kg"],
+                         "uniform" if req.get("distribution") else "normal",
+                         solver.config.problem.alpha_tau)
+        target = req.get("target_joint_angles")
+        query = svc._request_query(mass, tuple(target) if target else None, None)
+        assert isinstance(query, str) and why in query, query

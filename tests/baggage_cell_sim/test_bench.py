@@ -75,7 +75,7 @@ def test_minimal_run_json_shape(config, ruckig_ref):
     result = suite.run(settings, log=lambda m: None)
     assert set(result) == TOP_KEYS
     assert result["machine"]["cpus"] >= 1
-    assert result["solve"] == {"skipped": True}
+    assert result["solve"] == {"skipped": True} and result["service"] == {"skipped": True}
     for value in result["lookup"].values():
         assert "available" in value
         if value["available"]:
@@ -93,3 +93,43 @@ def test_minimal_run_json_shape(config, ruckig_ref):
     assert peer["aostp_over_peer"] == pytest.approx(1.34 / peer["t_motion_s"])
     table = suite.format_tables(back)
     assert "Ruckig" in table and "lookup" in table
+
+
+def test_service_settings() -> None:
+    quick, full = suite.Settings.make(True), suite.Settings.make(False)
+    assert (quick.service_calls, quick.estimate_bags) == (500, 15)
+    assert (full.service_calls, full.estimate_bags) == (2000, 50)
+
+
+def _figure(calls: int, methods: dict, seconds: float) -> dict:
+    return {"calls": calls, "successes": sum(methods.values()), "verified": sum(methods.values()),
+            "methods": methods, "refusals": {}, "round_trip": summarize([seconds] * calls),
+            "p50_s": seconds, "p99_s": seconds}
+
+
+def test_service_table_rows() -> None:
+    """The service section's JSON shape (as bench_service returns it) and its table rows."""
+    service = {
+        "scenario": 2, "domain": 173, "service_ready_after_s": 9.0, "note": "which is which",
+        "lookup": {**_figure(4, {"ORDER1": 3, "NEIGHBOUR": 1}, 0.0105),
+                   "mass_range_kg": [0.15, 15.0]},
+        "transport": {**_figure(4, {}, 0.0012), "refused_as_intended": 4},
+        "solve": _figure(2, {"SOLVE": 2}, 1.5),
+        "estimate_to_reference": {
+            "scenario": 5, "bags": 3, "arrived": 2, "missing": 1,
+            "failures": {"no stage-1 reference within 5 s": 1}, "methods": {"ORDER1": 2},
+            "verified": 2, "starts_at_t0_plus_t1": 2, "latency": summarize([0.018, 0.02]),
+            "p50_s": 0.019, "p99_s": 0.02, "note": "wall time"},
+    }
+    result = {"machine": suite.machine_info(suite.Settings.make(True)), "service": service}
+    table = suite.format_tables(json.loads(json.dumps(result)))
+    assert "service by lookup (DB 2) p50/p99 [ms]" in table and "10.50 / 10.50" in table
+    assert "NEIGHBOUR 1, ORDER1 3" in table and "refused, transport only" in table
+    assert "online solve (sigma > 0)" in table and "1500 / 1500" in table
+    assert "estimate -> stage-1 ref." in table and "2/3 arrived" in table
+    assert "missing: no stage-1 reference within 5 s 1" in table
+    broken = {"machine": result["machine"], "service": {"error": "RuntimeError: no planner",
+                                                        "estimate_to_reference": {
+                                                            "error": "RuntimeError: gone"}}}
+    table = suite.format_tables(broken)
+    assert "RuntimeError: no planner" in table and "RuntimeError: gone" in table

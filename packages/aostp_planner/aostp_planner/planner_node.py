@@ -4,7 +4,9 @@ Subscribes /cell/bsm, /cell/bag_event, /cell/flight_stats, /estimator/mass and
 /vision/end_position; publishes /planner/reference (SplineTrajectory, one per tag and stage),
 /planner/joint_trajectory (samples with positions, velocities, accelerations and feed-forward
 efforts at the planned mean mass), /planner/status and /diagnostics; serves /planner/plan
-(PlanTrajectory). Names and QoS come from :mod:`aostp_planner.topics`.
+(PlanTrajectory: a database lookup where the scenario's stage-0 database describes the
+request, else an online solve; see :meth:`PlannerService.plan_request`). Names and QoS come
+from :mod:`aostp_planner.topics`.
 
 Timing: on AT_PICKUP (stamp T) the stage-0 reference starts at T + ``pickup_dwell_s``; the
 stage-1 reference (scenarios 5 and 6) starts at t_0 + ``t_1`` with t_0 the PICKED stamp (or
@@ -512,6 +514,13 @@ def _node_class() -> type:
             if self.params.scenario != 5:
                 return
             tag = msg.tag_number
+            if tag not in self._pending:
+                in_hand = [t for t, p in self._pending.items() if not p.decided]
+                text = (f"estimate for tag {tag!r} ignored: not the bag in hand "
+                        f"({', '.join(in_hand) or 'none in motion'})")
+                self.get_logger().warning(text)
+                self._diagnose(DiagnosticStatus.WARN, text, tag=tag, stage=1)
+                return
             t_0 = self._t0(tag)
             late = t_0 is not None and time_to_seconds(msg.header.stamp) > \
                 t_0 + self.params.t_1 + 1e-9
@@ -571,7 +580,8 @@ def _node_class() -> type:
                 response.trajectory.header.stamp = self.get_clock().now().to_msg()
                 response.message = (f"{out.method}: verified, t_f - t_j "
                                     f"{out.solution.duration:.4f} s, "
-                                    f"{1e3 * out.latency_s:.1f} ms")
+                                    f"{1e3 * out.latency_s:.1f} ms"
+                                    + (f"; {out.reason}" if out.reason else ""))
             else:
                 response.message = out.reason
                 self._diagnose(DiagnosticStatus.WARN, f"plan request refused: {out.reason}")

@@ -47,6 +47,14 @@ is the universal safe stage-0 answer):
   solves warm (principle 1: the bag is not moving yet);
 * a lookup whose answer does not verify, or a solve that fails: stage 0 falls back to
   theta_0R, stage 1 keeps stage 0.
+
+The PlanTrajectory service (:meth:`PlannerService.plan_request`) validates every field, then
+answers a stage-0 request that the held database describes by its verified lookup: DB 2 a
+known mass (mass_stddev_kg 0) to the nominal target from the nominal start, DB 4 a normal
+distribution to the nominal target, DB 7 the fixed 7.5/2.5 kg distribution to a target
+(empty: the nominal one) - as read from the database's spec (stage, axes, fixed values).
+Everything else (stage 1, other distributions or targets, a lookup outside the range or
+without a verified answer) is solved online (SOLVE, about 1 s); a failed solve is refused.
 """
 
 from __future__ import annotations
@@ -54,7 +62,7 @@ from __future__ import annotations
 import math
 import threading
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 import numpy as np
@@ -84,6 +92,8 @@ FINISHED_TAGS_KEPT = 10000
 VERDICT_REFERENCE = "reference"
 VERDICT_NO_CORRECTION = "no correction"
 VERDICT_MANUAL = "manual handling"
+_SAME_RAD = 1e-9  # rad: a request angle this close to a database's value is that value
+_SAME_KG = 1e-9   # kg: the same for fixed masses
 
 
 def status_text(tag: str, verdict: str, detail: str) -> str:
@@ -472,11 +482,15 @@ class PlannerService:
             self._robust_cache[key] = sol
         return sol, "SOLVE"
 
-    def _lookup(self, values: dict[str, float], previous: Solution | None):
-        """(method name, solution or None, verified, error text) from the scenario's database."""
+    def _lookup(self, values: dict[str, float], previous: Solution | None,
+                start: StartState | None = None):
+        """(method name, solution or None, verified, error text) from the scenario's database.
+
+        start: the stage's start state (default: the database's own, starting at t = 0 s).
+        """
         db = self.database
         try:
-            result = db.lookup(values, previous=previous)
+            result = db.lookup(values, start=start, previous=previous)
         except Exception as exc:  # noqa: BLE001 - any lookup failure is a defined fallback
             return None, None, False, f"lookup failed: {exc}"
         method = LOOKUP_METHODS.get(str(result.method), "SOLVE")
@@ -785,7 +799,12 @@ class PlannerService:
         """Answer one PlanTrajectory request (fields as in the .srv).
 
         Every field is validated first; a malformed request gives an outcome without solution
-        whose ``reason`` says which field is wrong (the node answers success=false).
+        whose ``reason`` says which field is wrong (the node answers success=false). A stage-0
+        request that the held stage-0 database describes (:meth:`_request_query`) is answered
+        by its verified lookup (method ORDER0/ORDER1/NEIGHBOUR/..., ``lookup`` set); any other
+        request, or a lookup without a verified answer (``fallback`` set, ``reason`` says
+        why), is solved online (SOLVE, about 1 s). Either way the trajectory starts at
+        ``start_time_s`` [s].
         """
         started = time.perf_counter()
 
@@ -856,14 +875,77 @@ class PlannerService:
             validate_input(inp, self.config)
         except InputError as exc:
             return refuse(str(exc))
+        note, looked_up = "", False
+        if stage == 0 and self.database is not None:
+            query = self._request_query(mass, target, theta0)
+            if isinstance(query, str):
+                note = query
+            else:
+                # the database's start state, moved to the request's start time t_j [s]
+                start = replace(self.database.start_state(), t=float(start_time_s))
+                with self._lock:
+                    method, sol, verified, err = self._lookup(query, None, start)
+                if sol is not None and verified and sol.verified:
+                    if sol.input.mass != mass and mass.sigma == 0.0:
+                        # deterministic: the distribution does not enter; report the request's
+                        sol = replace(sol, input=replace(sol.input, mass=mass))
+                    out = PlanOutcome("", 0, method, sol, mass.mean, mass.sigma,
+                                      "service request", "database",
+                                      time.perf_counter() - started, True, lookup=True,
+                                      solved=method == "SOLVE", theta_f=tuple(sol.input.theta_f))
+                    with self._lock:
+                        return self._record(out)
+                note = (f"database {self.scenario}: {err or 'no verified answer'}; "
+                        "solved online")
+                looked_up = True
         with self._lock:
             seeds = list(self._stage1_seeds[-1:]) if stage == 1 else []
             seeds.append(self.theta_0r)
             sol = self._solve(inp, seeds)
         if sol is None:
-            return refuse("no verified solution for this request (solver failed)")
+            return refuse("no verified solution for this request (solver failed)"
+                          + (f"; {note}" if note else ""))
         out = PlanOutcome("", stage, "SOLVE", sol, mass.mean, mass.sigma, "service request",
-                          "service", time.perf_counter() - started, True, solved=True,
-                          theta_f=tuple(inp.theta_f))
+                          "service", time.perf_counter() - started, True, note, lookup=looked_up,
+                          solved=True, fallback=looked_up, theta_f=tuple(inp.theta_f))
         with self._lock:
             return self._record(out)
+
+    def _request_query(self, mass: MassModel, target: tuple[float, float, float] | None,
+                       theta0: tuple[float, float, float] | None) -> dict[str, float] | str:
+        """The database query of a stage-0 service request, or why the database does not
+        describe it (its ``spec``: stage, axes, fixed values; the problem's distribution).
+
+        Components that are neither an axis nor fixed must take the value the database was
+        built with: the nominal target theta_f [rad], the nominal start theta_0 [rad].
+        """
+        db = self.database
+        spec = db.spec
+        name = f"database {self.scenario}"
+        if spec.stage != 0:
+            return f"{name} is a stage-1 database: stage-0 request solved online"
+        if theta0 is not None and not np.allclose(theta0, db.start_state().theta, rtol=0.0,
+                                                  atol=_SAME_RAD):
+            return f"start_state_theta differs from the start of {name}: solved online"
+        theta_f = target or self.theta_f_nominal
+        request = {"mass_mean": mass.mean, "mass_sigma": mass.sigma,
+                   **{f"theta_f{i + 1}": float(v) for i, v in enumerate(theta_f)}}
+        if mass.sigma == 0.0:
+            request["mass"] = mass.mean
+        names = set(spec.axis_names) | {k for k, _ in spec.fixed}
+        if "mass" in names and mass.sigma != 0.0:
+            return (f"{name} holds known masses (mass_stddev_kg 0), got mass_stddev_kg "
+                    f"{mass.sigma:g} kg: solved online")
+        if "mass" not in names and mass.sigma > 0.0 and \
+                mass.distribution != self.config.problem.distribution:
+            return (f"{name} holds {self.config.problem.distribution} mass distributions, got "
+                    f"{mass.distribution}: solved online")
+        for key, value in spec.fixed:
+            if abs(request[key] - value) > _SAME_KG:
+                return (f"{key} = {request[key]:g} differs from the fixed {value:g} of {name}: "
+                        "solved online")
+        for i, value in enumerate(theta_f):
+            key = f"theta_f{i + 1}"
+            if key not in names and abs(value - self.theta_f_nominal[i]) > _SAME_RAD:
+                return f"{name} holds the nominal target only ({key} differs): solved online"
+        return {key: request[key] for key in spec.axis_names}

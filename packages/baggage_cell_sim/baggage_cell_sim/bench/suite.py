@@ -6,7 +6,10 @@ p99 where latencies are concerned). Planner figures (motion time, energy, peak t
 deterministic: repeated runs give the same value, so they are reported once. ``--quick``
 lowers the repeat counts (and says so in ``machine.mode``) to finish within 3 minutes.
 The solve cases are those of ``scripts/bench_solver.py`` (cold, warm +10 g, stage 1 from
-theta_0R), measured with the same median-of-repeats method.
+theta_0R), measured with the same median-of-repeats method. The service section measures, over
+DDS between two processes, PlanTrajectory answered by lookup (scenario 2, the main figure),
+refused requests (transport only) and online solves, and the wall time from a mass estimate
+to the stage-1 reference of a scenario-5 planner (``service.estimate_to_reference``).
 """
 
 from __future__ import annotations
@@ -19,6 +22,8 @@ import subprocess
 import sys
 import tempfile
 import time
+from collections.abc import Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -48,12 +53,13 @@ class Settings:
     cell_repeat: int
     service_solves: int
     masses: tuple[float, ...]
+    estimate_bags: int = 50
     sections: tuple[str, ...] = ("solve", "lookup", "service", "db_build", "cell", "peers")
 
     @classmethod
     def make(cls, quick: bool, sections: tuple[str, ...] | None = None) -> Settings:
-        base = (cls(True, 2, 5, 200, 500, 1, 1, 1, 5, P.QUICK_SWEEP) if quick
-                else cls(False, 5, 15, 1000, 2000, 2, 4, 3, 30, P.FULL_SWEEP))
+        base = (cls(True, 2, 5, 200, 500, 1, 1, 1, 5, P.QUICK_SWEEP, 15) if quick
+                else cls(False, 5, 15, 1000, 2000, 2, 4, 3, 30, P.FULL_SWEEP, 50))
         if sections:
             from dataclasses import replace
 
@@ -70,7 +76,7 @@ def child_env(domain: int | None = None) -> dict[str, str]:
     env = dict(os.environ)
     env.pop("_ROS_WHEELS_BOOTSTRAP_COMPLETE", None)
     env["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
-    env["ROS_DOMAIN_ID"] = str(domain if domain is not None else random.randint(1, 200))
+    env["ROS_DOMAIN_ID"] = str(domain if domain is not None else _domain())
     env["PYTHONUNBUFFERED"] = "1"
     return env
 
@@ -175,78 +181,44 @@ def bench_lookup(ctx: dict[str, Any], s: Settings) -> dict[str, Any]:
 
 
 # -- service --------------------------------------------------------------------------------------
-def bench_service(ctx: dict[str, Any], s: Settings) -> dict[str, Any]:
-    """PlanTrajectory round trips from this process to a planner node in another process."""
-    import rclpy
-    from rclpy.context import Context
-    from rclpy.executors import SingleThreadedExecutor
-    from rclpy.node import Node
+#: Planner timing of the estimate-to-reference bench [s] (the node's defaults, passed explicitly).
+PICKUP_DWELL_S = 1.25
+T_1 = 0.2
+#: After the planner reported the stage-0 reference, this long [s] for it to take PICKED (queued
+#: behind AT_PICKUP) before the estimate is published; the estimator publishes at t_1 - delta.
+PICKED_SETTLE_S = 0.02
 
-    from aostp_msgs.srv import PlanTrajectory
-    from aostp_planner import topics
+
+def _domain() -> int:
+    """The DDS domain of the bench's node processes: ROS_DOMAIN_ID if set, else a random one."""
+    text = os.environ.get("ROS_DOMAIN_ID", "")
+    return int(text) if text.isdigit() and int(text) <= 232 else random.randint(1, 200)
+
+
+def _log_tail(log: Any, chars: int = 400) -> str:
+    log.seek(0)
+    return log.read()[-chars:]
+
+
+@contextmanager
+def _planner_process(scenario: int, domain: int, **params: Any) -> Iterator[tuple[Any, Any]]:
+    """A planner node process of ``scenario`` (with its database if built); (process, log).
+
+    The process is always terminated (killed after 10 s) when the block is left.
+    """
     from aostp_planner.database.storage import default_path
 
-    scenario = 2
     have_db = Path(default_path(scenario)).exists()
-    domain = random.randint(1, 200)
-    env = child_env(domain)
     cmd = [_bin("aostp_planner_node"), "--ros-args", "-p", f"scenario:={scenario}",
            "-p", f"require_databases:={'true' if have_db else 'false'}"]
+    for name, value in params.items():
+        text = ("true" if value else "false") if isinstance(value, bool) else str(value)
+        cmd += ["-p", f"{name}:={text}"]
     log = tempfile.TemporaryFile(mode="w+")
-    proc = subprocess.Popen(cmd, env=env, stdout=log, stderr=subprocess.STDOUT)
-    context = Context()
-    rclpy.init(context=context, domain_id=domain)
-    node = Node("aostp_bench_client", context=context)
-    executor = SingleThreadedExecutor(context=context)
-    executor.add_node(node)
-    client = node.create_client(PlanTrajectory, topics.PLAN_SERVICE)
-    rng = np.random.default_rng(2)
-    times: list[float] = []
-    solve_times: list[float] = []
-    methods: dict[str, int] = {}
-    ok = refused = 0
-    started = time.perf_counter()
+    proc = subprocess.Popen(cmd, env=child_env(domain), stdout=log, stderr=subprocess.STDOUT)
     try:
-        deadline = time.monotonic() + 90.0
-        while not client.service_is_ready():
-            if time.monotonic() > deadline or proc.poll() is not None:
-                log.seek(0)
-                raise RuntimeError("planner service did not come up: " + log.read()[-400:])
-            executor.spin_once(timeout_sec=0.1)
-        ready_s = time.perf_counter() - started
-
-        def call(req: Any) -> tuple[float, Any]:
-            t = time.perf_counter()
-            future = client.call_async(req)
-            while not future.done():
-                executor.spin_once(timeout_sec=0.05)
-                if time.perf_counter() - t > 60.0:
-                    raise RuntimeError("PlanTrajectory call timed out after 60 s")
-            return time.perf_counter() - t, future.result()
-
-        # 1. transport: requests the service refuses after validation (scenario 0), i.e.
-        #    DDS request + response between the processes plus the node's callback
-        for _ in range(s.service_calls):
-            req = PlanTrajectory.Request()
-            req.scenario = 0
-            dt, res = call(req)
-            times.append(dt)
-            refused += not res.success
-        # 2. end to end: real requests (the service always solves, warm from theta_0R)
-        for _ in range(s.service_solves):
-            req = PlanTrajectory.Request()
-            req.scenario = scenario
-            req.stage = 0
-            req.mass_mean_kg = float(rng.uniform(0.5, 14.5))
-            dt, res = call(req)
-            solve_times.append(dt)
-            ok += bool(res.success)
-            name = _METHODS.get(int(res.trajectory.method), str(res.trajectory.method))
-            methods[name] = methods.get(name, 0) + 1
+        yield proc, log
     finally:
-        executor.shutdown(timeout_sec=1.0)
-        node.destroy_node()
-        context.try_shutdown()
         proc.terminate()
         try:
             proc.wait(timeout=10)
@@ -254,18 +226,279 @@ def bench_service(ctx: dict[str, Any], s: Settings) -> dict[str, Any]:
             proc.kill()
             proc.wait()
         log.close()
+
+
+@contextmanager
+def _ros_node(domain: int, name: str) -> Iterator[tuple[Any, Any]]:
+    """(node, executor) in a private rclpy context on ``domain``; shut down on leaving."""
+    import rclpy
+    from rclpy.context import Context
+    from rclpy.executors import SingleThreadedExecutor
+    from rclpy.node import Node
+
+    context = Context()
+    rclpy.init(context=context, domain_id=domain)
+    node = Node(name, context=context)
+    executor = SingleThreadedExecutor(context=context)
+    executor.add_node(node)
+    try:
+        yield node, executor
+    finally:
+        executor.shutdown(timeout_sec=1.0)
+        node.destroy_node()
+        context.try_shutdown()
+
+
+def _wait(executor: Any, predicate: Any, timeout_s: float, proc: Any = None) -> bool:
+    """Spin until ``predicate()`` (True), ``timeout_s`` or the process died (False)."""
+    deadline = time.monotonic() + timeout_s
+    while not predicate():
+        if time.monotonic() > deadline or (proc is not None and proc.poll() is not None):
+            return False
+        executor.spin_once(timeout_sec=0.02)
+    return True
+
+
+def _count(counts: dict[str, int], key: str) -> None:
+    counts[key] = counts.get(key, 0) + 1
+
+
+def bench_service(ctx: dict[str, Any], s: Settings) -> dict[str, Any]:
+    """PlanTrajectory round trips to a planner node in another process (scenario 2 with its
+    database) and the estimate-to-stage-1-reference latency of a scenario-5 planner."""
+    domain = _domain()
+    out: dict[str, Any] = {"scenario": 2, "domain": domain}
+    try:
+        out.update(_service_calls(s, domain))
+    except Exception as exc:  # noqa: BLE001 - keep the other part
+        out["error"] = f"{type(exc).__name__}: {exc}"
+    try:
+        out["estimate_to_reference"] = _estimate_to_reference(s, domain)
+    except Exception as exc:  # noqa: BLE001
+        out["estimate_to_reference"] = {"error": f"{type(exc).__name__}: {exc}"}
+    return out
+
+
+def _service_calls(s: Settings, domain: int) -> dict[str, Any]:
+    """Three figures over DDS between two processes: lookups (main), refused requests
+    (transport only) and online solves."""
+    from aostp_msgs.msg import MassDistribution
+    from aostp_msgs.srv import PlanTrajectory
+    from aostp_planner import topics
+    from aostp_planner.database.spec import default_grids
+    from aostp_planner.planner_service import ServiceLimits
+
+    scenario = 2
+    axis = default_grids()[scenario].axes[0]  # mass [kg]
+    mass_range = (axis.start, min(axis.stop, ServiceLimits().max_mass_kg))
+    rng = np.random.default_rng(2)
+    started = time.perf_counter()
+    with _planner_process(scenario, domain) as (proc, log), \
+            _ros_node(domain, "aostp_bench_client") as (node, executor):
+        client = node.create_client(PlanTrajectory, topics.PLAN_SERVICE)
+        if not _wait(executor, client.service_is_ready, 90.0, proc):
+            raise RuntimeError("planner service did not come up: " + _log_tail(log))
+        ready_s = time.perf_counter() - started
+
+        def call(req: Any) -> tuple[float, Any]:
+            t = time.perf_counter()
+            future = client.call_async(req)
+            if not _wait(executor, future.done, 60.0, proc):
+                raise RuntimeError("PlanTrajectory call: no answer within 60 s (or the planner "
+                                   "died): " + _log_tail(log))
+            return time.perf_counter() - t, future.result()
+
+        def figure(requests: list[Any]) -> dict[str, Any]:
+            times, methods, ok, verified, messages = [], {}, 0, 0, {}
+            for req in requests:
+                dt, res = call(req)
+                times.append(dt)
+                if res.success:
+                    ok += 1
+                    verified += bool(res.trajectory.verified)
+                    _count(methods, _METHODS.get(int(res.trajectory.method),
+                                                 str(res.trajectory.method)))
+                else:
+                    _count(messages, res.message[:120])
+            return {"calls": len(times), "successes": ok, "verified": verified,
+                    "methods": methods, "refusals": messages, "round_trip": summarize(times),
+                    "p50_s": float(np.percentile(times, 50)) if times else None,
+                    "p99_s": float(np.percentile(times, 99)) if times else None}
+
+        def request(mean: float, sigma: float, scenario: int = scenario) -> Any:
+            req = PlanTrajectory.Request()
+            req.scenario, req.stage = scenario, 0
+            req.mass_mean_kg, req.mass_stddev_kg = float(mean), float(sigma)
+            req.distribution = MassDistribution.NORMAL
+            return req
+
+        # 1. main: real stage-0 requests of known masses inside DB 2's range -> lookup
+        lookup = figure([request(rng.uniform(*mass_range), 0.0) for _ in range(s.service_calls)])
+        lookup["mass_range_kg"] = list(mass_range)
+        # 2. transport: requests refused after validation (scenario 0): DDS request and
+        #    response between the processes plus the node's callback, no planning
+        transport = figure([request(7.5, 0.0, scenario=0) for _ in range(s.service_calls)])
+        transport["refused_as_intended"] = transport["calls"] - transport["successes"]
+        # 3. online solves: sigma > 0, which database 2 (known masses) does not describe
+        solve = figure([request(rng.uniform(4.0, 11.0), rng.uniform(0.2, 1.0))
+                        for _ in range(s.service_solves)])
     return {
-        "calls": len(times), "round_trip": summarize(times),
-        "p50_s": float(np.percentile(times, 50)), "p99_s": float(np.percentile(times, 99)),
-        "refused_as_intended": refused,
-        "solve_calls": len(solve_times), "solve_successes": ok, "methods": methods,
-        "solve_round_trip": summarize(solve_times),
-        "service_ready_after_s": ready_s, "scenario": scenario,
-        "note": ("round_trip: requests refused after validation (DDS transport + callback); "
-                 "solve_round_trip: real stage-0 requests (random masses), which the "
-                 "PlanTrajectory service always solves online, warm from theta_0R"
-                 + (f"; --quick: {len(times)} transport calls (the full run makes 2000)"
-                    if s.quick else "")),
+        "service_ready_after_s": ready_s,
+        "lookup": lookup, "transport": transport, "solve": solve,
+        "note": ("lookup (the main figure): real stage-0 requests of known masses "
+                 f"(uniform in [{mass_range[0]:g}, {mass_range[1]:g}] kg, sigma 0), which the "
+                 "planner answers from database 2 with its verification; transport: requests "
+                 "refused after validation (DDS round trip + callback, no planning); solve: "
+                 "requests with sigma > 0, outside database 2, solved online"
+                 + (f"; --quick: {s.service_calls} lookup and transport calls (the full run "
+                    "makes 2000 each)" if s.quick else "")),
+    }
+
+
+def _estimate_to_reference(s: Settings, domain: int) -> dict[str, Any]:
+    """Wall time from a MassEstimate publication to the arrival of the stage-1 reference.
+
+    This process acts as controller and estimator of a scenario-5 planner (wall clock):
+    per bag AT_PICKUP (stamp now) and PICKED (t_0 = now + dwell, so t_0 + t_1 lies ahead),
+    the stage-0 reference (theta_0R) and its status are awaited, then (after
+    ``PICKED_SETTLE_S``) an estimate inside DB 5's range is published and the stage-1
+    SplineTrajectory of that tag awaited; DROPPED ends the bag. One warm-up bag is not counted.
+    """
+    from diagnostic_msgs.msg import DiagnosticArray
+
+    from aostp_msgs.msg import BagEvent, MassEstimate, PlannerStatus, SplineTrajectory
+    from aostp_planner import topics
+    from aostp_planner.database.spec import default_grids
+    from aostp_planner.planner_node import seconds_to_time, time_to_seconds
+    from aostp_planner.planner_service import (
+        VERDICT_NO_CORRECTION,
+        VERDICT_REFERENCE,
+        parse_status,
+    )
+
+    scenario = 5
+    axes = {a.name: a for a in default_grids()[scenario].axes}
+    mean_range = (axes["mass_mean"].start, axes["mass_mean"].stop)       # kg
+    se_range = (axes["mass_sigma"].start, axes["mass_sigma"].stop)       # kg
+    rng = np.random.default_rng(5)
+    arrived: dict[tuple[str, int], tuple[float, Any]] = {}
+    no_correction: dict[str, str] = {}
+    stage0_reported: set[str] = set()
+    warnings: dict[str, list[str]] = {}
+    started = time.perf_counter()
+    with _planner_process(scenario, domain, use_sim_time=False, pickup_dwell_s=PICKUP_DWELL_S,
+                          t_1=T_1) as (proc, log), \
+            _ros_node(domain, "aostp_bench_cell") as (node, executor):
+        pub_event = node.create_publisher(BagEvent, topics.BAG_EVENT, topics.bag_event_qos())
+        pub_estimate = node.create_publisher(MassEstimate, topics.MASS_ESTIMATE,
+                                             topics.mass_estimate_qos())
+
+        def on_reference(msg: Any) -> None:
+            arrived.setdefault((msg.tag_number, int(msg.stage)), (time.perf_counter(), msg))
+
+        def on_status(msg: Any) -> None:
+            parsed = parse_status(msg.message)
+            if parsed is not None and parsed[1] == VERDICT_NO_CORRECTION:
+                no_correction.setdefault(parsed[0], parsed[2])
+            elif parsed is not None and parsed[1] == VERDICT_REFERENCE and \
+                    parsed[2].startswith("stage 0"):
+                stage0_reported.add(parsed[0])
+
+        def on_diagnostics(msg: Any) -> None:
+            for st in msg.status:
+                tag = next((kv.value for kv in st.values if kv.key == "tag"), None)
+                if tag is not None:
+                    warnings.setdefault(tag, []).append(st.message[:200])
+
+        node.create_subscription(SplineTrajectory, topics.REFERENCE, on_reference,
+                                 topics.reference_qos())
+        node.create_subscription(PlannerStatus, topics.PLANNER_STATUS, on_status,
+                                 topics.planner_status_qos())
+        node.create_subscription(DiagnosticArray, topics.DIAGNOSTICS, on_diagnostics,
+                                 topics.diagnostics_qos())
+        if not _wait(executor, lambda: pub_event.get_subscription_count() > 0
+                     and pub_estimate.get_subscription_count() > 0
+                     and node.count_publishers(topics.REFERENCE) > 0, 90.0, proc):
+            raise RuntimeError("scenario-5 planner did not come up: " + _log_tail(log))
+        ready_s = time.perf_counter() - started
+
+        def event(tag: str, kind: int, stamp_s: float) -> None:
+            msg = BagEvent()
+            msg.header.stamp = seconds_to_time(time.time())
+            msg.tag_number, msg.event, msg.stamp = tag, kind, seconds_to_time(stamp_s)
+            pub_event.publish(msg)
+
+        def gone() -> str:
+            code = proc.poll()
+            return "" if code is None else f"planner process exited (code {code})"
+
+        def bag(tag: str) -> dict[str, Any]:
+            """One bag; its latency [s] or what went wrong."""
+            t_pickup = time.time()
+            t_0 = t_pickup + PICKUP_DWELL_S
+            event(tag, BagEvent.AT_PICKUP, t_pickup)
+            event(tag, BagEvent.PICKED, t_0)
+            try:
+                if not _wait(executor, lambda: (tag, 0) in arrived, 10.0, proc):
+                    return {"failure": gone() or "no stage-0 reference within 10 s"}
+                _wait(executor, lambda: tag in stage0_reported, 2.0, proc)
+                settle = time.monotonic() + PICKED_SETTLE_S
+                _wait(executor, lambda: time.monotonic() > settle, 1.0)
+                est = MassEstimate()
+                est.header.stamp = seconds_to_time(time.time())
+                est.tag_number = tag
+                est.mean_kg = float(rng.uniform(*mean_range))
+                est.standard_error_kg = float(rng.uniform(*se_range))
+                est.estimate_time = seconds_to_time(t_0 + T_1)
+                est.elapsed_since_t0_s = T_1
+                est.sample_count = 50
+                est.valid = True
+                t = time.perf_counter()
+                pub_estimate.publish(est)
+                if not _wait(executor, lambda: (tag, 1) in arrived or tag in no_correction,
+                             5.0, proc):
+                    return {"failure": gone() or "no stage-1 reference within 5 s",
+                            "detail": f"tag {tag}: " + "; ".join(warnings.get(tag, []))}
+                if (tag, 1) not in arrived:
+                    return {"failure": "planner: no correction",
+                            "detail": f"tag {tag}: {no_correction[tag][:200]}"
+                            + "".join(f"; {w}" for w in warnings.get(tag, [])
+                                      if parse_status(w) is None)}
+                when, msg = arrived[(tag, 1)]
+                start = time_to_seconds(msg.start_time)
+                return {"latency_s": when - t, "verified": bool(msg.verified),
+                        "method": _METHODS.get(int(msg.method), str(msg.method)),
+                        "starts_at_t0_plus_t1": abs(start - (t_0 + T_1)) < 1e-3}
+            finally:
+                event(tag, BagEvent.DROPPED, time.time())
+
+        warm = bag("0550000000")
+        results = [bag(f"0550{k:06d}") for k in range(1, s.estimate_bags + 1)]
+    times = [r["latency_s"] for r in results if "latency_s" in r]
+    methods: dict[str, int] = {}
+    failures: dict[str, int] = {}
+    details: list[str] = []
+    for r in results:
+        if "latency_s" in r:
+            _count(methods, r["method"])
+        else:
+            _count(failures, r["failure"])
+            details.append(r.get("detail", r["failure"]))
+    return {
+        "scenario": scenario, "bags": len(results), "arrived": len(times),
+        "missing": len(results) - len(times), "failures": failures,
+        "failure_details": details[:10], "methods": methods,
+        "verified": sum(bool(r.get("verified")) for r in results),
+        "starts_at_t0_plus_t1": sum(bool(r.get("starts_at_t0_plus_t1")) for r in results),
+        "latency": summarize(times),
+        "p50_s": float(np.percentile(times, 50)) if times else None,
+        "p99_s": float(np.percentile(times, 99)) if times else None,
+        "warm_up": warm, "planner_ready_after_s": ready_s,
+        "estimate_ranges_kg": {"mean": list(mean_range), "standard_error": list(se_range)},
+        "note": ("wall time from publishing a MassEstimate (inside DB 5's range) to the "
+                 "arrival of that tag's stage-1 SplineTrajectory, planner on the wall clock in "
+                 f"another process; t_0 = AT_PICKUP + {PICKUP_DWELL_S:g} s, t_1 = {T_1:g} s; "
+                 "one warm-up bag not counted"),
     }
 
 
@@ -485,6 +718,10 @@ def _ms(x: Any) -> str:
     return fmt(x, 1e3, 2)
 
 
+def _counts(counts: dict[str, int]) -> str:
+    return ", ".join(f"{k} {v}" for k, v in sorted(counts.items())) or "none"
+
+
 def format_tables(r: dict[str, Any]) -> str:
     """The benchmark table and the peer table as text."""
     lines = []
@@ -518,15 +755,32 @@ def format_tables(r: dict[str, Any]) -> str:
         elif isinstance(v, dict):
             row(f"lookup {key}", v.get("note", v.get("error", "n/a"))[:34])
     sv = r.get("service", {})
-    if "round_trip" in sv:
-        row("service PlanTrajectory round trip p50/p99 [ms]",
-            fmt(sv["round_trip"], 1e3, 2, p99=True), sv["calls"])
-        row("service PlanTrajectory with online solve p50/p99 [ms]",
-            fmt(sv["solve_round_trip"], 1e3, 0, p99=True), sv["solve_calls"])
-        if sv.get("note"):
-            lines.append(f"  ({sv['note']})")
-    elif sv:
+    for key, label, digits in (("lookup", "by lookup (DB 2)", 2),
+                               ("transport", "refused, transport only", 2),
+                               ("solve", "online solve (sigma > 0)", 0)):
+        v = sv.get(key)
+        if v:
+            row(f"service {label} p50/p99 [ms]",
+                fmt(v["round_trip"], 1e3, digits, p99=True), v["calls"])
+            if key != "transport":
+                lines.append(f"  ({v['successes']}/{v['calls']} answered, methods "
+                             f"{_counts(v['methods'])})")
+    if sv.get("note"):
+        lines.append(f"  ({sv['note']})")
+    e2r = sv.get("estimate_to_reference")
+    if e2r and "latency" in e2r:
+        row("service estimate -> stage-1 ref. (sc. 5) p50/p99 [ms]",
+            fmt(e2r["latency"], 1e3, 2, p99=True), e2r["arrived"])
+        lines.append(f"  ({e2r['arrived']}/{e2r['bags']} arrived, methods "
+                     f"{_counts(e2r['methods'])}"
+                     + (f"; missing: {_counts(e2r['failures'])}" if e2r["missing"] else "")
+                     + f"; {e2r['note']})")
+    elif e2r:
+        row("service estimate -> stage-1 reference", str(e2r.get("error", "n/a"))[:34])
+    if sv and not any(k in sv for k in ("lookup", "estimate_to_reference")):
         row("service", str(sv.get("error", "skipped"))[:34])
+    elif sv.get("error"):
+        lines.append(f"  (service calls: {sv['error'][:200]})")
     db = r.get("db_build", {})
     if "workers_1" in db:
         for w in (1, 2):
