@@ -11,8 +11,8 @@
   (principle 2) and says so; counted in the summary;
 * bad vision corrections (scenarios 6 and 7): the bag keeps its nominal target.
 
-All are slow (``-m slow``: a cell run each, 50-100 s on 2 loaded cores); the default suite
-runs the bad-BSM cell run (test_bad_input_e2e.py) and the soak script covers kills at random.
+Each is a sim-time cell run of 4-6 bags (25-70 s on 2 loaded cores) and part of the default
+suite; the soak script (scripts/soak.py) injects the same faults at random over 1000 bags.
 """
 
 from __future__ import annotations
@@ -27,7 +27,6 @@ def _moved(b: dict) -> bool:
     return bool(b["report"]) and not b["manual_handling"]
 
 
-@pytest.mark.slow
 @pytest.mark.timeout(500)
 def test_planner_killed_mid_motion_and_restarted(tmp_path: Path) -> None:
     bags = 5
@@ -45,7 +44,6 @@ def test_planner_killed_mid_motion_and_restarted(tmp_path: Path) -> None:
     assert "planner silent" in (Path(summary["logs"]) / "controller.log").read_text()
 
 
-@pytest.mark.slow
 @pytest.mark.timeout(900)
 def test_estimator_killed_scenario5_continues_on_theta_0r(tmp_path: Path) -> None:
     bags = 6
@@ -58,7 +56,6 @@ def test_estimator_killed_scenario5_continues_on_theta_0r(tmp_path: Path) -> Non
     assert b["late_correction"] or summary["no_correction"] >= 1
 
 
-@pytest.mark.slow
 @pytest.mark.timeout(900)
 def test_bad_estimates_keep_theta_0r_and_are_counted(tmp_path: Path) -> None:
     bags = 5
@@ -77,7 +74,6 @@ def test_bad_estimates_keep_theta_0r_and_are_counted(tmp_path: Path) -> None:
         assert why in log, why
 
 
-@pytest.mark.slow
 @pytest.mark.timeout(900)
 @pytest.mark.parametrize("scenario", [6, 7])
 def test_bad_vision_corrections_keep_the_nominal_target(tmp_path: Path, scenario: int) -> None:
