@@ -261,6 +261,13 @@ class CellRuntime:
         elif verdict == "manual handling" and bag.phase == "pickup":
             bag.manual_reason = reason or "planner asked for manual handling"
 
+    @property
+    def in_stage1_window(self) -> bool:
+        """True from t_0 to t_0 + t_1 of a motion in a stage-1 scenario (5, 6)."""
+        bag = self.bag
+        return (bag is not None and bag.phase == "motion" and self.scenario in STAGE1_SCENARIOS
+                and bag.t0 - _EPS <= self.now < bag.t1 + _EPS)
+
     # -- lockstep --------------------------------------------------------------------------------
     @property
     def paused(self) -> bool:

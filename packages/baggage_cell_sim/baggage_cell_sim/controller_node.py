@@ -118,6 +118,7 @@ class ControllerNode(Node):
         self.sim_time = p["sim_time"]
         self.rtf = p["real_time_factor"]
         self.clock_period_s = p["clock_period_s"]
+        self.real_time_stage1 = p["real_time_stage1"]
         self._last_clock = -math.inf
         self.lockstep_timeout_s = p["lockstep_timeout_s"]
         self.startup_timeout_s = p["startup_timeout_s"]
@@ -182,6 +183,9 @@ class ControllerNode(Node):
           float_range=(0.0, 1000.0))
         d("clock_period_s", 0.005, "sim time: publish /clock every this much sim time "
           "(and at every bag event), s", float_range=(0.0, 0.1))
+        d("real_time_stage1", True, "sim time: run [t_0, t_0 + t_1] of each motion at real "
+          "time (scenarios 5, 6), so the estimator and planner have the wall time of a real "
+          "cell for the stage-1 correction")
         d("lockstep", False, "test option: pause sim time until the planner answered")
         d("lockstep_timeout_s", 10.0, "lockstep: wall-clock wait at most, s",
           float_range=(0.01, 600.0))
@@ -314,6 +318,9 @@ class ControllerNode(Node):
         if not self.sim_time:
             return rt.now + rt.dt <= time.time()
         rtf = self.rtf if rt.busy else 1.0
+        if self.real_time_stage1 and rt.in_stage1_window:
+            # the estimator and planner get the wall time they have in the real cell
+            rtf = min(rtf, 1.0) if rtf > 0.0 else 1.0
         if rtf <= 0.0:
             self._sim_anchor = None
             return True

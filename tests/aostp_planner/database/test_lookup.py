@@ -91,3 +91,17 @@ def test_slightly_outside_the_grid_is_extrapolated_and_verified(database) -> Non
     assert result.verified and result.method in ("order0", "order1")
     np.testing.assert_allclose(result.x, database.predict(4, {"mass": 7.048},
                                                           database.first_right[3]), atol=1e-12)
+
+
+def test_database5_extrapolates_sigma_to_the_estimators_standard_error() -> None:
+    """sigma beyond DB 5's 0.02-0.06 kg: first order from the edge is exact, up to 0.12 kg."""
+    solver = AostpSolver()
+    db = TrajectoryDatabase.load(5, solver=solver)
+    query = {"mass_mean": 7.5, "mass_sigma": 0.10}
+    result = db.lookup(query, allow_solve=False)
+    assert result.verified and result.method == "order1"
+    truth = solver.solve(db.input_for(query), warm=result.solution)
+    assert truth.verified
+    assert result.solution.objective == pytest.approx(truth.objective, rel=1e-9)
+    beyond = db.lookup({"mass_mean": 7.5, "mass_sigma": 0.125}, allow_solve=False)
+    assert beyond.method == "out_of_range" and not beyond.verified
