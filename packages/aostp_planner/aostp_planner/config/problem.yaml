@@ -13,11 +13,11 @@ check_points: 2000           # fine grid (in time) on which every returned traje
 torque_margin: 0.0           # relative margin kept at the collocation points (0 = none)
 beta_start: 0.1              # 1/s^2, gamma_1beta at stage 0, (7.11)
 beta_upper_bound: 60.0       # 1/s^2, box on the free beta coefficients; never binds at an optimum
-quadrature_points: 16
+quadrature_points: 16         # Gauss-Legendre nodes per spline interval for the time/energy integrals
 # Row screening (exact): IPOPT starts with every k-th collocation point's rows and adds rows
 # that come within the band of their bound, until no row of the full problem is violated.
 screening_stride: 1          # 1 = all rows from the start
-screening_band: 0.02         # relative distance to a bound that puts a row into the subset        # Gauss-Legendre nodes per spline interval for the time/energy integrals
+screening_band: 0.02         # relative distance to a bound that puts a row into the subset
 nominal:
   theta_0: [0.0, 0.785, 1.57]     # rad, pickup (section 8.1)
   theta_f: [2.35, 1.047, 0.785]   # rad, drop-off (section 8.1)
