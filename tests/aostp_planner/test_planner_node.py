@@ -177,3 +177,39 @@ def test_bad_parameters_refused(ros_context, name, value, text) -> None:
     with pytest.raises(StartupError, match=text):
         PlannerNode(context=ros_context, service=object(),
                     parameter_overrides=[Parameter(name, value=value)])
+
+
+def _broken_config_dir(tmp_path):
+    import shutil
+    from pathlib import Path
+
+    import aostp_planner.config as cfg
+
+    folder = tmp_path / "config"
+    shutil.copytree(Path(cfg.__file__).parent, folder)
+    limits = folder / "limits.yaml"
+    limits.write_text(limits.read_text().replace("tau_max:", "tau_max: lots #", 1))
+    return folder
+
+
+def test_planner_refuses_a_broken_configuration_with_one_line(tmp_path, monkeypatch, capsys):
+    """A wrong value in the planner's YAML: exit 2 and a message naming it, no traceback."""
+    import aostp_planner.planner_node as pn
+    from aostp_planner.config import load_config
+
+    folder = _broken_config_dir(tmp_path)
+    monkeypatch.setattr(pn, "default_config", lambda: load_config(folder))
+    assert pn.main(["--ros-args", "-p", "scenario:=2"]) == 2
+    err = capsys.readouterr().err
+    assert "configuration:" in err and "limits.tau_max" in err and "Traceback" not in err
+
+
+def test_run_node_refuses_a_broken_configuration(tmp_path, capsys):
+    """The other nodes (run_node): the same one-line refusal, exit 2."""
+    from aostp_planner.config import load_config
+    from aostp_planner.node_params import run_node
+
+    folder = _broken_config_dir(tmp_path)
+    assert run_node("aostp_test_node", lambda: load_config(folder), args=[]) == 2
+    assert "aostp_test_node: configuration: config parameter 'limits.tau_max'" in \
+        capsys.readouterr().err

@@ -48,6 +48,8 @@ def run_node(name: str, factory: Callable[[], Any], spin: Callable[[Any], int] |
     )
     from rclpy.executors import ExternalShutdownException
 
+    from aostp_planner.config import ConfigError
+
     rclpy.init(args=args)
     node = None
     code = 0
@@ -57,6 +59,9 @@ def run_node(name: str, factory: Callable[[], Any], spin: Callable[[Any], int] |
         except (ParameterError, InvalidParameterTypeException, InvalidParameterValueException,
                 ParameterException) as exc:
             print(f"{name}: {exc}", file=sys.stderr)
+            return 2
+        except ConfigError as exc:
+            print(f"{name}: configuration: {exc}", file=sys.stderr)
             return 2
         if spin is not None:
             code = spin(node)

@@ -34,7 +34,7 @@ from typing import Any
 import numpy as np
 
 from aostp_planner import topics
-from aostp_planner.config import AostpConfig, default_config
+from aostp_planner.config import AostpConfig, ConfigError, default_config
 from aostp_planner.planner_service import (
     DB_SCENARIOS,
     PRINCIPLE_2,
@@ -314,7 +314,10 @@ def _node_class() -> type:
             super().__init__("aostp_planner", context=context,
                              parameter_overrides=parameter_overrides or [])
             self.params = p = read_parameters(self)
-            self.config = config or default_config()
+            try:
+                self.config = config or default_config()
+            except ConfigError as exc:
+                raise StartupError(f"configuration: {exc}") from exc
             self.db_note = ""
             if service is None:
                 db, self.db_note = load_database(p.scenario, self.config, p.database_dir,
