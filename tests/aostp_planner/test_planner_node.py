@@ -3,7 +3,9 @@
 The probe plays controller and estimator: AT_PICKUP -> a verified stage-0 SplineTrajectory
 (tag, start_time = T + dwell) and a JointTrajectory; a NaN estimate -> no stage 1 and a status
 saying principle 2; a good estimate -> a verified stage 1 at t_0 + t_1; the PlanTrajectory
-service answers a valid request and refuses a malformed one with success=false.
+service answers a valid request and refuses a malformed one with success=false. Also: scenario 6
+without any vision correction (the watchdog's "no correction"), and a node that builds its own
+service with a missing database and require_databases false (solve-only mode, scenario 2).
 """
 
 from __future__ import annotations
@@ -163,6 +165,105 @@ def test_plan_service_valid_and_malformed(planner, make_node, ros_executor) -> N
     assert not res.success and "target_joint_angles" in res.message
     res = call(PlanTrajectory.Request(scenario=3, stage=1, mass_mean_kg=float("nan")))
     assert not res.success and "mass_mean_kg" in res.message
+
+
+def test_scenario6_without_vision_correction_keeps_stage0(ros_context, ros_executor, make_node,
+                                                          solver) -> None:
+    """Scenario 6 and no correction at all: the watchdog says "no correction" after
+    t_0 + t_1 + grace (status and /diagnostics); no stage 1 is published."""
+    from rclpy.parameter import Parameter
+
+    from aostp_msgs.msg import SplineTrajectory
+    from aostp_planner.planner_service import PlannerService
+
+    service = PlannerService(solver.config, 6, {}, solver=solver)
+    node = PlannerNode(context=ros_context, service=service, parameter_overrides=[
+        Parameter("scenario", value=6), Parameter("require_databases", value=False),
+        Parameter("pickup_dwell_s", value=DWELL), Parameter("status_period_s", value=0.2)])
+    ros_executor.add_node(node)
+    try:
+        probe = Probe(make_node("probe6"))
+        assert spin_until(ros_executor, lambda: _matched(probe, node), 5.0)
+        T = node.get_clock().now().nanoseconds * 1e-9
+        probe.event(probe.BagEvent.AT_PICKUP, T)
+        assert spin_until(ros_executor, lambda: probe.refs, 10.0), "no reference"
+        ref = probe.refs[0]
+        assert ref.stage == SplineTrajectory.STAGE_0 and ref.verified and ref.tag_number == TAG
+        t_0 = T + DWELL
+        probe.event(probe.BagEvent.PICKED, t_0)
+        text = (f"no correction for tag {TAG}: keeping the stage-0 reference: no usable "
+                "vision correction by t_0 + t_1; stage 1")
+        assert spin_until(ros_executor, lambda: any(s.message == text for s in probe.status),
+                          10.0), [s.message for s in probe.status]
+        assert node.get_clock().now().nanoseconds * 1e-9 > t_0 + 0.2 + 0.1
+        assert spin_until(ros_executor, lambda: any(
+            st.message == text for d in probe.diag for st in d.status), 5.0)
+        spin_until(ros_executor, lambda: False, 0.3)
+        assert len(probe.refs) == 1, "a stage 1 was sent without a correction"
+        assert probe.status[-1].fallbacks >= 1
+    finally:
+        ros_executor.remove_node(node)
+        node.destroy_node()
+
+
+def test_missing_database_not_required_is_solve_only_mode(ros_context, ros_executor, make_node,
+                                                          tmp_path) -> None:
+    """An empty database_dir: refused while required; with require_databases false the node
+    builds its own service in solve-only mode, says so in its status, and answers a bag."""
+    from rclpy.parameter import Parameter
+
+    from aostp_msgs.msg import BaggageSourceMessage, PlannerStatus, SplineTrajectory
+
+    params = [Parameter("scenario", value=2), Parameter("database_dir", value=str(tmp_path)),
+              Parameter("pickup_dwell_s", value=DWELL), Parameter("status_period_s", value=0.2)]
+    node = PlannerNode(context=ros_context, parameter_overrides=[
+        *params, Parameter("require_databases", value=False)])
+    ros_executor.add_node(node)
+    try:
+        assert node.service.mode == "solve" and node.service.database is None
+        assert "database 2 missing" in node.db_note and "solve-only mode" in node.db_note
+        assert str(tmp_path) in node.db_note
+        probe = Probe(make_node("probe2"))
+        bsm = probe.node.create_publisher(BaggageSourceMessage, topics.BSM, topics.bsm_qos())
+        assert spin_until(ros_executor, lambda: _matched(probe, node)
+                          and bsm.get_subscription_count() > 0, 5.0)
+
+        def periodic(s: PlannerStatus) -> bool:
+            return s.message.startswith("solve mode") and node.db_note in s.message
+
+        assert spin_until(ros_executor, lambda: any(periodic(s) for s in probe.status), 5.0), \
+            [s.message for s in probe.status]
+        weight = 6.3
+        bsm.publish(BaggageSourceMessage(tag_number=TAG, valid=True, weight_known=True,
+                                         weight_kg=weight, category=1, pieces=1))
+        assert spin_until(ros_executor, lambda: TAG in node.service.bags, 5.0)
+        T = node.get_clock().now().nanoseconds * 1e-9
+        probe.event(probe.BagEvent.AT_PICKUP, T)
+        assert spin_until(ros_executor, lambda: probe.refs, 30.0), [
+            s.message for s in probe.status]
+        ref = probe.refs[0]
+        assert ref.tag_number == TAG and ref.stage == SplineTrajectory.STAGE_0 and ref.verified
+        assert ref.method == SplineTrajectory.SOLVE and ref.scenario == 2
+        assert (ref.mass_mean_kg, ref.mass_stddev_kg) == (weight, 0.0)
+        assert ref.max_violation <= 1e-6
+        assert ref.start_time.sec + 1e-9 * ref.start_time.nanosec == pytest.approx(T + DWELL,
+                                                                                  abs=1e-6)
+        traj = msg_to_trajectory(ref, node.config, time_origin_s=T + DWELL)
+        assert traj.verify((weight, weight)).ok
+        verdict = f"reference for tag {TAG}: stage 0 SOLVE"
+        assert spin_until(ros_executor, lambda: any(
+            s.message.startswith(verdict) for s in probe.status), 5.0)
+        status = [s for s in probe.status if s.message.startswith(verdict)][-1]
+        assert "solve-only mode (no database 2)" in status.message
+        assert status.solves >= 1 and status.lookups == 0
+        assert all(s.mode == "solve" and not s.database_loaded for s in probe.status)
+    finally:
+        ros_executor.remove_node(node)
+        node.destroy_node()
+    # the same folder while the database is required (the default): refused, naming the file
+    with pytest.raises(StartupError, match=r"database 2: .*missing") as refused:
+        PlannerNode(context=ros_context, parameter_overrides=params)
+    assert str(tmp_path) in str(refused.value)
 
 
 @pytest.mark.parametrize("name, value, text", [

@@ -1,11 +1,15 @@
 """PlannerService in solve-only mode: every scenario path with real solves, bad inputs, service;
-and the PlanTrajectory service with the real database 2 (lookup or online solve).
+the PlanTrajectory service with the real database 2 (lookup or online solve); scenario 4 with
+the real database 4 (principle 3: keep the previous trajectory).
 
 One service per scenario per module (theta_0R costs about 1 s); the session solver is shared.
+Where a test needs a solver or database that fails, a thin wrapper around the real one fails
+on purpose (``_FailingSolver``, ``_Db4Stub``): that isolates the service's fallback logic.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import pytest
@@ -40,6 +44,26 @@ def _assert_verified(out, stage: int = 0) -> None:
     assert out.publishes and out.verified and out.solution.verified, out.reason
     assert out.stage == stage
     assert out.solution.verification.max_violation <= 1e-6
+
+
+class _FailingSolver:
+    """The session solver for everything but ``solve``, which fails: it raises (as CasADi does
+    on an IPOPT error) or returns an answer that did not verify. Isolates the service's logic
+    from the solver (a genuinely infeasible request: ``test_plan_request_infeasible_...``)."""
+
+    def __init__(self, real, failure: str, template) -> None:
+        self._real, self.failure, self._template = real, failure, template
+        self.calls: list[tuple] = []
+
+    def __getattr__(self, name: str):
+        return getattr(self._real, name)
+
+    def solve(self, inp, **kwargs):
+        self.calls.append((inp, kwargs))
+        if self.failure == "raises":
+            raise RuntimeError("Error in Function::call for 'aostp_cold' [IpoptInterface]")
+        return dataclasses.replace(self._template, input=inp, success=False,
+                                   status="Infeasible_Problem_Detected")
 
 
 def test_unknown_scenario_refused(solver) -> None:
@@ -141,6 +165,126 @@ def test_scenario4_running_statistics(services) -> None:
     assert out.solution.input.mass.mean == 7.0 and out.solution.input.mass.sigma == 2.2
 
 
+def test_scenario4_failed_solve_keeps_the_previous_trajectory(services, monkeypatch) -> None:
+    """Solve-only mode: the robust solve of new flight statistics fails -> principle 3."""
+    svc = services(4)
+    assert svc.on_flight_stats(6.8, 2.3, 20) == ""
+    first = svc.plan_stage0("0220000411")
+    _assert_verified(first)
+    assert first.solution is not svc.theta_0r
+    monkeypatch.setattr(svc, "solver", _FailingSolver(svc.solver, "raises", svc.theta_0r))
+    assert svc.on_flight_stats(8.3, 2.1, 25) == ""
+    out = svc.plan_stage0("0220000412")
+    _assert_verified(out)
+    assert out.method == "FALLBACK_KEEP_PREVIOUS" and out.fallback and not out.solved
+    assert out.solution is first.solution
+    assert (out.mass_mean, out.mass_sigma) == (6.8, 2.3)
+    assert "solve failed" in out.reason and "principle 3" in out.reason
+
+
+@pytest.fixture(scope="module")
+def db4_service(solver) -> PlannerService:
+    """Scenario 4 with the package's database 4 (mean 6.0..9.0 kg, sigma 1.6..4.5 kg)."""
+    db = TrajectoryDatabase.load(4, solver.config, solver=solver)
+    return PlannerService(solver.config, 4, {4: db}, solver=solver)
+
+
+def test_scenario4_outside_db4_keeps_the_previous_trajectory(db4_service) -> None:
+    """Flight statistics the cell accepts but DB 4 does not cover: no verified answer, so the
+    previous stage-0 trajectory is kept (principle 3); before any bag that is theta_0R.
+    (The first test on ``db4_service``: it needs a service that has planned nothing yet.)"""
+    svc = db4_service
+    mean_lo, mean_hi = svc.grid_range(4, "mass_mean")
+    sigma_lo, sigma_hi = svc.grid_range(4, "mass_sigma")
+    # accepted by the planner, outside the database (beyond the lookup's extrapolation, which
+    # reaches a few grid steps; the sigma grid ends at 4.5 kg, 0.5 kg below the cell's limit)
+    outside = [(mean_hi + 1.5, 2.0), (mean_lo - 1.0, 2.0), (7.5, sigma_lo - 0.8)]
+    for mean, sigma in outside:
+        assert 0.0 < mean <= svc.limits.max_mass_kg
+        assert 0.0 <= sigma <= svc.limits.max_flight_sigma_kg
+        assert not (mean_lo - 0.5 <= mean <= mean_hi + 0.5 and sigma_lo - 0.7 <= sigma)
+
+    def plan(tag: str, mean: float, sigma: float):
+        assert svc.on_flight_stats(mean, sigma, 40) == ""
+        assert svc.flight[:2] == (mean, sigma)
+        counted = (svc.counters.lookups, svc.counters.solves, svc.counters.fallbacks)
+        out = svc.plan_stage0(tag)
+        _assert_verified(out)
+        return out, counted
+
+    out, counted = plan("0220000421", *outside[0])
+    assert out.method == "FALLBACK_KEEP_PREVIOUS" and out.solution is svc.theta_0r
+    # in range: a verified lookup for the new distribution
+    inside, _ = plan("0220000422", 7.23, 2.2)
+    assert inside.method in ("ORDER0", "ORDER1", "NEIGHBOUR") and not inside.fallback
+    assert (inside.solution.input.mass.mean, inside.solution.input.mass.sigma) == (7.23, 2.2)
+    for i, (mean, sigma) in enumerate(outside):
+        out, counted = plan(f"02200004{30 + i}", mean, sigma)
+        assert out.method == "FALLBACK_KEEP_PREVIOUS"
+        assert out.solution is inside.solution      # the previous trajectory, not a new one
+        assert (out.mass_mean, out.mass_sigma) == (7.23, 2.2)
+        assert out.knowledge == "previous flight distribution"
+        assert out.lookup and out.fallback and not out.solved
+        assert "outside the database range" in out.reason
+        assert "keeping the previous trajectory (principle 3)" in out.reason
+        # one lookup, no solve, one fallback
+        assert (svc.counters.lookups, svc.counters.solves, svc.counters.fallbacks) == (
+            counted[0] + 1, counted[1], counted[2] + 1)
+
+
+class _Db4Stub:
+    """Database 4 whose lookup gives a fixed answer; the rest is the real database."""
+
+    def __init__(self, real, answer) -> None:
+        self._real, self._answer = real, answer
+
+    def __getattr__(self, name: str):
+        return getattr(self._real, name)
+
+    def lookup(self, values, start=None, previous=None, allow_solve=True):
+        return self._answer(values, previous)
+
+
+@pytest.mark.parametrize("answer, why", [
+    ("unverified", "candidate violates"),
+    ("keep_previous", "no verified approximation"),
+    ("raises", "lookup failed"),
+])
+def test_scenario4_no_verified_db4_answer_keeps_the_previous_trajectory(
+        db4_service, monkeypatch, answer, why) -> None:
+    """Inside the grid, but the lookup has no verified candidate (the database's own
+    principle-3 answer, an unverified candidate, or an error): the previous trajectory."""
+    from aostp_planner.database.lookup import LookupResult
+
+    svc = db4_service
+    assert svc.on_flight_stats(7.51, 2.4, 50) == ""
+    previous = svc.plan_stage0("0220000441")
+    _assert_verified(previous)
+    assert previous.method != "FALLBACK_KEEP_PREVIOUS"
+
+    def stub(values, prev):
+        assert prev is previous.solution  # the service hands the database its previous answer
+        if answer == "raises":
+            raise RuntimeError("stub database error")
+        if answer == "keep_previous":
+            return LookupResult("keep_previous", prev.input, prev.x, None, prev.verified, 0.0,
+                                reason="no verified approximation: keep the previous "
+                                "trajectory (principle 3)", _solution=prev)
+        return LookupResult("order1", prev.input, prev.x, None, False, 0.0,
+                            reason="candidate violates the torque limit")
+
+    monkeypatch.setattr(svc, "databases", {4: _Db4Stub(svc.database, stub)})
+    assert svc.on_flight_stats(7.8, 2.5, 60) == ""
+    out = svc.plan_stage0("0220000442")
+    _assert_verified(out)
+    assert out.method == "FALLBACK_KEEP_PREVIOUS" and out.fallback and out.lookup
+    assert out.solution is previous.solution
+    assert why in out.reason and "keeping the previous trajectory (principle 3)" in out.reason
+    # reported with the distribution it was planned for, not the new statistics
+    assert (out.mass_mean, out.mass_sigma) == (7.51, 2.4)
+    assert out.knowledge == "previous flight distribution"
+
+
 def test_scenario5_stage1_from_estimate(services) -> None:
     svc = services(5)
     svc.warm_up()
@@ -218,6 +362,30 @@ def test_scenario6_bad_correction_keeps_stage0(services, target, reachable, why)
     out = svc.plan_stage1(tag, correction={})
     assert out.solution is None and out.fallback
     assert why in out.reason and "nominal target" in out.reason
+
+
+@pytest.mark.parametrize("tag, before_t0", [("0220000603", False), ("0220000604", True)])
+def test_scenario6_without_mid_motion_correction_keeps_stage0(services, tag, before_t0) -> None:
+    """No vision correction at all (or only one for before t_0, which scenario 6 does not use):
+    no stage 1, the bag finishes on its stage-0 reference to the nominal target, no solve."""
+    svc = services(6)
+    s0 = svc.plan_stage0(tag)
+    _assert_verified(s0)
+    assert s0.solution is svc.theta_0r
+    assert s0.solution.input.theta_f == pytest.approx(svc.theta_f_nominal)
+    if before_t0:
+        assert svc.on_vision(tag, (2.352, 1.045, 0.788), True, 0) == ""
+    counted = (svc.counters.solves, svc.counters.lookups, svc.counters.fallbacks)
+    out = svc.plan_stage1(tag, correction={})
+    assert out is not None and out.stage == 1 and out.tag == tag
+    assert out.solution is None and not out.publishes and not out.verified
+    assert out.method == "FALLBACK_REFERENCE" and out.fallback and not out.solved
+    assert out.reason.startswith("keeping the stage-0 reference: ")
+    assert "no mid-motion vision correction" in out.reason
+    assert "bag keeps its nominal target" in out.reason
+    assert (svc.counters.solves, svc.counters.lookups, svc.counters.fallbacks) == (
+        counted[0], counted[1], counted[2] + 1)
+    assert svc.bags[tag].stage0 is s0 and svc.bags[tag].stage1 is out
 
 
 def test_scenario7_before_start(services) -> None:
@@ -304,6 +472,58 @@ def test_plan_request_malformed(services, changes, field) -> None:
     assert field in out.reason
 
 
+def _stage1_request(svc, **changes) -> dict:
+    ref = svc.theta_0r.trajectory
+    th, qd, _ = ref.kinematic_state(0.2)
+    return _request(**{"stage": 1, "mass_mean_kg": 9.0, "mass_stddev_kg": 0.04,
+                       "start_time_s": 0.2, "start_state_theta": list(th[:, 0]),
+                       "start_state_thetadot": list(qd[:, 0]),
+                       "start_path_parameter": ref.global_path_parameter(0.2),
+                       "start_beta": ref.beta_at_time(0.2), **changes})
+
+
+NO_SOLUTION = "no verified solution for this request (solver failed)"
+
+
+@pytest.mark.parametrize("stage", [0, 1])
+@pytest.mark.parametrize("failure", ["raises", "unverified"])
+def test_plan_request_without_a_verified_solution_is_refused(services, monkeypatch, stage,
+                                                             failure) -> None:
+    svc = services(5)
+    failing = _FailingSolver(svc.solver, failure, svc.theta_0r)
+    monkeypatch.setattr(svc, "solver", failing)
+    req = _request(mass_mean_kg=8.1, mass_stddev_kg=1.5) if stage == 0 else \
+        _stage1_request(svc, mass_mean_kg=8.1)
+    counted = (svc.counters.lookups, svc.counters.solves, len(svc.counters.latencies))
+    out = svc.plan_request(**req)
+    assert not out.publishes and out.solution is None and not out.verified
+    assert out.reason == NO_SOLUTION
+    assert out.stage == stage
+    # it was tried: warm from the seeds (theta_0R among them), then cold, on the request's input
+    assert len(failing.calls) >= 2
+    assert any(kw.get("warm") is svc.theta_0r for _, kw in failing.calls)
+    assert "warm" not in failing.calls[-1][1]
+    for inp, _ in failing.calls:
+        assert inp.mass.mean == 8.1 and inp.start.stage == stage
+    assert (svc.counters.lookups, svc.counters.solves, len(svc.counters.latencies)) == counted
+
+
+@pytest.mark.slow
+def test_plan_request_infeasible_is_refused(services) -> None:
+    """A well-formed stage-1 request no trajectory satisfies: joint 1 at its limit moving
+    outward at its speed limit. Real solver (IPOPT gives up after about 30 s per attempt)."""
+    svc = services(5)
+    lim = svc.config.limits
+    theta = [lim.theta_max[0], 0.8, 1.5]
+    thetadot = [lim.thetadot_max[0], 0.0, 0.0]
+    counted = (svc.counters.lookups, svc.counters.solves)
+    out = svc.plan_request(**_stage1_request(svc, start_state_theta=theta,
+                                             start_state_thetadot=thetadot))
+    assert not out.publishes and out.solution is None
+    assert out.reason == NO_SOLUTION
+    assert (svc.counters.lookups, svc.counters.solves) == counted
+
+
 # -- the PlanTrajectory service with database 2 ---------------------------------------------------
 @pytest.fixture(scope="module")
 def db_service(solver) -> PlannerService:
@@ -374,6 +594,17 @@ def test_plan_request_outside_db2_solved_online(db_service, changes, why, looked
     m = out.solution.input.mass
     assert (m.mean, m.sigma) == (changes.get("mass_mean_kg", 7.0),
                                  changes.get("mass_stddev_kg", 0.0))
+
+
+def test_plan_request_outside_db2_without_a_verified_solution(db_service, monkeypatch) -> None:
+    """Outside the database and the online solve fails: refused, saying both."""
+    failing = _FailingSolver(db_service.solver, "unverified", db_service.theta_0r)
+    monkeypatch.setattr(db_service, "solver", failing)
+    out = db_service.plan_request(**_known_mass(mass_mean_kg=0.1))
+    assert not out.publishes and out.solution is None
+    # why the database did not answer is kept after the refusal
+    assert out.reason.startswith(NO_SOLUTION + "; database 2: outside the database range")
+    assert failing.calls and failing.calls[0][0].mass.mean == 0.1
 
 
 @pytest.mark.parametrize("changes, field", MALFORMED)

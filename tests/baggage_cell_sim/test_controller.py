@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import dataclasses as dc
+import re
 from pathlib import Path
 
 import numpy as np
@@ -197,32 +198,57 @@ def test_switch_at_t1_in_the_cycle(plans) -> None:
 
 
 def test_protective_stop_for_absurd_mass(plans) -> None:
+    cell = load_cell_config()
+    stop = cell.controller.stop
     r = run_cycle(plans["det"].trajectory, M_PLAN, 60.0, plans["return"].trajectory,
                   record=True)
     assert r.protective_stop and r.stop is not None
     assert r.cycle_time is None and r.return_time is None
     assert r.stop.t_brakes is not None
+    # the trigger is the torque saturation: a joint clipped for longer than saturation_time_s,
+    # detected at the first control tick beyond it
+    match = re.fullmatch(r"joint ([123]) torque saturated for (\d+) ms \(> (\d+)\)",
+                         r.stop.reason)
+    assert match, r.stop.reason
+    saturated_ms, limit_ms = int(match[2]), int(match[3])
+    assert match[1] == "3"  # the joint that cannot hold 60 kg (below)
+    assert limit_ms == round(1e3 * stop.saturation_time_s)
+    assert limit_ms < saturated_ms <= limit_ms + 1e3 / cell.controller.rate_hz + 0.5
     # joint 3 cannot hold 60 kg (673 N m needed at theta_f, 540 N m available): the drives
     # saturate while braking, so the holding brakes engage after a short fight (< 0.15 s)
     assert r.stop.t_trigger < r.stop.t_brakes <= r.stop.t_trigger + 0.15
     assert np.max(np.abs(r.stop.q_rest - r.stop.q_trigger)) < 0.15
-    assert any("protective stop" in a for a in r.anomalies)
+    assert f"protective stop: {r.stop.reason}" in r.anomalies
+    assert any(a.startswith("holding brakes engaged at") for a in r.anomalies)
     ts = r.time_series
     assert ts is not None
     assert ts["t"][-1] <= r.stop.t_brakes + 1e-9  # nothing moves after the brakes
-    # a stop the drives can handle is a controlled deceleration to rest
+
+
+def test_protective_stop_on_tracking_error(plans) -> None:
+    """A stop the drives can handle (15 kg, tracking-error threshold 0.003 rad) is a
+    controlled deceleration to rest; the reason names the joint and its tracking error."""
     cell = load_cell_config()
+    threshold = 0.003
     strict = dc.replace(cell, controller=dc.replace(
-        cell.controller, stop=dc.replace(cell.controller.stop, tracking_error_rad=0.003)))
+        cell.controller, stop=dc.replace(cell.controller.stop, tracking_error_rad=threshold)))
     soft = run_cycle(plans["det"].trajectory, M_PLAN, 15.0, None, cell=strict, record=True)
-    assert soft.protective_stop and "tracking error" in soft.stop.reason
+    assert soft.protective_stop and soft.stop is not None
+    match = re.fullmatch(r"joint ([123]) tracking error ([+-]\d+\.\d{3}) rad \(> ([\d.]+) rad\)",
+                         soft.stop.reason)
+    assert match, soft.stop.reason
+    # the error is printed to 1 mrad; the stop fires at the first tick beyond the threshold
+    assert float(match[3]) == threshold and abs(float(match[2])) >= threshold - 5e-4
+    assert "torque saturated" not in soft.stop.reason
+    assert f"protective stop: {soft.stop.reason}" in soft.anomalies
     assert soft.stop.controlled and soft.stop.speed_at_brakes < 0.02
     qd_trigger = np.max(np.abs(soft.stop.qd_trigger))
     assert qd_trigger > 0.5  # stopped in mid-motion
     speed = np.max(np.abs(soft.time_series["qd"]), axis=0)
     after = soft.time_series["t"] >= soft.stop.t_trigger
     assert np.all(np.diff(speed[after][5:]) < 1e-3)  # decelerating
-    # legit masses never stop the arm
+    # with the cell's thresholds, legit masses never stop the arm
+    assert cell.controller.stop.tracking_error_rad > threshold
     for m in (0.0, 15.0):
         ok = run_cycle(plans["det"].trajectory, M_PLAN, m, plans["return"].trajectory)
         assert not ok.protective_stop, ok.anomalies

@@ -575,33 +575,35 @@ class PlannerService:
                 tag, f"robust solve for {mean:.3f}/{std:.3f} kg failed: theta_0R", started)
         return self._flight_outcome(tag, sol, method, solved=method == "SOLVE")
 
+    def _keep_previous(self, tag: str, keep: Solution, why: str, **kw: Any) -> PlanOutcome:
+        """Principle 3: the previous stage-0 trajectory, reported with the distribution it was
+        planned for (not the flight statistics it was not verified for)."""
+        return PlanOutcome(tag, 0, "FALLBACK_KEEP_PREVIOUS", keep, keep.input.mass.mean,
+                           keep.input.mass.sigma, "previous flight distribution",
+                           "flight_statistics", 0.0, True,
+                           f"{why}; keeping the previous trajectory (principle 3)",
+                           fallback=True, theta_f=self.theta_f_nominal, **kw)
+
     def _stage0_s4(self, tag: str, bag: BagRecord, started: float) -> PlanOutcome:
         mean, std, _, _ = self.flight
         previous = self._previous_stage0
         if self.database is not None:
             method, sol, verified, err = self._lookup({"mass_mean": mean, "mass_sigma": std},
                                                       previous)
+            if sol is not None and verified and method == "FALLBACK_KEEP_PREVIOUS":
+                # the database's own principle 3 (no verified approximation): its answer is
+                # the previous trajectory
+                return self._keep_previous(tag, sol, "database 4: no verified approximation",
+                                           lookup=True)
             if sol is not None and verified:
-                keep = method == "FALLBACK_KEEP_PREVIOUS"
-                return self._flight_outcome(
-                    tag, sol, method, lookup=True, solved=method == "SOLVE", fallback=keep,
-                    reason="database 4: no verified approximation; keeping the previous "
-                    "trajectory (principle 3)" if keep else "")
-            keep = previous or self.theta_0r
-            return PlanOutcome(
-                tag, 0, "FALLBACK_KEEP_PREVIOUS", keep, keep.input.mass.mean,
-                keep.input.mass.sigma, "previous flight distribution", "flight_statistics",
-                0.0, True, f"database 4: {err or method or 'no verified answer'}; keeping the "
-                "previous trajectory (principle 3)", lookup=True, fallback=True,
-                theta_f=self.theta_f_nominal)
+                return self._flight_outcome(tag, sol, method, lookup=True,
+                                            solved=method == "SOLVE")
+            return self._keep_previous(tag, previous or self.theta_0r,
+                                       f"database 4: {err or method or 'no verified answer'}",
+                                       lookup=True)
         sol, method = self._robust(mean, std)
         if sol is None:
-            keep = previous or self.theta_0r
-            return PlanOutcome(tag, 0, "FALLBACK_KEEP_PREVIOUS", keep, keep.input.mass.mean,
-                               keep.input.mass.sigma, "previous flight distribution",
-                               "flight_statistics", 0.0, True,
-                               "solve failed; keeping the previous trajectory (principle 3)",
-                               fallback=True, theta_f=self.theta_f_nominal)
+            return self._keep_previous(tag, previous or self.theta_0r, "solve failed")
         return self._flight_outcome(tag, sol, method, solved=method == "SOLVE",
                                     reason="solve-only mode (no database 4)")
 

@@ -47,13 +47,14 @@ __all__ = ["DatabaseError", "LookupResult", "TrajectoryDatabase"]
 #: from the boundary node and, like every answer, verified at its own input before use.
 EXTRAPOLATE_STEPS = 1.5
 
-#: Axes that may be extrapolated further, in grid steps. mass_sigma (database 5, step
-#: 0.01 kg): sigma enters the stage-1 problem only through the chance-constraint interval and
-#: the sigma^2 energy term, so the first-order expansion from sigma = 0.06 kg is exact to
-#: 1e-12 relative in the objective up to sigma = 0.12 kg (against warm re-solves at means 3,
-#: 7.5 and 12 kg; tests/aostp_planner/database/test_lookup.py). The estimator's standard
-#: error at t_1 - 50 ms is 0.06-0.10 kg, beyond the dissertation's grid (0.02-0.06 kg).
-EXTRAPOLATE_STEPS_BY_AXIS = {"mass_sigma": 6.0}
+#: (scenario, axis) pairs that may be extrapolated further, in grid steps. Database 5's
+#: mass_sigma (step 0.01 kg): sigma enters the stage-1 problem only through the
+#: chance-constraint interval and the sigma^2 energy term, so the first-order expansion
+#: from sigma = 0.06 kg is exact to 1e-12 relative in the objective up to 0.12 kg (against
+#: warm re-solves at means 3, 7.5 and 12 kg; tests/aostp_planner/database/test_lookup.py).
+#: The estimator's standard error at t_1 - 50 ms is 0.06-0.10 kg, beyond the
+#: dissertation's grid (0.02-0.06 kg).
+EXTRAPOLATE_STEPS_BY_AXIS = {(5, "mass_sigma"): 6.0}
 
 METHODS = ("order0", "order1", "neighbour", "solve", "keep_previous", "reference",
            "approximate_in_singularity", "out_of_range")
@@ -249,7 +250,7 @@ class TrajectoryDatabase:
             if v is None or not math.isfinite(v):
                 return f"{name} missing or not finite: {v}"
             pos = (v - start) / step
-            reach = EXTRAPOLATE_STEPS_BY_AXIS.get(name, EXTRAPOLATE_STEPS)
+            reach = EXTRAPOLATE_STEPS_BY_AXIS.get((self.spec.scenario, name), EXTRAPOLATE_STEPS)
             if pos < -reach - 1e-9 or pos > size - 1 + reach + 1e-9:
                 return (f"{name} = {v} lies outside the database range "
                         f"[{start}, {start + step * (size - 1):.6g}]")
