@@ -643,3 +643,15 @@ def test_plan_request_coverage_read_from_the_spec(solver, scenario, covered, out
         target = req.get("target_joint_angles")
         query = svc._request_query(mass, tuple(target) if target else None, None)
         assert isinstance(query, str) and why in query, query
+
+
+def test_online_solves_stop_at_the_time_limit(solver) -> None:
+    """An IPOPT run past solve_time_limit_s counts as failed: the request is refused."""
+    from aostp_planner.planner_service import ServiceLimits
+
+    svc = PlannerService(solver.config, 3, {}, solver=solver,
+                         limits=ServiceLimits(solve_time_limit_s=0.05))
+    out = svc.plan_request(**_request(mass_mean_kg=9.3, mass_stddev_kg=1.7))
+    assert out.solution is None and "no verified solution" in out.reason
+    relaxed = PlannerService(solver.config, 3, {}, solver=solver)
+    assert relaxed.plan_request(**_request(mass_mean_kg=9.3, mass_stddev_kg=1.7)).verified

@@ -202,6 +202,7 @@ class PlannerParameters:
     joint_trajectory_points: int
     watchdog_grace_s: float
     max_standard_error_kg: float
+    solve_time_limit_s: float
 
 
 _PARAMETERS: tuple[tuple[str, Any, str], ...] = (
@@ -214,6 +215,8 @@ _PARAMETERS: tuple[tuple[str, Any, str], ...] = (
     ("joint_trajectory_points", 100, "samples per /planner/joint_trajectory message"),
     ("watchdog_grace_s", 0.1, "ROS time after t_0 + t_1 before a missing estimate is reported"),
     ("max_standard_error_kg", 0.5, "estimates with a larger standard error are refused [kg]"),
+    ("solve_time_limit_s", 10.0, "wall-time limit of each online IPOPT run [s]; past it the "
+     "bag's fallback applies (a service request is refused)"),
 )
 
 
@@ -253,6 +256,8 @@ def read_parameters(node: Any) -> PlannerParameters:
           <= 10.0, "a number in [0, 10] s")
     check("max_standard_error_kg", finite("max_standard_error_kg")
           and 0.0 < values["max_standard_error_kg"] <= 10.0, "a number in (0, 10] kg")
+    check("solve_time_limit_s", finite("solve_time_limit_s")
+          and 0.1 <= values["solve_time_limit_s"] <= 600.0, "a number in [0.1, 600] s")
     return PlannerParameters(**values)
 
 
@@ -322,7 +327,8 @@ def _node_class() -> type:
             if service is None:
                 db, self.db_note = load_database(p.scenario, self.config, p.database_dir,
                                                  p.require_databases)
-                limits = ServiceLimits(max_standard_error_kg=p.max_standard_error_kg)
+                limits = ServiceLimits(max_standard_error_kg=p.max_standard_error_kg,
+                                       solve_time_limit_s=p.solve_time_limit_s)
                 try:
                     service = PlannerService(self.config, p.scenario,
                                              {p.scenario: db} if db is not None else {},

@@ -124,6 +124,7 @@ class ServiceLimits:
     max_flight_sigma_kg: float = 5.0     # flight statistics / robust planning
     max_standard_error_kg: float = 0.5   # a mass estimate with a larger standard error is useless
     min_standard_error_kg: float = 0.02  # estimates are planned with at least this sigma
+    solve_time_limit_s: float = 10.0     # wall-time limit of each online IPOPT run [s]
 
 
 @dataclass
@@ -230,6 +231,7 @@ class PlannerService:
         self.prior = self._mass(nominal.prior_mean, nominal.prior_sigma)
         self.theta_f_nominal = tuple(float(v) for v in nominal.theta_f)
         self.solver = solver or AostpSolver(self.config)
+        self._limited: tuple[Any, Any] | None = None
         if grids is None:
             from aostp_planner.database.spec import default_grids
             grids = default_grids()
@@ -423,6 +425,19 @@ class PlannerService:
         c.last_method = out.method
         return out
 
+    def _online_solver(self) -> Any:
+        """self.solver limited to ``limits.solve_time_limit_s`` per IPOPT run (theta_0R is not).
+
+        Online solves (a bag's principle-1 solve, a service request) must not block the
+        planner: past the limit the solve counts as failed and the fallback applies.
+        """
+        if self._limited is None or self._limited[0] is not self.solver:
+            s = self.solver
+            limited = s.with_time_limit(self.limits.solve_time_limit_s) \
+                if isinstance(s, AostpSolver) else s
+            self._limited = (s, limited)
+        return self._limited[1]
+
     def _solve(self, inp: PlanningInput, seeds: list[Solution]) -> Solution | None:
         """Warm from the first seed that verifies, else cold; None if nothing verifies."""
         try:
@@ -431,13 +446,13 @@ class PlannerService:
             return None
         for seed in seeds[:2]:
             try:
-                sol = self.solver.solve(inp, warm=seed)
+                sol = self._online_solver().solve(inp, warm=seed)
             except (AostpError, RuntimeError):
                 continue
             if sol.verified:
                 return sol
         try:
-            sol = self.solver.solve(inp, x0=seeds[0].x if seeds else None)
+            sol = self._online_solver().solve(inp, x0=seeds[0].x if seeds else None)
         except (AostpError, RuntimeError):
             return None
         return sol if sol.verified else None

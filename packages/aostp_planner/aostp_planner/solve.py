@@ -9,6 +9,7 @@ grid to 1e-6 relative.
 
 from __future__ import annotations
 
+import copy
 import math
 import time
 from dataclasses import dataclass, field
@@ -171,10 +172,28 @@ class AostpSolver:
             x, p = self.problem.symbols
             self.constraint_function = ca.Function("nlp_g", [x, p], [self.problem.nlp["g"]])
             self.compiled = False
+        self._source, self._options = source, (base, warm)
         self._cold = ca.nlpsol("aostp_cold", "ipopt", source, base)
         self._warm = ca.nlpsol("aostp_warm", "ipopt", source, warm)
         self._lbx, self._ubx = self.problem.variable_bounds()
         self._newton = ActiveSetNewton(self._cold)
+
+    def with_time_limit(self, seconds: float) -> AostpSolver:
+        """A solver sharing this one's problem whose IPOPT runs stop after ``seconds`` s wall.
+
+        An interrupted run returns an unverified solution (IPOPT Maximum_WallTime_Exceeded),
+        so the caller's fallback applies instead of the planner blocking on an input no
+        trajectory satisfies (IPOPT alone took about a minute to give up on one).
+        """
+        if not (math.isfinite(seconds) and seconds > 0.0):
+            raise InputError(f"time limit must be finite and > 0 s, got {seconds!r}")
+        other = copy.copy(self)
+        base, warm = ({**o, "ipopt.max_wall_time": float(seconds)} for o in self._options)
+        other._options = (base, warm)
+        other._cold = ca.nlpsol("aostp_cold_limited", "ipopt", self._source, base)
+        other._warm = ca.nlpsol("aostp_warm_limited", "ipopt", self._source, warm)
+        other._newton = ActiveSetNewton(other._cold)
+        return other
 
     # -- inputs ------------------------------------------------------------------------------
     def stage0_input(self, mass: MassModel, theta_f=None, theta_0=None) -> PlanningInput:
