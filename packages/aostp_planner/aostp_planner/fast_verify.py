@@ -8,10 +8,18 @@ The grid is s~ = v (2 - v) with v uniform on [0, 1]: it is densest near the end 
 where the arm slows down (uniform in time there as well). Every limit is a pointwise
 condition along the path, so a fine path grid checks the same set as a fine time grid.
 Duration and objective use the NLP's own quadrature (exact treatment of the singular end).
+
+:meth:`FastVerifier.check` runs the compiled kernel of :mod:`aostp_planner.verify_kernel`
+(C generated from the same CasADi expressions, built once and cached on disk; about 6 times
+faster) and gives the results of :meth:`FastVerifier.check_reference`, the NumPy
+implementation, to rounding. The NumPy path is used instead when there is no compiled kernel
+(no C compiler, ``AOSTP_SOLVER_BUILD=expand``) and for any input or intermediate value that
+is not finite, so the handling of NaN and infinity is the NumPy path's.
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -19,6 +27,7 @@ import numpy as np
 from aostp_planner.config import AostpConfig, default_config
 from aostp_planner.model.dynamics import torque_split
 from aostp_planner.spline import BSplineBasis, TimeQuadrature
+from aostp_planner.verify_kernel import compiled_kernel
 
 
 @dataclass(frozen=True)
@@ -35,8 +44,9 @@ class QuickCheck:
 
     @property
     def ok(self) -> bool:
-        return (self.max_violation <= 1e-6 and self.min_beta >= 0.0
-                and np.isfinite(self.objective))
+        return (bool(np.isfinite(self.max_violation)) and self.max_violation <= 1e-6
+                and bool(np.isfinite(self.peak_torque_ratio)) and self.min_beta >= 0.0
+                and bool(np.isfinite(self.objective)))
 
 
 class FastVerifier:
@@ -57,6 +67,9 @@ class FastVerifier:
         self._thetadot_max = np.asarray(lim.thetadot_max)[:, None]
         self._tau_max = np.asarray(lim.tau_max)[:, None]
         self._volt2 = (np.asarray(self.config.robot.tau_per_volt) ** 2)[:, None]
+        self._limit_vector = np.concatenate([lim.theta_max, lim.thetadot_max, lim.tau_max])
+        self._shapes = ((self.basis.size,), (3, self.basis.size))
+        self.kernel = compiled_kernel(self)
 
     def _state(self, mats, gamma_beta, gamma_theta, c):
         B, B1, B2 = mats
@@ -69,7 +82,38 @@ class FastVerifier:
     def check(self, gamma_beta: np.ndarray, gamma_theta: np.ndarray, s_start: float,
               mass_interval: tuple[float, float], mass_mean: float, mass_sigma: float
               ) -> QuickCheck:
-        """Limits at both chance masses on the check grid; duration, energy, objective."""
+        """Limits at both chance masses on the check grid; duration, energy, objective.
+
+        By the compiled kernel if there is one, else (and for anything not finite) by
+        :meth:`check_reference`; both give the same results to rounding.
+        """
+        if self.kernel is None or (np.shape(gamma_beta), np.shape(gamma_theta)) != self._shapes:
+            return self.check_reference(gamma_beta, gamma_theta, s_start, mass_interval,
+                                        mass_mean, mass_sigma)
+        out = self.kernel(self.kernel_input(gamma_beta, gamma_theta, s_start, mass_interval,
+                                            mass_mean, mass_sigma))
+        if not math.isfinite(sum(out)):  # NaN / inf somewhere: exactly the NumPy semantics
+            return self.check_reference(gamma_beta, gamma_theta, s_start, mass_interval,
+                                        mass_mean, mass_sigma)
+        th_ratio, thd_ratio, peak, min_beta, duration, energy, _ = out
+        violation = max(th_ratio - 1.0, thd_ratio - 1.0, peak - 1.0, 0.0)
+        prob = self.config.problem
+        objective = prob.k_t * duration + prob.k_e * energy
+        return QuickCheck(violation, peak, min_beta, duration, energy, objective, len(self.s))
+
+    def kernel_input(self, gamma_beta: np.ndarray, gamma_theta: np.ndarray, s_start: float,
+                     mass_interval: tuple[float, float], mass_mean: float, mass_sigma: float
+                     ) -> np.ndarray:
+        """The compiled kernel's input vector (order: ``verify_kernel.PARAMETERS``)."""
+        lo, hi = mass_interval
+        return np.concatenate((np.ravel(gamma_beta), np.ravel(gamma_theta),
+                               (1.0 / (1.0 - s_start), lo, hi, mass_mean, mass_sigma),
+                               self._limit_vector), dtype=float)
+
+    def check_reference(self, gamma_beta: np.ndarray, gamma_theta: np.ndarray,
+                        s_start: float, mass_interval: tuple[float, float], mass_mean: float,
+                        mass_sigma: float) -> QuickCheck:
+        """:meth:`check` in NumPy (the reference of the compiled kernel)."""
         c = 1.0 / (1.0 - s_start)
         robot = self.config.robot
         th, qd, qdd, beta = self._state(self._B, gamma_beta, gamma_theta, c)

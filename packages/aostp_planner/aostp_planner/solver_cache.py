@@ -120,13 +120,15 @@ def library_folder(problem: AostpProblem) -> Path | None:
 
 
 def main() -> int:
-    """Build (or find) the compiled solver of the default configuration; print its folder."""
+    """Build (or find) the compiled solver and the fast verifier's kernel of the default
+    configuration (the bootstrap runs this); print where they are."""
     from aostp_planner.config import default_config
+    from aostp_planner.verify_kernel import main as build_verifier
 
     logging.basicConfig(level=logging.WARNING, format="%(message)s")
     folder = library_folder(AostpProblem(default_config()))
     print(f"aostp solver: {folder if folder is not None else 'expanded in memory (no compiler)'}")
-    return 0
+    return build_verifier()
 
 
 if __name__ == "__main__":

@@ -234,9 +234,13 @@ def inverse_dynamics(p: RobotParameters, q: Any, qd: Any, qdd: Any, m: Any) -> A
     return _stack(full_terms(p, q, m).torque(qd, qdd))
 
 
-def torque_split(p: RobotParameters, q: Any, qd: Any, qdd: Any) -> tuple[Any, Any]:
-    """(tau0, tau1) of tau = tau0 + m tau1, (4.30)-(4.64) [N m, N m/kg]."""
-    trig = _trig(q)
+def torque_split(p: RobotParameters, q: Any, qd: Any, qdd: Any,
+                 trig: tuple | None = None) -> tuple[Any, Any]:
+    """(tau0, tau1) of tau = tau0 + m tau1, (4.30)-(4.64) [N m, N m/kg].
+
+    ``trig``: (sin q2, cos q2, sin q3, cos q3, sin(q2+q3), cos(q2+q3)) if already known.
+    """
+    trig = trig if trig is not None else _trig(q)
     tau0 = _stack(mass_free_terms(p, q, trig).torque(qd, qdd))
     tau1 = _stack(mass_coefficient_terms(p, q, trig).torque(qd, qdd))
     return tau0, tau1

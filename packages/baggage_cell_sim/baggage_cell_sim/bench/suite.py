@@ -142,6 +142,16 @@ def _queries(db: Any, n: int, rng: np.random.Generator) -> list[dict[str, float]
     return out
 
 
+def _check_args(db: Any, values: dict[str, float], x: np.ndarray) -> tuple:
+    """The arguments of FastVerifier.check for candidate x, as db.lookup builds them."""
+    from aostp_planner.problem import coefficients
+
+    inp = db.input_for(values)
+    gb, gt = coefficients(db.verifier.basis, x, inp.parameter_vector(*db._k))
+    m = inp.mass
+    return gb, gt, inp.start.s, m.interval, m.mean, m.sigma
+
+
 def bench_lookup(ctx: dict[str, Any], s: Settings) -> dict[str, Any]:
     from aostp_planner.database.lookup import TrajectoryDatabase
     from aostp_planner.database.storage import default_path
@@ -156,13 +166,17 @@ def bench_lookup(ctx: dict[str, Any], s: Settings) -> dict[str, Any]:
             continue
         db = TrajectoryDatabase.load(scenario, solver=ctx["solver"])
         queries = _queries(db, s.lookups, rng)
-        full, predict, methods = [], [], {}
+        full, predict, verify, methods = [], [], [], {}
         for q in queries:
             t = time.perf_counter()
             idx, _ = db._locate(q)
             key = db._interval_key(idx)
-            db.predict(db._flat(idx), q, db.first_left[key])
+            x = db.predict(db._flat(idx), q, db.first_left[key])
             predict.append(time.perf_counter() - t)
+            args = _check_args(db, q, x)
+            t = time.perf_counter()
+            db.verifier.check(*args)
+            verify.append(time.perf_counter() - t)
         for q in queries:
             t = time.perf_counter()
             r = db.lookup(q, allow_solve=False)
@@ -173,9 +187,12 @@ def bench_lookup(ctx: dict[str, Any], s: Settings) -> dict[str, Any]:
             "queries": len(queries),
             "without_verification": summarize(predict),
             "with_verification": summarize(full),
+            "verification_only": summarize(verify),
+            "verifier": "compiled kernel" if db.verifier.kernel is not None else "NumPy",
             "methods": methods,
             "note": "without: locate + first-order prediction (db.predict); with: the full "
-                    "db.lookup incl. the fine-grid verification (no online solve)",
+                    "db.lookup incl. the fine-grid verification (no online solve); "
+                    "verification only: FastVerifier.check of the first candidate",
         }
     return out
 
@@ -752,6 +769,9 @@ def format_tables(r: dict[str, Any]) -> str:
                 fmt(v["without_verification"], 1e3, 3, p99=True), v["queries"])
             row(f"lookup {key} with verification p50/p99 [ms]",
                 fmt(v["with_verification"], 1e3, 3, p99=True), v["queries"])
+            if "verification_only" in v:
+                row(f"lookup {key} verification alone p50/p99 [ms]",
+                    fmt(v["verification_only"], 1e3, 3, p99=True), v["queries"])
         elif isinstance(v, dict):
             row(f"lookup {key}", v.get("note", v.get("error", "n/a"))[:34])
     sv = r.get("service", {})
