@@ -12,9 +12,9 @@ Asserts (exit 1 if any fails, the JSON report says which):
 
 * every bag ends with exactly one CycleReport or an explicit manual-handling record, none lost;
 * no node died unexpectedly (killed ones are restarted and not counted);
-* memory: the RSS of every node process that lived through a whole run grows by at most
-  ``--rss-growth-mb`` (default 40 MB) between its first sample (after the first finished
-  bag) and its last;
+* memory: the RSS of every node process grows by at most ``--rss-growth-mb`` (default
+  10 MB) over the second half of its life (one sample per finished bag; the first half is
+  warm-up: lazy imports, first lookups, a restarted node loading its database);
 * planner latency p99 per method (wall time of the decision, from the planner's per-tag
   status) within its budget: lookups and fallbacks (ORDER0, ORDER1, NEIGHBOUR,
   APPROXIMATE_IN_SINGULARITY, FALLBACK_*, CACHED_SOLVE) <= ``--lookup-budget-ms`` (default
@@ -92,6 +92,19 @@ def run_one(scenario: int, bags: int, faults: str, seed: int, out: Path,
     return summary
 
 
+def steady_growth_mb(p: dict[str, Any]) -> float:
+    """RSS growth [MB] from the middle of a process's samples (one per bag) to its last.
+
+    The first half holds the warm-up (lazy imports, first lookups, a restarted node loading
+    its database), which is not a leak; a leak keeps growing through the second half. Old
+    summaries without a series: last - first.
+    """
+    series = p.get("series") or []
+    if len(series) >= 4:
+        return series[-1] - series[len(series) // 2]
+    return p["last"] - p["first"]
+
+
 def percentile(values: list[float], q: float) -> float | None:
     if not values:
         return None
@@ -111,7 +124,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--kill-rate", type=float, default=0.5,
                     help="probability per run (>= 6 bags) of killing the planner (and, in "
                     "scenario 5, the estimator)")
-    ap.add_argument("--rss-growth-mb", type=float, default=40.0)
+    ap.add_argument("--rss-growth-mb", type=float, default=10.0)
     ap.add_argument("--lookup-budget-ms", type=float, default=50.0)
     ap.add_argument("--solve-budget-ms", type=float, default=1000.0)
     ap.add_argument("--timeout-per-bag", type=float, default=40.0, help="wall s")
@@ -180,10 +193,11 @@ def main(argv: list[str] | None = None) -> int:
             memory.append(entry)
             if p["killed"] or p["samples"] < 2 or p["first"] is None:
                 continue
-            growth = p["last"] - p["first"]
+            growth = steady_growth_mb(p)
+            entry["steady_growth_mb"] = growth
             if growth > a.rss_growth_mb:
-                failures.append(f"{tag}: {p['role']} RSS grew {growth:.1f} MB "
-                                f"({p['first']:.1f} -> {p['last']:.1f})")
+                failures.append(f"{tag}: {p['role']} RSS grew {growth:.1f} MB over the second "
+                                f"half of its life ({p['first']:.1f} -> {p['last']:.1f} MB)")
         for method, st in (r.get("planner_latency_by_method_ms") or {}).items():
             latencies.setdefault(method, []).extend(st.get("samples", []))
     latency = {}
@@ -200,12 +214,15 @@ def main(argv: list[str] | None = None) -> int:
         if p["first"] is None:
             continue
         d = by_role.setdefault(p["role"], {"processes": 0, "first_mb": [], "last_mb": [],
-                                           "max_growth_mb": 0.0})
+                                           "max_growth_mb": 0.0,
+                                           "max_steady_growth_mb": 0.0})
         d["processes"] += 1
         d["first_mb"].append(round(p["first"], 1))
         d["last_mb"].append(round(p["last"], 1))
         if not p["killed"]:
             d["max_growth_mb"] = max(d["max_growth_mb"], round(p["last"] - p["first"], 1))
+            d["max_steady_growth_mb"] = max(d["max_steady_growth_mb"],
+                                            round(steady_growth_mb(p), 1))
     if totals["bags_lost"]:
         failures.append(f"{totals['bags_lost']} bag(s) lost")
     report = {

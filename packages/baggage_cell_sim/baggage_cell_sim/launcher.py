@@ -180,6 +180,7 @@ class Child:
     rss_last_mb: float | None = None
     rss_max_mb: float | None = None
     rss_bags: int = 0             # bags finished while it was sampled
+    rss_series_mb: list[float] = field(default_factory=list)   # one sample per finished bag
 
 
 @dataclass
@@ -470,6 +471,7 @@ class CellLauncher:
             c.rss_last_mb = rss
             c.rss_max_mb = max(rss, c.rss_max_mb or 0.0)
             c.rss_bags += 1
+            c.rss_series_mb.append(round(rss, 2))
 
     def _check_shutdown_codes(self) -> None:
         """After the stop: a node that crashed on the way out (not 0 / SIGINT / SIGTERM)."""
@@ -652,6 +654,7 @@ class CellLauncher:
                                   > 1],
             "rss_mb": [{"role": c.role, "pid": c.proc.pid, "first": c.rss_first_mb,
                         "last": c.rss_last_mb, "max": c.rss_max_mb, "samples": c.rss_bags,
+                        "series": c.rss_series_mb,
                         "killed": c.killed}
                        for c in self.children if c.rss_first_mb is not None],
             "planner_latency_by_method_ms": {
