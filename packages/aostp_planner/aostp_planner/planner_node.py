@@ -13,8 +13,12 @@ stage-1 reference (scenarios 5 and 6) starts at t_0 + ``t_1`` with t_0 the PICKE
 T + dwell before it). An estimate published (header stamp) after t_0 + t_1 is late. If no
 usable estimate (or correction) was decided by t_0 + t_1 + ``watchdog_grace_s`` of ROS time,
 the node reports "keeping theta_0R (principle 2)" on /planner/status and /diagnostics and sends
-no stage 1. Solves run in their own callback groups of a MultiThreadedExecutor, so the status
-timer (steady clock, also before /clock starts) and the service stay responsive.
+no stage 1. The node spins a SingleThreadedExecutor: rclpy's MultiThreadedExecutor busy-loops
+in its wait set and starves the planning thread of the GIL (estimate -> stage-1 reference
+p50/p99 149/1126 ms with 20 of 50 too late, against 7.1/8.0 ms and 50 of 50 single-threaded;
+`aostp bench --only service`). An online solve therefore holds the callbacks (status timer
+included) for up to ``solve_time_limit_s`` per IPOPT run; events queue meanwhile (reliable
+QoS), and a controller that hears no status for its planner_timeout_s takes no new bag.
 
 Heavy bags (BSM weight above the cell limit): no reference is published for the tag, only a
 status and a diagnostics entry; the controller, getting no reference, sends the bag to manual
@@ -215,8 +219,8 @@ _PARAMETERS: tuple[tuple[str, Any, str], ...] = (
     ("joint_trajectory_points", 100, "samples per /planner/joint_trajectory message"),
     ("watchdog_grace_s", 0.1, "ROS time after t_0 + t_1 before a missing estimate is reported"),
     ("max_standard_error_kg", 0.5, "estimates with a larger standard error are refused [kg]"),
-    ("solve_time_limit_s", 10.0, "wall-time limit of each online IPOPT run [s]; past it the "
-     "bag's fallback applies (a service request is refused)"),
+    ("solve_time_limit_s", 2.5, "wall-time limit of each online IPOPT run [s]; past it the "
+     "bag's fallback applies (a service request is refused); a solve holds the node"),
 )
 
 
@@ -294,7 +298,6 @@ def _node_class() -> type:
     if _NODE_CLASS is not None:
         return _NODE_CLASS
     from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
-    from rclpy.callback_groups import MutuallyExclusiveCallbackGroup
     from rclpy.clock import Clock, ClockType
     from rclpy.node import Node
     from trajectory_msgs.msg import JointTrajectory
@@ -344,10 +347,6 @@ def _node_class() -> type:
             self._awaiting_correction: dict[str, float] = {}
             self._last_message = self.db_note
 
-            self._precompute = MutuallyExclusiveCallbackGroup()
-            self._planning = MutuallyExclusiveCallbackGroup()
-            self._serving = MutuallyExclusiveCallbackGroup()
-            self._status_group = MutuallyExclusiveCallbackGroup()
 
             self.pub_reference = self.create_publisher(SplineTrajectory, topics.REFERENCE,
                                                        topics.reference_qos())
@@ -358,21 +357,19 @@ def _node_class() -> type:
             self.pub_diag = self.create_publisher(DiagnosticArray, topics.DIAGNOSTICS,
                                                   topics.diagnostics_qos())
             self.create_subscription(BaggageSourceMessage, topics.BSM, self._on_bsm,
-                                     topics.bsm_qos(), callback_group=self._precompute)
+                                     topics.bsm_qos())
             self.create_subscription(MassDistribution, topics.FLIGHT_STATS, self._on_flight,
-                                     topics.flight_stats_qos(), callback_group=self._precompute)
+                                     topics.flight_stats_qos())
             self.create_subscription(BagEvent, topics.BAG_EVENT, self._on_bag_event,
-                                     topics.bag_event_qos(), callback_group=self._planning)
+                                     topics.bag_event_qos())
             self.create_subscription(MassEstimate, topics.MASS_ESTIMATE, self._on_estimate,
-                                     topics.mass_estimate_qos(), callback_group=self._planning)
+                                     topics.mass_estimate_qos())
             self.create_subscription(EndPositionCorrection, topics.END_POSITION, self._on_vision,
-                                     topics.end_position_qos(), callback_group=self._planning)
-            self.create_service(PlanTrajectory, topics.PLAN_SERVICE, self._on_plan,
-                                callback_group=self._serving)
+                                     topics.end_position_qos())
+            self.create_service(PlanTrajectory, topics.PLAN_SERVICE, self._on_plan)
             self.create_timer(p.status_period_s, self._publish_status,
-                              callback_group=self._status_group,
                               clock=Clock(clock_type=ClockType.STEADY_TIME))
-            self.create_timer(0.01, self._watchdog, callback_group=self._status_group)
+            self.create_timer(0.01, self._watchdog)
             self.get_logger().info(
                 f"planner ready: scenario {p.scenario}, mode {service.mode}, dwell "
                 f"{p.pickup_dwell_s} s, t_1 {p.t_1} s" + (f" ({self.db_note})"
@@ -499,7 +496,10 @@ def _node_class() -> type:
             t_0 = self._t0(tag)
             pend = self._pending.get(tag)
             if pend is not None and pend.decided:
-                self.get_logger().warning(f"tag {tag}: stage 1 already decided, input ignored")
+                late = " (estimate late: after t_0 + t_1)" if kwargs.get(
+                    "estimate", {}).get("late") else ""
+                self.get_logger().warning(
+                    f"tag {tag}: stage 1 already decided, input ignored{late}")
                 return
             if pend is not None:
                 pend.in_progress = True
@@ -603,7 +603,7 @@ def _node_class() -> type:
 def main(args: list[str] | None = None) -> int:
     """Console script ``aostp_planner_node``."""
     import rclpy
-    from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor
+    from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 
     rclpy.init(args=args)
     try:
@@ -612,7 +612,7 @@ def main(args: list[str] | None = None) -> int:
         print(f"aostp_planner_node: error: {exc}", file=sys.stderr, flush=True)
         rclpy.try_shutdown()
         return 2
-    executor = MultiThreadedExecutor(num_threads=4)
+    executor = SingleThreadedExecutor()
     executor.add_node(node)
     try:
         executor.spin()

@@ -57,6 +57,9 @@ AT_PICKUP, PICKED, DROPPED, MANUAL_HANDLING, PROTECTIVE_STOP = range(5)
 """Event codes, equal to the BagEvent constants."""
 
 STAGE1_SCENARIOS = (5, 6)
+STAGE1_WINDOW_AFTER_S = 0.15
+"""The stage-1 window lasts this long past t_1 [s]: late estimates and the planner's
+watchdog (grace 0.1 s) are decided in it (sim time runs at real time there)."""
 """Scenarios whose bags expect a stage-1 reference at t_1."""
 
 
@@ -263,10 +266,10 @@ class CellRuntime:
 
     @property
     def in_stage1_window(self) -> bool:
-        """True from t_0 to t_0 + t_1 of a motion in a stage-1 scenario (5, 6)."""
+        """True from t_0 to t_0 + t_1 + STAGE1_WINDOW_AFTER_S in a stage-1 scenario (5, 6)."""
         bag = self.bag
         return (bag is not None and bag.phase == "motion" and self.scenario in STAGE1_SCENARIOS
-                and bag.t0 - _EPS <= self.now < bag.t1 + _EPS)
+                and bag.t0 - _EPS <= self.now < bag.t1 + STAGE1_WINDOW_AFTER_S)
 
     # -- lockstep --------------------------------------------------------------------------------
     @property
