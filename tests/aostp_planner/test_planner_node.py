@@ -24,16 +24,23 @@ TAG2 = "0220000043"  # the next bag (tags are never reused in a cell)
 DWELL = 1.25
 
 
-@pytest.fixture
-def planner(ros_context, ros_executor, solver):
+def _solve_only_planner(ros_context, solver, scenario: int) -> PlannerNode:
+    """A planner node of ``scenario`` around a solve-only service (no database)."""
     from rclpy.parameter import Parameter
 
-    from aostp_planner.planner_service import PlannerService
+    from aostp_planner.planner_service import PlannerService, ServiceLimits
 
-    service = PlannerService(solver.config, 5, {}, solver=solver)
-    node = PlannerNode(context=ros_context, service=service, parameter_overrides=[
-        Parameter("scenario", value=5), Parameter("require_databases", value=False),
+    # generous solve time limit: these tests judge the logic, also on a loaded machine
+    service = PlannerService(solver.config, scenario, {}, solver=solver,
+                             limits=ServiceLimits(solve_time_limit_s=120.0))
+    return PlannerNode(context=ros_context, service=service, parameter_overrides=[
+        Parameter("scenario", value=scenario), Parameter("require_databases", value=False),
         Parameter("pickup_dwell_s", value=DWELL), Parameter("status_period_s", value=0.2)])
+
+
+@pytest.fixture
+def planner(ros_context, ros_executor, solver):
+    node = _solve_only_planner(ros_context, solver, 5)
     ros_executor.add_node(node)
     try:
         yield node
@@ -171,15 +178,9 @@ def test_scenario6_without_vision_correction_keeps_stage0(ros_context, ros_execu
                                                           solver) -> None:
     """Scenario 6 and no correction at all: the watchdog says "no correction" after
     t_0 + t_1 + grace (status and /diagnostics); no stage 1 is published."""
-    from rclpy.parameter import Parameter
-
     from aostp_msgs.msg import SplineTrajectory
-    from aostp_planner.planner_service import PlannerService
 
-    service = PlannerService(solver.config, 6, {}, solver=solver)
-    node = PlannerNode(context=ros_context, service=service, parameter_overrides=[
-        Parameter("scenario", value=6), Parameter("require_databases", value=False),
-        Parameter("pickup_dwell_s", value=DWELL), Parameter("status_period_s", value=0.2)])
+    node = _solve_only_planner(ros_context, solver, 6)
     ros_executor.add_node(node)
     try:
         probe = Probe(make_node("probe6"))

@@ -219,7 +219,7 @@ _PARAMETERS: tuple[tuple[str, Any, str], ...] = (
     ("joint_trajectory_points", 100, "samples per /planner/joint_trajectory message"),
     ("watchdog_grace_s", 0.1, "ROS time after t_0 + t_1 before a missing estimate is reported"),
     ("max_standard_error_kg", 0.5, "estimates with a larger standard error are refused [kg]"),
-    ("solve_time_limit_s", 2.5, "wall-time limit of each online IPOPT run [s]; past it the "
+    ("solve_time_limit_s", 10.0, "wall-time limit of each online IPOPT run [s]; past it the "
      "bag's fallback applies (a service request is refused); a solve holds the node"),
 )
 

@@ -438,21 +438,27 @@ class PlannerService:
             self._limited = (s, limited)
         return self._limited[1]
 
-    def _solve(self, inp: PlanningInput, seeds: list[Solution]) -> Solution | None:
-        """Warm from the first seed that verifies, else cold; None if nothing verifies."""
+    def _solve(self, inp: PlanningInput, seeds: list[Solution], *,
+               limited: bool = True) -> Solution | None:
+        """Warm from the first seed that verifies, else cold; None if nothing verifies.
+
+        limited: each IPOPT run stops at ``limits.solve_time_limit_s`` (start-up work such as
+        the stage-1 seed of :meth:`warm_up` is not limited).
+        """
         try:
             validate_input(inp, self.config)
         except InputError:
             return None
+        solver = self._online_solver() if limited else self.solver
         for seed in seeds[:2]:
             try:
-                sol = self._online_solver().solve(inp, warm=seed)
+                sol = solver.solve(inp, warm=seed)
             except (AostpError, RuntimeError):
                 continue
             if sol.verified:
                 return sol
         try:
-            sol = self._online_solver().solve(inp, x0=seeds[0].x if seeds else None)
+            sol = solver.solve(inp, x0=seeds[0].x if seeds else None)
         except (AostpError, RuntimeError):
             return None
         return sol if sol.verified else None
@@ -804,7 +810,7 @@ class PlannerService:
             with self._lock:
                 inp = self._stage1_input(self.theta_0r, self._mass(
                     self.prior.mean, 0.04 if self.scenario == 5 else self.prior.sigma))
-                sol = self._solve(inp, [self.theta_0r])
+                sol = self._solve(inp, [self.theta_0r], limited=False)
                 if sol is not None:
                     self._stage1_seeds.append(sol)
 
