@@ -95,6 +95,10 @@ def test_one_bag_in_sim_time(make_node, ros_context, ros_executor):
         assert abs(t0 - (t_pickup + 1.25)) < 1e-6
         assert abs(t_f - t0 - r.motion_time_s) < 1e-6
         # 250 Hz joint states in sim time during the motion, effort = applied torque
+        # the probe shares the executor with the controller, which publishes several joint
+        # states per timer callback: let the probe take the rest of its queue first
+        assert spin_until(ros_executor, lambda: probe.joint_states and _t(
+            probe.joint_states[-1].header.stamp) >= t_f, 20.0), len(probe.joint_states)
         motion = [j for j in probe.joint_states if t0 <= _t(j.header.stamp) < t_f]
         # the publisher stamps every 4 ms (250 Hz) of sim time; a subscriber on a loaded
         # machine may still miss some, so the rate is judged by the stamps: all on the 4 ms
