@@ -104,6 +104,10 @@ def return_trajectory(config):
     return traj
 
 
+JOINT_STATE_LISTENERS = frozenset({"aostp_estimator", "aostp_recorder"})
+"""Awaited nodes that also need /r3/joint_states from the first bag on (the estimator)."""
+
+
 class ControllerNode(Node):
     """Simulated r3 + joint controller: /clock, /r3/joint_states, bag events, cycle reports."""
 
@@ -264,7 +268,12 @@ class ControllerNode(Node):
             return False
         listening = {info.node_name for info in
                      self.get_subscriptions_info_by_topic(topics.BAG_EVENT)}
-        return self.wait_for_nodes <= listening and self.pub_event.get_subscription_count() > 0
+        sampling = {info.node_name for info in
+                    self.get_subscriptions_info_by_topic(topics.JOINT_STATES)}
+        need_samples = self.wait_for_nodes & JOINT_STATE_LISTENERS
+        return (self.wait_for_nodes <= listening and self.pub_event.get_subscription_count() > 0
+                and need_samples <= sampling
+                and self.pub_js.get_subscription_count() >= len(need_samples))
 
     def _on_timer(self) -> None:
         if self.done:
