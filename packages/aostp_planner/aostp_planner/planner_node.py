@@ -218,9 +218,11 @@ _PARAMETERS: tuple[tuple[str, Any, str], ...] = (
     ("status_period_s", 1.0, "period of /planner/status [s] (steady clock)"),
     ("joint_trajectory_points", 100, "samples per /planner/joint_trajectory message"),
     ("watchdog_grace_s", 0.1, "ROS time after t_0 + t_1 before a missing estimate is reported"),
-    ("max_standard_error_kg", 0.5, "estimates with a larger standard error are refused [kg]"),
-    ("solve_time_limit_s", 10.0, "wall-time limit of each online IPOPT run [s]; past it the "
-     "bag's fallback applies (a service request is refused); a solve holds the node"),
+    ("max_standard_error_kg", ServiceLimits.max_standard_error_kg,
+     "estimates with a larger standard error are refused [kg]"),
+    ("solve_time_limit_s", ServiceLimits.solve_time_limit_s,
+     "wall-time limit of each online IPOPT run [s]; past it the bag's fallback applies (a "
+     "service request is refused); a solve holds the node"),
 )
 
 
