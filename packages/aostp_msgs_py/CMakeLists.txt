@@ -15,7 +15,9 @@ rosidl_generate_interfaces(${PROJECT_NAME}
   "msg/EndPositionCorrection.msg"
   "msg/MassDistribution.msg"
   "msg/MassEstimate.msg"
+  "msg/NodeReady.msg"
   "msg/PlannerStatus.msg"
+  "msg/PlannerVerdict.msg"
   "msg/SplineTrajectory.msg"
   "srv/PlanTrajectory.srv"
   DEPENDENCIES builtin_interfaces geometry_msgs std_msgs

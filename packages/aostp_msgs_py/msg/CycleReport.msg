@@ -1,5 +1,23 @@
 # The result of one bag's handling cycle. Published once per bag on /cell/cycle_report.
 
+# manual_cause: why the bag went to manual handling (CAUSE_NONE: it was moved)
+uint8 CAUSE_NONE=0
+uint8 CAUSE_OVER_LIMIT=1           # the planner refused it: BSM weight above the cell's limit
+uint8 CAUSE_PLANNER_REFUSED=2      # the planner said manual handling for another reason
+uint8 CAUSE_NO_REFERENCE=3         # no stage-0 reference in time (the system was late, or a node failed)
+uint8 CAUSE_REFERENCE_REJECTED=4   # the controller's own check rejected the reference
+uint8 CAUSE_PROTECTIVE_STOP=5      # a protective stop during the motion
+uint8 CAUSE_DEADLINE_MISSED=6      # enforced wall deadlines: the planner answered after the real-time deadline
+
+# stage1_outcome: what happened at t_1 (scenarios 5, 6)
+uint8 STAGE1_NONE=0                # no stage 1 in this scenario, or the bag did not reach t_1
+uint8 STAGE1_APPLIED=1             # the stage-1 reference took over at t_1
+uint8 STAGE1_NO_CORRECTION=2       # the planner said no correction is coming (e.g. a bad estimate)
+uint8 STAGE1_LATE=3                # no decision by t_1: kept stage 0 (the system was late)
+uint8 STAGE1_REJECTED=4            # the controller's check rejected the stage-1 reference
+uint8 STAGE1_DEADLINE_MISSED=5     # enforced wall deadlines: the answer missed the real-time deadline
+uint8 STAGE1_NODE_RESTARTED=6      # a node the correction needs restarted during the motion
+
 std_msgs/Header header                 # stamp: publication time (end of the cycle)
 string tag_number                      # 10-digit bag tag number
 uint8 scenario                         # scenario 1..7 the cell ran in
@@ -17,4 +35,6 @@ float64 peak_torque_ratio              # max over joints and time of |tau| / tau
 bool late_correction                   # true if the stage-1 trajectory arrived too late
 bool protective_stop                   # true if a protective stop happened
 bool manual_handling                   # true if the bag went to manual handling
+uint8 manual_cause                     # one of CAUSE_*
+uint8 stage1_outcome                   # one of STAGE1_*
 string[] anomalies                     # anything unexpected, one short sentence each

@@ -10,4 +10,5 @@ uint64 fallbacks           # number of fallback answers since start
 float64 latency_p50_s      # median planning latency since start, s
 float64 latency_p99_s      # 99th percentile planning latency since start, s
 uint8 last_method          # method of the last answer, SplineTrajectory.ORDER0..
+uint32 bsms_planned        # BSMs planned so far (scenario 1: solved at arrival; others: read)
 string message             # human-readable state, empty when all is well

@@ -19,12 +19,16 @@ QoS: R = reliable, TL = transient local, V = volatile; depth = keep last N.
     /planner/reference          SplineTrajectory (planner -> controller)                 R TL 10
     /planner/joint_trajectory   trajectory_msgs/JointTrajectory (planner -> tools)       R TL 1
     /planner/status             PlannerStatus (planner -> controller, tools)             R V 10
+    /planner/verdict            PlannerVerdict (planner -> controller, launcher)         R V 100
+    /cell/node_ready            NodeReady (every node -> controller, launcher)           R TL 1 (**)
     /cell/cycle_report          CycleReport (controller -> launcher, recorder)           R TL 1000
     /clock                      rosgraph_msgs/Clock (controller, sim time -> all)        R V 1 (*)
     /diagnostics                diagnostic_msgs/DiagnosticArray (all nodes)              R V 100
     /planner/plan (service)     PlanTrajectory (planner)                                 default
 
 (*) rclpy's own /clock subscription (the time source) is best effort, depth 1: it matches.
+(**) each writer keeps its latest announcement for late joiners; readers keep 100 (many nodes
+share the topic).
 
 /planner/reference carries one message per (tag_number, stage); with transient local and
 depth 10 a controller that (re)joins gets the last few and must match tag and stage itself.
@@ -48,6 +52,8 @@ MASS_ESTIMATE = "/estimator/mass"
 REFERENCE = "/planner/reference"
 JOINT_TRAJECTORY = "/planner/joint_trajectory"
 PLANNER_STATUS = "/planner/status"
+PLANNER_VERDICT = "/planner/verdict"
+NODE_READY = "/cell/node_ready"
 CYCLE_REPORT = "/cell/cycle_report"
 CLOCK = "/clock"
 DIAGNOSTICS = "/diagnostics"
@@ -64,6 +70,9 @@ MASS_ESTIMATE_DEPTH = 10
 REFERENCE_DEPTH = 10
 JOINT_TRAJECTORY_DEPTH = 1
 PLANNER_STATUS_DEPTH = 10
+PLANNER_VERDICT_DEPTH = 100
+NODE_READY_WRITER_DEPTH = 1
+NODE_READY_READER_DEPTH = 100
 CYCLE_REPORT_DEPTH = 1000
 CLOCK_DEPTH = 1
 DIAGNOSTICS_DEPTH = 100
@@ -131,6 +140,21 @@ def joint_trajectory_qos() -> QoSProfile:
 def planner_status_qos() -> QoSProfile:
     """/planner/status: reliable, volatile, depth 10."""
     return _profile(PLANNER_STATUS_DEPTH, latched=False)
+
+
+def planner_verdict_qos() -> QoSProfile:
+    """/planner/verdict: reliable, volatile, depth 100 (a lost one is re-requested)."""
+    return _profile(PLANNER_VERDICT_DEPTH, latched=False)
+
+
+def node_ready_writer_qos() -> QoSProfile:
+    """/cell/node_ready publisher: reliable, transient local, depth 1 (its latest state)."""
+    return _profile(NODE_READY_WRITER_DEPTH, latched=True)
+
+
+def node_ready_reader_qos() -> QoSProfile:
+    """/cell/node_ready subscription: reliable, transient local, depth 100 (many writers)."""
+    return _profile(NODE_READY_READER_DEPTH, latched=True)
 
 
 def cycle_report_qos() -> QoSProfile:
