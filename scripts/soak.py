@@ -1,5 +1,5 @@
 #!/usr/bin/env python
-"""Sim-time soak of the baggage cell with random faults (issue 7, item 3).
+"""Sim-time soak of the baggage cell with random faults (docs/reliability.md).
 
 Runs N bags (default 1000) across the scenarios (round robin, one ``aostp cell`` run of
 ``--per-run`` bags per step, every node its own process) with a seeded random fault schedule:
@@ -7,19 +7,27 @@ malformed / truncated / non-ASCII / duplicate BSMs, heavy bags (> 15 kg: manual 
 absurd true masses (protective stop), NaN / huge-standard-error / withheld / late mass
 estimates (scenario 5), unreachable / NaN / out-of-limits / out-of-range vision targets
 (scenarios 6, 7), and SIGKILLed planner or estimator processes that the launcher restarts.
+The runs are lockstep sim time (the default of ``aostp cell --sim-time``, docs/lockstep.md).
+Every figure comes from the typed fields of the launcher's JSON summary (never from prose).
 
 Asserts (exit 1 if any fails, the JSON report says which):
 
 * every bag ends with exactly one CycleReport or an explicit manual-handling record, none lost;
+* every run passes (``aostp cell`` exit 0), which includes: no bag late because of the system
+  (``late_bags``: no stage-0 reference or stage-1 decision in time) unless a kill fault of that
+  run explains it; late bags are counted either way;
 * no node died unexpectedly (killed ones are restarted and not counted);
 * memory: the RSS of every node process grows by at most ``--rss-growth-mb`` (default
   10 MB) over the second half of its life (one sample per finished bag; the first half is
   warm-up: lazy imports, first lookups, a restarted node loading its database);
-* planner latency p99 per method (wall time of the decision, from the planner's per-tag
-  status) within its budget: lookups and fallbacks (ORDER0, ORDER1, NEIGHBOUR,
-  APPROXIMATE_IN_SINGULARITY, FALLBACK_*, CACHED_SOLVE) <= ``--lookup-budget-ms`` (default
-  50 ms), SOLVE <= ``--solve-budget-ms`` (default 1000 ms: a stage-0 solve must fit in the
-  1.25 s pick-up dwell).
+* planner wall latency p99 per method (wall time of the decision, ``PlannerVerdict
+  .wall_latency_s`` in the summary's ``planner_wall_latency_by_method_ms``) within its budget:
+  lookups and fallbacks (ORDER0, ORDER1, NEIGHBOUR, APPROXIMATE_IN_SINGULARITY, FALLBACK_*,
+  CACHED_SOLVE) <= ``--lookup-budget-ms`` (default 50 ms), SOLVE <= ``--solve-budget-ms``
+  (default 1000 ms: a stage-0 solve must fit in the 1.25 s pick-up dwell).
+
+Reported, not asserted: the planner decisions that would have missed their real-time deadline
+(``deadline_misses``, total and per method).
 
 Usage: ``nice -n 10 .venv/bin/python scripts/soak.py --bags 1000 --out runs/soak.json``.
 """
@@ -153,6 +161,8 @@ def main(argv: list[str] | None = None) -> int:
         runs.append(summary)
         print(f"soak: run {i} scenario {scenario}: {summary.get('bags_finished', 0)}/{bags} "
               f"bags, exit {summary.get('exit_code')}, lost {summary.get('lost_bags')}, "
+              f"late {len(summary.get('late_bags') or [])}, deadline misses "
+              f"{(summary.get('deadline_misses') or {}).get('total', 0)}, "
               f"faults {summary.get('faults', {}).get('total', 0)}, restarts "
               f"{summary.get('restarts', {})}, {summary['wall_s']:.0f} s", flush=True)
         left -= bags
@@ -163,6 +173,8 @@ def main(argv: list[str] | None = None) -> int:
     faults: Counter[str] = Counter()
     latencies: dict[str, list[float]] = {}
     memory: list[dict[str, Any]] = []
+    late: list[dict[str, Any]] = []
+    misses: Counter[str] = Counter()
     totals = Counter()
     for n, r in enumerate(runs):
         tag = f"run {n} (scenario {r['scenario']})"
@@ -177,6 +189,13 @@ def main(argv: list[str] | None = None) -> int:
         totals["late_corrections"] += r.get("late_corrections", 0)
         totals["no_correction"] += r.get("no_correction", 0)
         totals["stage1_applied"] += r.get("stage1_applied", 0)
+        for b in r.get("late_bags") or []:
+            late.append(dict(b, run=n, scenario=r["scenario"],
+                             excused_by=r.get("late_excused_by")))
+        totals["late_bags"] += len(r.get("late_bags") or [])
+        dm = r.get("deadline_misses") or {}
+        totals["deadline_misses"] += dm.get("total", 0)
+        misses.update(dm.get("by_method", {}))
         for k, v in r.get("restarts", {}).items():
             totals[f"restarts {k}"] += v
         faults.update(r.get("faults", {}).get("injected", {}))
@@ -198,7 +217,9 @@ def main(argv: list[str] | None = None) -> int:
             if growth > a.rss_growth_mb:
                 failures.append(f"{tag}: {p['role']} RSS grew {growth:.1f} MB over the second "
                                 f"half of its life ({p['first']:.1f} -> {p['last']:.1f} MB)")
-        for method, st in (r.get("planner_latency_by_method_ms") or {}).items():
+        by_method = (r.get("planner_wall_latency_by_method_ms")
+                     or r.get("planner_latency_by_method_ms") or {})   # older summaries
+        for method, st in by_method.items():
             latencies.setdefault(method, []).extend(st.get("samples", []))
     latency = {}
     for method, values in sorted(latencies.items()):
@@ -208,7 +229,8 @@ def main(argv: list[str] | None = None) -> int:
                            "max_ms": max(values), "budget_p99_ms": budget,
                            "within_budget": p99 is not None and p99 <= budget}
         if p99 is not None and p99 > budget:
-            failures.append(f"planner latency {method}: p99 {p99:.1f} ms > {budget:g} ms")
+            failures.append(f"planner wall latency {method}: p99 {p99:.1f} ms > "
+                            f"{budget:g} ms")
     by_role: dict[str, dict[str, Any]] = {}
     for p in memory:
         if p["first"] is None:
@@ -233,19 +255,28 @@ def main(argv: list[str] | None = None) -> int:
         "faults_injected": dict(faults), "faults_total": sum(faults.values()),
         "memory_by_role": by_role,
         "memory": memory,
-        "planner_latency_ms": latency,
+        "planner_wall_latency_ms": latency,
+        "planner_latency_ms": latency,   # old name of the same figure
+        "late_bags": late,
+        "deadline_misses": {"total": totals["deadline_misses"], "by_method": dict(misses)},
         "failures": failures, "ok": not failures,
         "per_run": [{k: r.get(k) for k in ("scenario", "bags_requested", "bags_finished",
                                            "exit_code", "failure", "lost_bags", "faults_spec",
                                            "restarts", "manual_handling", "protective_stops",
                                            "late_corrections", "no_correction",
-                                           "stage1_applied", "wall_s", "logs")}
+                                           "stage1_applied", "late_bags", "late_excused_by",
+                                           "deadline_misses", "wall_s", "logs")}
                     for r in runs],
     }
     a.out.parent.mkdir(parents=True, exist_ok=True)
     a.out.write_text(json.dumps(report, indent=2) + "\n")
+    walls = ", ".join(f"{k} p50 {v['p50_ms']:.1f}/p99 {v['p99_ms']:.1f} ms"
+                      for k, v in latency.items())
+    print(f"soak: planner wall latency per method: {walls or 'none'}; deadline misses "
+          f"{totals['deadline_misses']} {dict(misses) or ''}", flush=True)
     print(f"soak: {totals['bags_finished']}/{totals['bags_requested']} bags in {len(runs)} runs, "
-          f"{sum(faults.values())} faults, lost {totals['bags_lost']}, "
+          f"{sum(faults.values())} faults, lost {totals['bags_lost']}, late (system) "
+          f"{totals['late_bags']}, "
           f"{'OK' if not failures else 'FAILED: ' + '; '.join(failures[:5])}; report {a.out}")
     return 0 if not failures else 1
 

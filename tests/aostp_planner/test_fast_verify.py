@@ -17,11 +17,20 @@ from aostp_planner.solve import AostpSolver, Solution
 from aostp_planner.solver_cache import _compiler, build_mode
 
 FIELDS = ("max_violation", "peak_torque_ratio", "min_beta", "duration", "energy", "objective")
-#: Relative agreement of every field (observed: about 1e-15) ...
+#: The kernel and the NumPy path agree only to rounding (other summation order, BLAS vs a C
+#: loop): relative agreement of every field (observed: about 1e-15) ...
 REL = 1e-9
 #: ... but max_violation = ratio - 1 with a ratio near 1: its rounding is that of an O(1)
-#: number (observed: 2 ulp of 1), so it is compared absolutely.
-VIOLATION_ABS = 1e-14
+#: ratio, compared absolutely. Observed 2 ulp of 1; the bound M eps sum|gamma| |B'| of the
+#: thetadot ratio on these solutions is up to 5e-14 (derivative terms of size 20 cancel).
+VIOLATION_ABS = 1e-13
+#: A constant added to every coefficient of joint 1 moves theta_1 only in exact arithmetic:
+#: thetadot and thetaddot change by the rounding of shift * sum_k B'_k (observed: 1e-14 and
+#: 7e-14 relative), and joint 1's rates enter the torques of every joint.
+SHIFT_REL = 1e-12
+#: A limit counts as violated above this ratio - 1 (the tolerance of QuickCheck.ok).
+VIOLATED = 1e-6
+KINDS = ("theta", "thetadot", "tau")
 
 Args = tuple[np.ndarray, np.ndarray, float, tuple[float, float], float, float]
 
@@ -57,6 +66,23 @@ def compare(verifier: FastVerifier, args: Args, kernel_only: bool = True) -> Qui
     new = fast_check(verifier, args) if kernel_only else verifier.check(*args)
     assert_same(new, ref)
     return ref
+
+
+def violated_limits(verifier: FastVerifier, args: Args) -> set[str]:
+    """The limit kinds above their limit, by the kernel and by the NumPy path: their ratios
+    agree to rounding and both paths name the same kinds."""
+    gb, gt, s0, *_ = args
+    th, qd, _, _ = verifier._state(verifier._B, gb, gt, 1.0 / (1.0 - s0))
+    ref = (float((np.abs(th) / verifier._theta_max).max()),
+           float((np.abs(qd) / verifier._thetadot_max).max()),
+           verifier.check_reference(*args).peak_torque_ratio)
+    new = verifier.kernel(verifier.kernel_input(*args))[:3]  # theta, thetadot, torque ratios
+    for kind, a, b in zip(KINDS, new, ref, strict=True):
+        assert a == pytest.approx(b, rel=REL, abs=VIOLATION_ABS), f"{kind} ratio: {a} vs {b}"
+    kinds_new = {k for k, r in zip(KINDS, new, strict=True) if r - 1.0 > VIOLATED}
+    kinds_ref = {k for k, r in zip(KINDS, ref, strict=True) if r - 1.0 > VIOLATED}
+    assert kinds_new == kinds_ref, (kinds_new, kinds_ref)
+    return kinds_ref
 
 
 def args_of(sol: Solution) -> Args:
@@ -122,7 +148,7 @@ def test_each_limit_kind_is_checked(kind, factor, deterministic, robust) -> None
             assert ref.peak_torque_ratio == pytest.approx(base.peak_torque_ratio / factor,
                                                           rel=1e-12)
             assert ref.max_violation == pytest.approx(ref.peak_torque_ratio - 1.0, rel=1e-12)
-        else:
+        else:  # the same NumPy arithmetic on the same input (these limits do not enter it)
             assert ref.peak_torque_ratio == base.peak_torque_ratio
 
 
@@ -132,24 +158,34 @@ def test_doctored_coefficients_violating_each_limit(verifier, deterministic, rob
     for sol in (deterministic, robust, stage1):
         gb, gt, s0, interval, mean, sigma = args_of(sol)
         base = verifier.check_reference(gb, gt, s0, interval, mean, sigma)
-        # theta only: joint 1 shifted beyond its limit (a constant: velocities, torques unchanged)
+        # theta only: joint 1 shifted beyond its limit (a constant: velocities, torques
+        # unchanged but for rounding, see SHIFT_REL)
         shifted = gt.copy()
         shifted[0] += lim.theta_max[0]
-        ref = compare(verifier, (gb, shifted, s0, interval, mean, sigma))
-        assert ref.max_violation > 0.5 and ref.peak_torque_ratio == base.peak_torque_ratio
+        args = (gb, shifted, s0, interval, mean, sigma)
+        ref = compare(verifier, args)
+        assert ref.max_violation > 0.5 and not ref.ok
+        assert ref.peak_torque_ratio == pytest.approx(base.peak_torque_ratio, rel=SHIFT_REL)
+        assert violated_limits(verifier, args) == {"theta"}
         # thetadot (velocity limits are active): the same path 1.5x faster, torques below limits
-        ref = compare(verifier, (1.5 * gb, gt, s0, interval, mean, sigma))
+        args = (1.5 * gb, gt, s0, interval, mean, sigma)
+        ref = compare(verifier, args)
         assert ref.max_violation > 0.2 and ref.peak_torque_ratio < 1.0
         assert ref.duration == pytest.approx(base.duration / math.sqrt(1.5), rel=1e-9)
+        assert violated_limits(verifier, args) == {"thetadot"}
         # torque only: a 100-120 kg bag on the same trajectory
-        ref = compare(verifier, (gb, gt, s0, (100.0, 120.0), 110.0, 5.0))
+        args = (gb, gt, s0, (100.0, 120.0), 110.0, 5.0)
+        ref = compare(verifier, args)
         assert ref.peak_torque_ratio > 1.1
         assert ref.max_violation == pytest.approx(ref.peak_torque_ratio - 1.0, rel=1e-12)
+        assert violated_limits(verifier, args) == {"tau"}
         # everything at once: faster, and joint 2 swings further between its fixed ends
         swung = gt.copy()
         swung[1, 2:-2] *= 1.6
-        ref = compare(verifier, (1.2 * gb, swung, s0, interval, mean, sigma))
+        args = (1.2 * gb, swung, s0, interval, mean, sigma)
+        ref = compare(verifier, args)
         assert not ref.ok
+        assert "thetadot" in violated_limits(verifier, args)
 
 
 def test_negative_beta_and_non_finite_values_give_the_numpy_result(verifier, deterministic

@@ -2,6 +2,9 @@
 the PlanTrajectory service with the real database 2 (lookup or online solve); scenario 4 with
 the real database 4 (principle 3: keep the previous trajectory).
 
+Every outcome's typed ``cause`` (verdicts.Cause) is checked with its path: NONE for normal
+answers, OVER_LIMIT, INPUT_REJECTED, INPUT_MISSING, INPUT_LATE, NO_VERIFIED_ANSWER.
+
 One service per scenario per module (theta_0R costs about 1 s); the session solver is shared.
 Where a test needs a solver or database that fails, a thin wrapper around the real one fails
 on purpose (``_FailingSolver``, ``_Db4Stub``): that isolates the service's fallback logic.
@@ -16,8 +19,9 @@ import pytest
 
 from aostp_planner.database.lookup import TrajectoryDatabase
 from aostp_planner.errors import InputError
-from aostp_planner.planner_service import PRINCIPLE_2, PlannerService
+from aostp_planner.planner_service import PRINCIPLE_2, BsmNote, PlannerService
 from aostp_planner.problem import MassModel
+from aostp_planner.verdicts import Cause
 
 TAG = "0220000001"
 
@@ -84,18 +88,20 @@ def test_scenario1_solved_at_bsm_and_cached(services) -> None:
     out = svc.plan_stage0(TAG)
     _assert_verified(out)
     assert out.method == "CACHED_SOLVE" and out.mass_mean == 8.2 and out.mass_sigma == 0.0
+    assert out.cause == Cause.NONE
     assert out.solution.input.mass.sigma == 0.0
     assert out.latency_s < 0.01  # no solve at pick-up
 
 
-@pytest.mark.parametrize("weight, valid, note", [
-    (None, True, "bsm weight absent"),
-    (float("nan"), True, "not usable"),
-    (-3.0, True, "not usable"),
-    (0.0, True, "not usable"),
-    (7.0, False, "bsm rejected"),
+@pytest.mark.parametrize("weight, valid, note, cause", [
+    (None, True, "bsm weight absent", Cause.INPUT_MISSING),
+    (float("nan"), True, "not usable", Cause.INPUT_REJECTED),
+    (-3.0, True, "not usable", Cause.INPUT_REJECTED),
+    (0.0, True, "not usable", Cause.INPUT_REJECTED),
+    (7.0, False, "bsm rejected", Cause.INPUT_REJECTED),
 ])
-def test_scenario1_without_usable_weight_plans_on_prior(services, weight, valid, note) -> None:
+def test_scenario1_without_usable_weight_plans_on_prior(services, weight, valid, note,
+                                                        cause) -> None:
     svc = services(1)
     tag = "0220000009"
     svc.bags.pop(tag, None)   # a fresh bag per case (repeated BSMs of a tag are duplicates)
@@ -108,6 +114,27 @@ def test_scenario1_without_usable_weight_plans_on_prior(services, weight, valid,
     assert out.method == "FALLBACK_REFERENCE" and out.fallback
     assert "robust on the category prior" in out.reason and note in out.reason
     assert (out.mass_mean, out.mass_sigma) == (7.5, 2.5)
+    assert out.cause == cause
+
+
+def test_record_bsm_is_typed(services) -> None:
+    """record_bsm: the note with its cause and whether the tag repeated (no prose parsed);
+    every BSM counts once in bsms_processed."""
+    svc = services(5)
+    counted = svc.bsms_processed
+    assert svc.record_bsm(_bsm("0220000011", 8.0)) == BsmNote("", Cause.NONE)
+    heavy = svc.record_bsm(_bsm("0220000013", 17.5))
+    assert heavy.cause == Cause.OVER_LIMIT and not heavy.duplicate and heavy.text
+    again = svc.record_bsm(_bsm("0220000011", 5.0))
+    assert again.duplicate and again.cause == Cause.NONE and "ignored" in again.text
+    absent = svc.record_bsm(_bsm("0220000014", None))
+    assert absent.cause == Cause.INPUT_MISSING and absent.text == "bsm weight absent"
+    assert svc.plan_stage0("0220000015").cause == Cause.NONE   # scenario 5: theta_0R
+    svc.forget("0220000011")
+    assert svc.finished("0220000011") and not svc.finished("0220000014")
+    late = svc.record_bsm(_bsm("0220000011", 5.0))
+    assert late.duplicate and "already handled" in late.text
+    assert svc.bsms_processed == counted + 5
 
 
 @pytest.mark.parametrize("scenario", [1, 2, 5])
@@ -118,6 +145,7 @@ def test_heavy_bag_goes_to_manual_handling(services, scenario) -> None:
     out = svc.plan_stage0(tag)
     assert out.manual_handling and not out.publishes and out.solution is None
     assert "above the cell limit" in out.reason
+    assert out.cause == Cause.OVER_LIMIT and out.method == "FALLBACK_REFERENCE"
 
 
 def test_scenario2_warm_solve_from_nearest(services) -> None:
@@ -180,6 +208,7 @@ def test_scenario4_failed_solve_keeps_the_previous_trajectory(services, monkeypa
     assert out.solution is first.solution
     assert (out.mass_mean, out.mass_sigma) == (6.8, 2.3)
     assert "solve failed" in out.reason and "principle 3" in out.reason
+    assert first.cause == Cause.NONE and out.cause == Cause.NO_VERIFIED_ANSWER
 
 
 @pytest.fixture(scope="module")
@@ -217,6 +246,7 @@ def test_scenario4_outside_db4_keeps_the_previous_trajectory(db4_service) -> Non
     # in range: a verified lookup for the new distribution
     inside, _ = plan("0220000422", 7.23, 2.2)
     assert inside.method in ("ORDER0", "ORDER1", "NEIGHBOUR") and not inside.fallback
+    assert inside.cause == Cause.NONE
     assert (inside.solution.input.mass.mean, inside.solution.input.mass.sigma) == (7.23, 2.2)
     for i, (mean, sigma) in enumerate(outside):
         out, counted = plan(f"02200004{30 + i}", mean, sigma)
@@ -227,6 +257,7 @@ def test_scenario4_outside_db4_keeps_the_previous_trajectory(db4_service) -> Non
         assert out.lookup and out.fallback and not out.solved
         assert "outside the database range" in out.reason
         assert "keeping the previous trajectory (principle 3)" in out.reason
+        assert out.cause == Cause.NO_VERIFIED_ANSWER
         # one lookup, no solve, one fallback
         assert (svc.counters.lookups, svc.counters.solves, svc.counters.fallbacks) == (
             counted[0] + 1, counted[1], counted[2] + 1)
@@ -280,6 +311,7 @@ def test_scenario4_no_verified_db4_answer_keeps_the_previous_trajectory(
     assert out.method == "FALLBACK_KEEP_PREVIOUS" and out.fallback and out.lookup
     assert out.solution is previous.solution
     assert why in out.reason and "keeping the previous trajectory (principle 3)" in out.reason
+    assert out.cause == Cause.NO_VERIFIED_ANSWER
     # reported with the distribution it was planned for, not the new statistics
     assert (out.mass_mean, out.mass_sigma) == (7.51, 2.4)
     assert out.knowledge == "previous flight distribution"
@@ -303,6 +335,7 @@ def test_scenario5_stage1_from_estimate(services) -> None:
     assert qd[:, 0] == pytest.approx(qd_ref[:, 0], abs=1e-6)
     assert traj.s_start == pytest.approx(svc.theta_0r.trajectory.global_path_parameter(0.2))
     assert s1.mass_mean == 10.2 and s1.mass_sigma == pytest.approx(0.03)
+    assert s0.cause == Cause.NONE and s1.cause == Cause.NONE
 
 
 @pytest.mark.parametrize("estimate, why", [
@@ -327,6 +360,18 @@ def test_scenario5_bad_estimate_keeps_theta_0r(services, estimate, why) -> None:
     assert out.method == "FALLBACK_REFERENCE" and out.fallback
     assert out.reason.startswith(PRINCIPLE_2) and why in out.reason
     assert svc.counters.fallbacks == fallbacks + 1
+    # a usable estimate stamped after t_0 + t_1 is late; any other refusal is a rejection
+    assert out.cause == (Cause.INPUT_LATE if why == "late" else Cause.INPUT_REJECTED)
+    assert svc.check_estimate(tag, estimate["mean_kg"], estimate["standard_error_kg"],
+                              estimate.get("valid", True), estimate.get("late", False),
+                              estimate.get("tag_number")) == (out.cause,
+                                                              out.reason.split(": ", 1)[1])
+
+
+def test_late_and_bad_estimate_is_rejected_not_late(services) -> None:
+    """A late estimate that also fails a check: INPUT_REJECTED (the check comes first)."""
+    cause, why = services(5).check_estimate(TAG, math.nan, 0.03, late=True)
+    assert cause == Cause.INPUT_REJECTED and "not finite" in why
 
 
 def test_stage1_without_stage0_or_in_other_scenarios(services) -> None:
@@ -334,6 +379,7 @@ def test_stage1_without_stage0_or_in_other_scenarios(services) -> None:
     out = services(5).plan_stage1("0220000599", estimate={"mean_kg": 8.0,
                                                            "standard_error_kg": 0.03})
     assert out.solution is None and "no stage-0 reference" in out.reason
+    assert out.cause == Cause.NO_VERIFIED_ANSWER
 
 
 def test_scenario6_vision_mid_motion(services) -> None:
@@ -345,6 +391,7 @@ def test_scenario6_vision_mid_motion(services) -> None:
     out = svc.plan_stage1(tag, correction={})
     _assert_verified(out, stage=1)
     assert out.solution.input.theta_f == pytest.approx(target)
+    assert out.cause == Cause.NONE
 
 
 @pytest.mark.parametrize("target, reachable, why", [
@@ -362,6 +409,7 @@ def test_scenario6_bad_correction_keeps_stage0(services, target, reachable, why)
     out = svc.plan_stage1(tag, correction={})
     assert out.solution is None and out.fallback
     assert why in out.reason and "nominal target" in out.reason
+    assert out.cause == Cause.INPUT_REJECTED
 
 
 @pytest.mark.parametrize("tag, before_t0", [("0220000603", False), ("0220000604", True)])
@@ -383,6 +431,7 @@ def test_scenario6_without_mid_motion_correction_keeps_stage0(services, tag, bef
     assert out.reason.startswith("keeping the stage-0 reference: ")
     assert "no mid-motion vision correction" in out.reason
     assert "bag keeps its nominal target" in out.reason
+    assert out.cause == Cause.INPUT_MISSING
     assert (svc.counters.solves, svc.counters.lookups, svc.counters.fallbacks) == (
         counted[0], counted[1], counted[2] + 1)
     assert svc.bags[tag].stage0 is s0 and svc.bags[tag].stage1 is out
@@ -396,18 +445,22 @@ def test_scenario7_before_start(services) -> None:
     out = svc.plan_stage0(tag)
     _assert_verified(out)
     assert out.solution.input.theta_f == pytest.approx(target) and out.source == "vision"
+    assert out.cause == Cause.NONE
     # none / unreachable: nominal target on theta_0R
     out = svc.plan_stage0("0220000702")
     _assert_verified(out)
     assert out.solution is svc.theta_0r and "no vision correction" in out.reason
+    assert out.cause == Cause.INPUT_MISSING
     svc.on_vision("0220000703", target, False, 0, "occluded")
     out = svc.plan_stage0("0220000703")
     assert out.solution is svc.theta_0r and "unreachable" in out.reason
+    assert out.cause == Cause.INPUT_REJECTED
     # outside the grid but inside the limits: solved warm (principle 1)
     svc.on_vision("0220000704", (2.30, 1.047, 0.785), True, 0)
     out = svc.plan_stage0("0220000704")
     _assert_verified(out)
     assert out.method == "SOLVE" and "principle 1" in out.reason
+    assert out.cause == Cause.NO_VERIFIED_ANSWER
 
 
 def test_counters_and_latency(services) -> None:
@@ -430,6 +483,7 @@ def test_plan_request_stage0_valid(services) -> None:
     out = services(5).plan_request(**_request(target_joint_angles=[2.35, 1.05, 0.79]))
     _assert_verified(out)
     assert out.solution.input.theta_f == pytest.approx((2.35, 1.05, 0.79))
+    assert out.cause == Cause.NONE
 
 
 def test_plan_request_stage1_valid(services) -> None:
@@ -469,7 +523,7 @@ MALFORMED = [
 def test_plan_request_malformed(services, changes, field) -> None:
     out = services(5).plan_request(**_request(**changes))
     assert not out.publishes and out.solution is None
-    assert field in out.reason
+    assert field in out.reason and out.cause == Cause.INPUT_REJECTED
 
 
 def _stage1_request(svc, **changes) -> dict:
@@ -497,7 +551,7 @@ def test_plan_request_without_a_verified_solution_is_refused(services, monkeypat
     counted = (svc.counters.lookups, svc.counters.solves, len(svc.counters.latencies))
     out = svc.plan_request(**req)
     assert not out.publishes and out.solution is None and not out.verified
-    assert out.reason == NO_SOLUTION
+    assert out.reason == NO_SOLUTION and out.cause == Cause.NO_VERIFIED_ANSWER
     assert out.stage == stage
     # it was tried: warm from the seeds (theta_0R among them), then cold, on the request's input
     assert len(failing.calls) >= 2
@@ -544,6 +598,7 @@ def test_plan_request_in_db2_range_answered_by_lookup(services, db_service) -> N
     _assert_verified(out)
     assert out.method in ("ORDER0", "ORDER1", "NEIGHBOUR"), out.method
     assert out.lookup and not out.solved and not out.fallback and out.reason == ""
+    assert out.cause == Cause.NONE
     assert (svc.counters.lookups, svc.counters.solves) == (before[0] + 1, before[1])
     assert svc.counters.last_method == out.method
     assert out.latency_s < 0.5  # a lookup with its verification, no solve (about 1 s)
@@ -591,6 +646,9 @@ def test_plan_request_outside_db2_solved_online(db_service, changes, why, looked
     assert out.method == "SOLVE" and out.solved and svc.counters.solves == solves + 1
     assert why in out.reason and "solved online" in out.reason
     assert out.lookup == looked_up and out.fallback == looked_up
+    # a lookup without a verified answer is a fallback; a request the database does not
+    # describe is simply solved
+    assert out.cause == (Cause.NO_VERIFIED_ANSWER if looked_up else Cause.NONE)
     m = out.solution.input.mass
     assert (m.mean, m.sigma) == (changes.get("mass_mean_kg", 7.0),
                                  changes.get("mass_stddev_kg", 0.0))

@@ -68,7 +68,10 @@ def test_sampled_torque_is_the_inverse_dynamics(deterministic: Solution, solver)
                            sample["thetaddot"], 7.5)
     np.testing.assert_allclose(sample["tau"], tau, rtol=1e-12, atol=1e-9)
     rho_v = np.array(solver.config.robot.tau_per_volt)[:, None]
-    np.testing.assert_allclose(sample["u"], tau / rho_v, rtol=1e-12)
+    # sample() takes tau0 + m tau1, inverse_dynamics the full model: equal to the rounding of
+    # O(100 N m) terms, so a voltage near zero needs an absolute tolerance (observed 3e-16 V;
+    # 1e-11 V is below the 1e-9 N m above over the smallest |rho V|, 72 N m/V)
+    np.testing.assert_allclose(sample["u"], tau / rho_v, rtol=1e-12, atol=1e-11)
 
 
 def test_verification_detects_doctored_limits(deterministic: Solution, solver) -> None:

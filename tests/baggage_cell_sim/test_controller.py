@@ -62,7 +62,10 @@ def test_gradient_terms_match_finite_differences() -> None:
         qdd = rng.uniform(-8, 8, 3)
         m = float(rng.uniform(0, 15))
         F, M, dq, dqd = law.terms(q, qd, qdd, m)
-        np.testing.assert_allclose(F, inverse_dynamics(P, q, qd, qdd, m), rtol=1e-12)
+        # the law's CasADi function against the NumPy model: equal to the rounding of their
+        # O(1000 N m) terms (observed 1e-13 N m), so a torque near zero needs an abs. tolerance
+        np.testing.assert_allclose(F, inverse_dynamics(P, q, qd, qdd, m), rtol=1e-12,
+                                   atol=1e-9)
         h = 1e-6
         for j in range(3):
             e = np.zeros(3)

@@ -30,6 +30,7 @@ class Probe:
         self.doctor = doctor or {}
         self.dwell = dwell
         node = make_node("controller_probe")
+        self.node = node
         self.events: list = []
         self.reports: list = []
         self.joint_states: list = []
@@ -38,7 +39,7 @@ class Probe:
         truth.publish(BagTruth(tag_number=TAG, true_mass_kg=TRUE_MASS))
         self.ref_pub = node.create_publisher(SplineTrajectory, topics.REFERENCE,
                                              topics.reference_qos())
-        node.create_subscription(BagEvent, topics.BAG_EVENT, self._on_event,
+        node.create_subscription(BagEvent, topics.BAG_EVENT, lambda m: self._on_event(m),
                                  topics.bag_event_qos())
         node.create_subscription(CycleReport, topics.CYCLE_REPORT, self.reports.append,
                                  topics.cycle_report_qos())
@@ -114,9 +115,11 @@ def test_one_bag_in_sim_time(make_node, ros_context, ros_executor):
         node.destroy_node()
 
 
-def test_first_bag_waits_for_every_named_listener(make_node, ros_context, ros_executor):
-    """wait_for_nodes: no bag (and no sim time) until each named node hears /cell/bag_event."""
+def test_first_bag_waits_for_every_named_node_ready(make_node, ros_context, ros_executor):
+    """wait_for_nodes: no bag (and no sim time) until each named node hears /cell/bag_event
+    and has announced READY on /cell/node_ready; a subscription alone is not enough."""
     from aostp_msgs.msg import BagEvent
+    from aostp_planner.readiness import ReadinessAnnouncer
 
     probe = Probe(make_node)
     node = _controller(ros_context, ros_executor, wait_for_nodes="late_listener")
@@ -127,8 +130,69 @@ def test_first_bag_waits_for_every_named_listener(make_node, ros_context, ros_ex
         heard: list = []
         late.create_subscription(BagEvent, topics.BAG_EVENT, heard.append,
                                  topics.bag_event_qos())
+        ready = {"reason": "loading"}
+        ReadinessAnnouncer(late, lambda: ready["reason"], period_s=0.1)
+        assert not spin_until(ros_executor, lambda: probe.events, 2.0)   # STARTING
+        assert not node.started
+        ready["reason"] = ""
         assert spin_until(ros_executor, lambda: probe.reports, 30.0)
         assert [e.event for e in heard][:1] == [0]         # the late node heard AT_PICKUP
+    finally:
+        ros_executor.remove_node(node)
+        node.destroy_node()
+
+
+def test_lockstep_holds_sim_time_until_a_slow_planner_answers(make_node, ros_context,
+                                                              ros_executor):
+    """The planner answers 3 s of wall time after AT_PICKUP (far past dwell + grace in free
+    sim time): with lockstep the clock stands at the end of the dwell and the bag moves."""
+    import time
+
+    probe = Probe(make_node)
+    delayed: list = []
+    probe.ref_pub_now = probe.ref_pub.publish
+    probe.ref_pub.publish = lambda msg: delayed.append((time.monotonic() + 3.0, msg))
+    node = _controller(ros_context, ros_executor)
+    try:
+        assert spin_until(ros_executor, lambda: delayed, 20.0)
+        t_pickup = _t(probe.events[0].stamp)
+        spin_until(ros_executor, lambda: time.monotonic() > delayed[0][0], 10.0)
+        assert node.runtime.now == pytest.approx(t_pickup + 1.25, abs=1e-6)   # held
+        assert node.runtime.pause_reason == "stage-0 reference"
+        # re-sent AT_PICKUP while waiting, same stamp
+        pickups = [e for e in probe.events if e.event == 0]
+        assert len(pickups) >= 2 and len({_t(e.stamp) for e in pickups}) == 1
+        probe.ref_pub_now(delayed[0][1])
+        assert spin_until(ros_executor, lambda: probe.reports, 30.0)
+        r = probe.reports[0]
+        assert not r.manual_handling and r.manual_cause == r.CAUSE_NONE, r.anomalies
+    finally:
+        ros_executor.remove_node(node)
+        node.destroy_node()
+
+
+def test_manual_handling_verdict_is_typed(make_node, ros_context, ros_executor):
+    """A MANUAL_HANDLING verdict (OVER_LIMIT) sends the bag to manual handling with that
+    cause, without waiting for the end of the dwell."""
+    from aostp_msgs.msg import PlannerVerdict
+
+    probe = Probe(make_node)
+    pub = probe.node.create_publisher(PlannerVerdict, topics.PLANNER_VERDICT,
+                                      topics.planner_verdict_qos())
+
+    def answer(msg) -> None:
+        probe.events.append(msg)
+        if msg.event == msg.AT_PICKUP:
+            pub.publish(PlannerVerdict(tag_number=msg.tag_number, stage=0,
+                                       verdict=PlannerVerdict.MANUAL_HANDLING,
+                                       cause=PlannerVerdict.CAUSE_OVER_LIMIT, reason="heavy"))
+    probe._on_event = answer
+    node = _controller(ros_context, ros_executor)
+    try:
+        assert spin_until(ros_executor, lambda: probe.reports, 30.0)
+        r = probe.reports[0]
+        assert r.manual_handling and r.manual_cause == r.CAUSE_OVER_LIMIT
+        assert r.stage1_outcome == r.STAGE1_NONE
     finally:
         ros_executor.remove_node(node)
         node.destroy_node()

@@ -32,10 +32,10 @@ is the universal safe stage-0 answer):
 * BSM weight absent / invalid BSM / weight <= 0 or not finite (scenarios 1, 2): robust
   planning on the category prior, reason "bsm weight ... : robust on the category prior";
 * BSM weight above the cell limit (``max_mass_kg``, 15 kg): **manual handling**. The planner
-  publishes no reference for that tag (``PlanOutcome.manual_handling``; the node reports it on
-  /planner/status and /diagnostics); the controller, which owns the bag events, gets no
-  reference for the tag and sends the bag to manual handling. Publishing an unverified
-  reference instead would put a trajectory on the wire that must never run.
+  publishes no reference for that tag (``PlanOutcome.manual_handling``; the node publishes a
+  MANUAL_HANDLING ``PlannerVerdict`` and reports it on /planner/status and /diagnostics); the
+  controller, which owns the bag events, sends the bag to manual handling. Publishing an
+  unverified reference instead would put a trajectory on the wire that must never run.
 * flight statistics NaN/inf/negative/huge: ignored, the previous distribution (or the prior)
   stays in force;
 * mass estimate invalid, NaN/inf, negative, above the limit, standard error negative/huge,
@@ -47,6 +47,13 @@ is the universal safe stage-0 answer):
   solves warm (principle 1: the bag is not moving yet);
 * a lookup whose answer does not verify, or a solve that fails: stage 0 falls back to
   theta_0R, stage 1 keeps stage 0.
+
+Every outcome carries a typed ``PlanOutcome.cause`` (:class:`aostp_planner.verdicts.Cause`,
+equal to ``PlannerVerdict.CAUSE_*``): OVER_LIMIT for a weight above the limit, INPUT_REJECTED
+for an input (BSM weight, estimate, correction, service request) that fails its checks,
+INPUT_MISSING where none came, INPUT_LATE for an estimate stamped after t_0 + t_1,
+NO_VERIFIED_ANSWER for a lookup or solve without a verified answer (its fallback), NONE for a
+normal answer. ``reason`` is the same decision in prose, for people.
 
 The PlanTrajectory service (:meth:`PlannerService.plan_request`) validates every field, then
 answers a stage-0 request that the held database describes by its verified lookup: DB 2 a
@@ -72,6 +79,7 @@ from aostp_planner.errors import AostpError, InputError
 from aostp_planner.problem import MassModel, PlanningInput, StartState
 from aostp_planner.solve import AostpSolver, Solution, validate_input, validate_target
 from aostp_planner.trajectory import Trajectory
+from aostp_planner.verdicts import Cause
 
 #: Method names, as the SplineTrajectory constants.
 METHODS = ("ORDER0", "ORDER1", "SOLVE", "FALLBACK_KEEP_PREVIOUS", "FALLBACK_REFERENCE",
@@ -88,7 +96,8 @@ DB_SCENARIOS = (2, 4, 5, 6, 7)
 PRINCIPLE_2 = "keeping theta_0R (principle 2)"
 FINISHED_TAGS_KEPT = 10000
 """How many finished tags the planner remembers (to ignore their late duplicate BSMs)."""
-#: Verdicts of a /planner/status message about one tag (see :func:`status_text`).
+#: Verdicts of a /planner/status message about one tag (see :func:`status_text`): prose for
+#: people; the typed decision is ``PlannerVerdict`` (docs/lockstep.md).
 VERDICT_REFERENCE = "reference"
 VERDICT_NO_CORRECTION = "no correction"
 VERDICT_MANUAL = "manual handling"
@@ -134,7 +143,9 @@ class PlanOutcome:
     ``solution`` is None for fallbacks that publish nothing new (stage 1 keeps stage 0) and for
     manual handling; otherwise it is verified (``Solution.verified``) or comes from a verified
     database lookup. ``latency_s`` is the wall time of the decision (lookup/solve incl.
-    verification).
+    verification). ``cause`` (keyword, required) says, typed, why the answer is not the
+    scenario's normal one (``Cause.NONE`` for a normal answer); it becomes
+    ``PlannerVerdict.cause``, while ``reason`` is the prose for people.
     """
 
     tag: str
@@ -153,6 +164,7 @@ class PlanOutcome:
     fallback: bool = False
     manual_handling: bool = False
     theta_f: tuple[float, float, float] | None = None
+    cause: Cause = field(kw_only=True)
 
     @property
     def trajectory(self) -> Trajectory | None:
@@ -171,6 +183,7 @@ class BagRecord:
     tag: str
     weight_kg: float | None = None   # usable BSM weight, kg
     weight_note: str = ""            # why the weight is not usable
+    weight_cause: Cause = Cause.INPUT_MISSING  # typed: NONE for a usable weight
     category: int = 0
     cached: PlanOutcome | None = None          # scenario 1: solved at BSM arrival
     correction: tuple[float, float, float] | None = None  # usable vision target, rad
@@ -179,6 +192,22 @@ class BagRecord:
     stage0: PlanOutcome | None = None
     stage1: PlanOutcome | None = None
     bsm_count: int = 0                         # BSMs seen for this tag (> 1: duplicates)
+
+
+@dataclass(frozen=True)
+class BsmNote:
+    """What :meth:`PlannerService.record_bsm` made of one BSM: ``text`` ("" = usable weight or
+    none needed), typed ``cause`` (why the weight is not used; NONE: usable) and whether the
+    message repeated a known tag (``duplicate``)."""
+
+    text: str
+    cause: Cause = Cause.NONE
+    duplicate: bool = False
+
+
+def _correction_cause(bag: BagRecord) -> Cause:
+    """Why a bag has no usable correction of the kind asked: rejected, or none came."""
+    return Cause.INPUT_REJECTED if bag.correction_note else Cause.INPUT_MISSING
 
 
 @dataclass
@@ -314,6 +343,11 @@ class PlannerService:
                 while len(self._finished) > FINISHED_TAGS_KEPT:
                     del self._finished[next(iter(self._finished))]
 
+    def finished(self, tag: str) -> bool:
+        """Whether the bag was handled and forgotten (:meth:`forget`)."""
+        with self._lock:
+            return tag in self._finished
+
     @property
     def bsms_processed(self) -> int:
         """BSMs whose early planning (scenario 1: the bag's solve) is finished."""
@@ -324,23 +358,28 @@ class PlannerService:
         """Record a BSM (tag_number, valid, weight_known, weight_kg, category, reject_reason).
 
         Scenario 1 solves at once (deterministic, cached by tag). Returns a note ("" = usable
-        weight or none needed).
+        weight or none needed); :meth:`record_bsm` gives it typed.
         """
+        return self.record_bsm(fields).text
+
+    def record_bsm(self, fields: dict[str, Any]) -> BsmNote:
+        """:meth:`on_bsm` with the typed note (cause, duplicate)."""
         try:
             return self._on_bsm(fields)
         finally:
             self._bsms_processed += 1
 
-    def _on_bsm(self, fields: dict[str, Any]) -> str:
+    def _on_bsm(self, fields: dict[str, Any]) -> BsmNote:
         tag = str(fields.get("tag_number", ""))
         if not tag:
-            return "bsm without tag number ignored"
+            return BsmNote("bsm without tag number ignored", Cause.INPUT_REJECTED)
         with self._lock:
             weight = fields.get("weight_kg")
             heavy = (bool(fields.get("valid", True)) and bool(fields.get("weight_known"))
                      and _finite(weight) and weight > self.limits.max_mass_kg)
             if tag in self._finished:
-                return f"duplicate bsm for tag {tag} ignored: the bag was already handled"
+                return BsmNote(f"duplicate bsm for tag {tag} ignored: the bag was already "
+                               "handled", Cause.INPUT_REJECTED, duplicate=True)
             bag = self._bag(tag)
             bag.bsm_count += 1
             if bag.bsm_count > 1:
@@ -351,27 +390,31 @@ class PlannerService:
                     bag.weight_kg = float(weight)
                     bag.weight_note = (f"duplicate bsm: weight {weight:g} kg above the cell "
                                        f"limit {self.limits.max_mass_kg:g} kg: manual handling")
+                    bag.weight_cause = Cause.OVER_LIMIT
                     bag.cached = None
-                    return bag.weight_note
-                return (f"duplicate bsm for tag {tag} ignored: the first announcement stands"
-                        + (f" ({bag.weight_note})" if bag.weight_note else ""))
+                    return BsmNote(bag.weight_note, Cause.OVER_LIMIT, duplicate=True)
+                return BsmNote(f"duplicate bsm for tag {tag} ignored: the first announcement "
+                               "stands" + (f" ({bag.weight_note})" if bag.weight_note else ""),
+                               bag.weight_cause, duplicate=True)
             bag.category = int(fields.get("category", 0) or 0)
             if not fields.get("valid", True):
-                bag.weight_kg, bag.weight_note = None, (
+                bag.weight_kg, bag.weight_cause, bag.weight_note = None, Cause.INPUT_REJECTED, (
                     f"bsm rejected ({fields.get('reject_reason') or 'invalid'})")
             elif not fields.get("weight_known", False):
-                bag.weight_kg, bag.weight_note = None, "bsm weight absent"
+                bag.weight_kg, bag.weight_cause, bag.weight_note = None, Cause.INPUT_MISSING, \
+                    "bsm weight absent"
             elif not _finite(weight) or weight <= 0.0:
-                bag.weight_kg, bag.weight_note = None, f"bsm weight {weight!r} kg is not usable"
+                bag.weight_kg, bag.weight_cause, bag.weight_note = None, Cause.INPUT_REJECTED, \
+                    f"bsm weight {weight!r} kg is not usable"
             elif weight > self.limits.max_mass_kg:
-                bag.weight_kg = float(weight)
+                bag.weight_kg, bag.weight_cause = float(weight), Cause.OVER_LIMIT
                 bag.weight_note = (f"bsm weight {weight:g} kg above the cell limit "
                                    f"{self.limits.max_mass_kg:g} kg: manual handling")
             else:
-                bag.weight_kg, bag.weight_note = float(weight), ""
+                bag.weight_kg, bag.weight_cause, bag.weight_note = float(weight), Cause.NONE, ""
             if self.scenario == 1 and bag.weight_kg is not None and not bag.weight_note:
                 bag.cached = self._deterministic(tag, bag.weight_kg, "bsm weight (early)")
-            return bag.weight_note
+            return BsmNote(bag.weight_note, bag.weight_cause)
 
     def on_flight_stats(self, mean: float, std: float, n: int, source: str = "flight_statistics"
                         ) -> str:
@@ -466,12 +509,12 @@ class PlannerService:
     def _nearest(self, cache: dict, key: Any, distance) -> list[Solution]:
         return [cache[k] for k in sorted(cache, key=lambda k: distance(k, key))]
 
-    def _reference_outcome(self, tag: str, reason: str, started: float, *,
+    def _reference_outcome(self, tag: str, reason: str, started: float, cause: Cause, *,
                            fallback: bool = True) -> PlanOutcome:
         return PlanOutcome(tag, 0, "FALLBACK_REFERENCE" if fallback else "CACHED_SOLVE",
                            self.theta_0r, self.prior.mean, self.prior.sigma, "category prior",
                            "category_prior", time.perf_counter() - started, True, reason,
-                           fallback=fallback, theta_f=self.theta_f_nominal)
+                           fallback=fallback, theta_f=self.theta_f_nominal, cause=cause)
 
     def _deterministic(self, tag: str, weight: float, knowledge: str) -> PlanOutcome:
         started = time.perf_counter()
@@ -485,11 +528,12 @@ class PlannerService:
             method = "SOLVE"
             if sol is None:
                 return self._reference_outcome(
-                    tag, f"deterministic solve for {weight:g} kg failed: theta_0R", started)
+                    tag, f"deterministic solve for {weight:g} kg failed: theta_0R", started,
+                    Cause.NO_VERIFIED_ANSWER)
             self._det_cache[key] = sol
         return PlanOutcome(tag, 0, method, sol, weight, 0.0, knowledge, "bsm",
                            time.perf_counter() - started, True, solved=method == "SOLVE",
-                           theta_f=self.theta_f_nominal)
+                           theta_f=self.theta_f_nominal, cause=Cause.NONE)
 
     def _robust(self, mean: float, sigma: float) -> tuple[Solution | None, str]:
         key = self._key(mean, sigma)
@@ -531,14 +575,16 @@ class PlannerService:
             if bag.weight_kg is not None and bag.weight_kg > self.limits.max_mass_kg:
                 out = PlanOutcome(tag, 0, "FALLBACK_REFERENCE", None, bag.weight_kg, 0.0,
                                   "bsm weight", "bsm", time.perf_counter() - started, False,
-                                  bag.weight_note, fallback=True, manual_handling=True)
+                                  bag.weight_note, fallback=True, manual_handling=True,
+                                  cause=Cause.OVER_LIMIT)
             else:
                 out = getattr(self, f"_stage0_s{self.scenario}")(tag, bag, started)
                 out.latency_s = time.perf_counter() - started
             if out.solution is not None and not out.solution.verified and out.method not in (
                     "FALLBACK_REFERENCE",):
                 out = self._reference_outcome(
-                    tag, f"{out.method} answer did not verify: theta_0R", started)
+                    tag, f"{out.method} answer did not verify: theta_0R", started,
+                    Cause.NO_VERIFIED_ANSWER)
             bag.stage0 = out
             if out.publishes:
                 self._previous_stage0 = out.solution
@@ -546,7 +592,8 @@ class PlannerService:
 
     def _prior_outcome(self, tag: str, bag: BagRecord, started: float) -> PlanOutcome:
         note = bag.weight_note or "no bsm for this tag"
-        out = self._reference_outcome(tag, f"{note}: robust on the category prior", started)
+        out = self._reference_outcome(tag, f"{note}: robust on the category prior", started,
+                                      bag.weight_cause)
         out.knowledge = "category prior (weight unknown)"
         return out
 
@@ -559,7 +606,7 @@ class PlannerService:
             return PlanOutcome(tag, 0, "CACHED_SOLVE" if out.solved or out.method == "CACHED_SOLVE"
                                else out.method, out.solution, out.mass_mean, out.mass_sigma,
                                out.knowledge, out.source, 0.0, out.verified, out.reason,
-                               fallback=out.fallback, theta_f=out.theta_f)
+                               fallback=out.fallback, theta_f=out.theta_f, cause=out.cause)
         out = self._deterministic(tag, bag.weight_kg, "bsm weight (early)")
         out.reason = out.reason or "not solved at bsm arrival: solved at pick-up"
         return out
@@ -573,10 +620,11 @@ class PlannerService:
             if sol is not None and verified:
                 return PlanOutcome(tag, 0, method, sol, w, 0.0, "bsm weight (at pick-up)", "bsm",
                                    0.0, True, lookup=True, solved=method == "SOLVE",
-                                   theta_f=self.theta_f_nominal)
+                                   theta_f=self.theta_f_nominal, cause=Cause.NONE)
             out = self._deterministic(tag, w, "bsm weight (at pick-up)")
-            out.reason = f"database 2: {err or 'no verified answer'}; solved (principle 1)"
-            out.lookup, out.fallback = True, True
+            if out.cause == Cause.NONE:  # solved: the reason is the database's missing answer
+                out.reason = f"database 2: {err or 'no verified answer'}; solved (principle 1)"
+            out.lookup, out.fallback, out.cause = True, True, Cause.NO_VERIFIED_ANSWER
             return out
         out = self._deterministic(tag, w, "bsm weight (at pick-up)")
         out.reason = "solve-only mode (no database 2): warm solve from the nearest cached"
@@ -586,14 +634,15 @@ class PlannerService:
         mean, std, n, source = self.flight
         return PlanOutcome(tag, 0, method, sol, mean, std,
                            f"flight distribution ({source}, n={n})", source, 0.0, True,
-                           theta_f=self.theta_f_nominal, **kw)
+                           theta_f=self.theta_f_nominal, cause=Cause.NONE, **kw)
 
     def _stage0_s3(self, tag: str, bag: BagRecord, started: float) -> PlanOutcome:
         mean, std, _, _ = self.flight
         sol, method = self._robust(mean, std)
         if sol is None:
             return self._reference_outcome(
-                tag, f"robust solve for {mean:.3f}/{std:.3f} kg failed: theta_0R", started)
+                tag, f"robust solve for {mean:.3f}/{std:.3f} kg failed: theta_0R", started,
+                Cause.NO_VERIFIED_ANSWER)
         return self._flight_outcome(tag, sol, method, solved=method == "SOLVE")
 
     def _keep_previous(self, tag: str, keep: Solution, why: str, **kw: Any) -> PlanOutcome:
@@ -603,7 +652,8 @@ class PlannerService:
                            keep.input.mass.sigma, "previous flight distribution",
                            "flight_statistics", 0.0, True,
                            f"{why}; keeping the previous trajectory (principle 3)",
-                           fallback=True, theta_f=self.theta_f_nominal, **kw)
+                           fallback=True, theta_f=self.theta_f_nominal,
+                           cause=Cause.NO_VERIFIED_ANSWER, **kw)
 
     def _stage0_s4(self, tag: str, bag: BagRecord, started: float) -> PlanOutcome:
         mean, std, _, _ = self.flight
@@ -629,7 +679,7 @@ class PlannerService:
                                     reason="solve-only mode (no database 4)")
 
     def _theta_0r_outcome(self, tag: str, started: float, reason: str = "") -> PlanOutcome:
-        out = self._reference_outcome(tag, reason, started, fallback=False)
+        out = self._reference_outcome(tag, reason, started, Cause.NONE, fallback=False)
         out.method = "FALLBACK_REFERENCE" if self.database is not None else "CACHED_SOLVE"
         out.knowledge = "theta_0R (robust prior)"
         return out
@@ -651,7 +701,8 @@ class PlannerService:
     def _stage0_s7(self, tag: str, bag: BagRecord, started: float) -> PlanOutcome:
         if bag.correction is None or bag.correction_applies != 0:
             note = bag.correction_note or "no vision correction before t_0"
-            out = self._reference_outcome(tag, f"{note}: nominal target (theta_0R)", started)
+            out = self._reference_outcome(tag, f"{note}: nominal target (theta_0R)", started,
+                                          _correction_cause(bag))
             out.knowledge = "nominal end position"
             return out
         target = bag.correction
@@ -663,49 +714,61 @@ class PlannerService:
             if sol is not None and verified:
                 return PlanOutcome(tag, 0, method, sol, self.prior.mean, self.prior.sigma,
                                    knowledge, "vision", 0.0, True, lookup=True,
-                                   solved=method == "SOLVE", theta_f=target)
+                                   solved=method == "SOLVE", theta_f=target, cause=Cause.NONE)
             outside = f"database 7: {err or 'no verified answer'}"
         sol = self._solve(self.solver.stage0_input(self.prior, theta_f=target), [self.theta_0r])
         if sol is None:
-            out = self._reference_outcome(tag, "solve to the corrected target failed: "
-                                          "nominal target (theta_0R)", started)
-            return out
+            return self._reference_outcome(tag, "solve to the corrected target failed: "
+                                           "nominal target (theta_0R)", started,
+                                           Cause.NO_VERIFIED_ANSWER)
         reason = f"{outside}; solved warm (principle 1)" if outside else (
             "" if self.database is not None else "solve-only mode (no database 7)")
         return PlanOutcome(tag, 0, "SOLVE", sol, self.prior.mean, self.prior.sigma, knowledge,
                            "vision", 0.0, True, reason, solved=True, fallback=bool(outside),
-                           theta_f=target)
+                           theta_f=target,
+                           cause=Cause.NO_VERIFIED_ANSWER if outside else Cause.NONE)
 
     # -- stage 1 ------------------------------------------------------------------------------
-    def _keep(self, tag: str, started: float, reason: str, knowledge: str,
+    def _keep(self, tag: str, started: float, reason: str, knowledge: str, cause: Cause,
               mean: float = math.nan, sigma: float = math.nan, **kw: Any) -> PlanOutcome:
+        """No stage 1: keep stage 0 (theta_0R in scenario 5, principle 2)."""
         return PlanOutcome(tag, 1, "FALLBACK_REFERENCE", None, mean, sigma, knowledge,
                            kw.pop("source", "estimate"), time.perf_counter() - started, False,
                            f"{PRINCIPLE_2}: {reason}" if self.scenario == 5 else
-                           f"keeping the stage-0 reference: {reason}", fallback=True, **kw)
+                           f"keeping the stage-0 reference: {reason}", fallback=True,
+                           cause=cause, **kw)
 
     def validate_estimate(self, tag: str, mean: Any, standard_error: Any, valid: bool = True,
                           late: bool = False, estimate_tag: str | None = None) -> str:
         """"" if a mass estimate is usable, else why not."""
+        return self.check_estimate(tag, mean, standard_error, valid, late, estimate_tag)[1]
+
+    def check_estimate(self, tag: str, mean: Any, standard_error: Any, valid: bool = True,
+                       late: bool = False, estimate_tag: str | None = None
+                       ) -> tuple[Cause, str]:
+        """(cause, why) of a mass estimate: (NONE, "") if usable; INPUT_LATE for a usable
+        estimate stamped after t_0 + t_1, INPUT_REJECTED for one that fails a check."""
         lim = self.limits
+        rejected = Cause.INPUT_REJECTED
         if estimate_tag is not None and estimate_tag != tag:
-            return f"estimate for tag {estimate_tag!r}, not the bag in hand {tag!r}"
+            return rejected, f"estimate for tag {estimate_tag!r}, not the bag in hand {tag!r}"
         if not valid:
-            return "estimator reported no valid estimate"
+            return rejected, "estimator reported no valid estimate"
         if not _finite(mean):
-            return f"estimate mean {mean!r} kg is not finite"
+            return rejected, f"estimate mean {mean!r} kg is not finite"
         if mean < 0.0 or mean > lim.max_mass_kg:
-            return f"estimate mean {mean:g} kg outside [0, {lim.max_mass_kg:g}]"
+            return rejected, f"estimate mean {mean:g} kg outside [0, {lim.max_mass_kg:g}]"
         if not _finite(standard_error):
-            return f"standard error {standard_error!r} kg is not finite"
+            return rejected, f"standard error {standard_error!r} kg is not finite"
         if standard_error < 0.0:
-            return f"standard error {standard_error:g} kg is negative"
+            return rejected, f"standard error {standard_error:g} kg is negative"
         if standard_error > lim.max_standard_error_kg:
-            return (f"standard error {standard_error:g} kg above "
-                    f"{lim.max_standard_error_kg:g} kg (huge)")
+            return rejected, (f"standard error {standard_error:g} kg above "
+                              f"{lim.max_standard_error_kg:g} kg (huge)")
         if late:
-            return f"estimate arrived after t_0 + t_1 = t_0 + {self.t_1:g} s (late)"
-        return ""
+            return Cause.INPUT_LATE, (f"estimate arrived after t_0 + t_1 = t_0 + {self.t_1:g} s "
+                                      "(late)")
+        return Cause.NONE, ""
 
     def plan_stage1(self, tag: str, estimate: dict[str, Any] | None = None,
                     correction: dict[str, Any] | None = None) -> PlanOutcome | None:
@@ -723,7 +786,7 @@ class PlannerService:
             stage0 = bag.stage0
             if stage0 is None or stage0.solution is None:
                 out = self._keep(tag, started, "no stage-0 reference for this tag",
-                                 "no stage 0")
+                                 "no stage 0", Cause.NO_VERIFIED_ANSWER)
                 return self._record(out)
             previous = stage0.solution
             if self.scenario == 5:
@@ -733,7 +796,8 @@ class PlannerService:
             out.latency_s = time.perf_counter() - started
             if out.solution is not None and not out.verified:
                 out = self._keep(tag, started, f"{out.method} answer did not verify",
-                                 out.knowledge, out.mass_mean, out.mass_sigma)
+                                 out.knowledge, Cause.NO_VERIFIED_ANSWER, out.mass_mean,
+                                 out.mass_sigma)
             bag.stage1 = out
             return self._record(out)
 
@@ -743,11 +807,11 @@ class PlannerService:
     def _stage1_estimate(self, tag: str, bag: BagRecord, previous: Solution,
                          est: dict[str, Any], started: float) -> PlanOutcome:
         mean, se = est.get("mean_kg"), est.get("standard_error_kg")
-        why = self.validate_estimate(tag, mean, se, bool(est.get("valid", True)),
-                                     bool(est.get("late", False)), est.get("tag_number"))
+        cause, why = self.check_estimate(tag, mean, se, bool(est.get("valid", True)),
+                                         bool(est.get("late", False)), est.get("tag_number"))
         knowledge = "estimate at t_1"
         if why:
-            return self._keep(tag, started, why, knowledge,
+            return self._keep(tag, started, why, knowledge, cause,
                               float(mean) if _finite(mean) else math.nan,
                               float(se) if _finite(se) else math.nan)
         sigma = max(float(se), self.limits.min_standard_error_kg)
@@ -758,20 +822,21 @@ class PlannerService:
             if sol is not None and verified:
                 return PlanOutcome(tag, 1, method, sol, float(mean), sigma, knowledge,
                                    "estimate", 0.0, True, lookup=True, solved=method == "SOLVE",
-                                   theta_f=self.theta_f_nominal)
+                                   theta_f=self.theta_f_nominal, cause=Cause.NONE)
             return self._keep(tag, started, f"database 5: {err or method or 'no answer'}",
-                              knowledge, float(mean), sigma, lookup=True)
+                              knowledge, Cause.NO_VERIFIED_ANSWER, float(mean), sigma,
+                              lookup=True)
         inp = self._stage1_input(previous, mass)
         seeds = sorted(self._stage1_seeds, key=lambda s: abs(s.input.mass.mean - mass.mean))
         sol = self._solve(inp, seeds + [previous])
         if sol is None:
-            return self._keep(tag, started, "stage-1 solve failed", knowledge, float(mean), sigma,
-                              solved=True)
+            return self._keep(tag, started, "stage-1 solve failed", knowledge,
+                              Cause.NO_VERIFIED_ANSWER, float(mean), sigma, solved=True)
         self._stage1_seeds.append(sol)
         del self._stage1_seeds[:-50]
         return PlanOutcome(tag, 1, "SOLVE", sol, float(mean), sigma, knowledge, "estimate", 0.0,
                            True, "solve-only mode (no database 5)", solved=True,
-                           theta_f=self.theta_f_nominal)
+                           theta_f=self.theta_f_nominal, cause=Cause.NONE)
 
     def _stage1_vision(self, tag: str, bag: BagRecord, previous: Solution,
                        started: float) -> PlanOutcome:
@@ -779,30 +844,33 @@ class PlannerService:
         if bag.correction is None or bag.correction_applies != 1:
             note = bag.correction_note or "no mid-motion vision correction"
             return self._keep(tag, started, f"{note}; bag keeps its nominal target", knowledge,
-                              source="vision")
+                              _correction_cause(bag), source="vision")
         target = bag.correction
         outside = self._target_in_grid(6, target)
-        if outside:
+        if outside:  # outside the database 6 grid: no stage-1 answer for this input
             return self._keep(tag, started, f"{outside}; bag keeps its nominal target",
-                              knowledge, source="vision")
+                              knowledge, Cause.INPUT_REJECTED, source="vision")
         mean, sigma = self.prior.mean, self.prior.sigma
         if self.database is not None:
             values = {f"theta_f{i + 1}": v for i, v in enumerate(target)}
             method, sol, verified, err = self._lookup(values, previous)
             if sol is not None and verified:
                 return PlanOutcome(tag, 1, method, sol, mean, sigma, knowledge, "vision", 0.0,
-                                   True, lookup=True, solved=method == "SOLVE", theta_f=target)
+                                   True, lookup=True, solved=method == "SOLVE", theta_f=target,
+                                   cause=Cause.NONE)
             return self._keep(tag, started, f"database 6: {err or method or 'no answer'}",
-                              knowledge, mean, sigma, source="vision", lookup=True)
+                              knowledge, Cause.NO_VERIFIED_ANSWER, mean, sigma, source="vision",
+                              lookup=True)
         inp = self._stage1_input(previous, self._mass(mean, sigma), theta_f=target)
         sol = self._solve(inp, self._stage1_seeds[-1:] + [previous])
         if sol is None:
-            return self._keep(tag, started, "stage-1 solve failed", knowledge, mean, sigma,
-                              source="vision", solved=True)
+            return self._keep(tag, started, "stage-1 solve failed", knowledge,
+                              Cause.NO_VERIFIED_ANSWER, mean, sigma, source="vision", solved=True)
         self._stage1_seeds.append(sol)
         del self._stage1_seeds[:-50]
         return PlanOutcome(tag, 1, "SOLVE", sol, mean, sigma, knowledge, "vision", 0.0, True,
-                           "solve-only mode (no database 6)", solved=True, theta_f=target)
+                           "solve-only mode (no database 6)", solved=True, theta_f=target,
+                           cause=Cause.NONE)
 
     def warm_up(self) -> None:
         """Pre-compute a stage-1 seed at the prior (scenarios 5/6 without a database), s."""
@@ -831,10 +899,10 @@ class PlannerService:
         """
         started = time.perf_counter()
 
-        def refuse(reason: str) -> PlanOutcome:
+        def refuse(reason: str, cause: Cause = Cause.INPUT_REJECTED) -> PlanOutcome:
             return PlanOutcome("", int(stage) if isinstance(stage, int) else 0, "SOLVE", None,
                                math.nan, math.nan, "service request", "service",
-                               time.perf_counter() - started, False, reason)
+                               time.perf_counter() - started, False, reason, cause=cause)
 
         lim = self.limits
         if scenario not in SCENARIOS:
@@ -915,7 +983,8 @@ class PlannerService:
                     out = PlanOutcome("", 0, method, sol, mass.mean, mass.sigma,
                                       "service request", "database",
                                       time.perf_counter() - started, True, lookup=True,
-                                      solved=method == "SOLVE", theta_f=tuple(sol.input.theta_f))
+                                      solved=method == "SOLVE", theta_f=tuple(sol.input.theta_f),
+                                      cause=Cause.NONE)
                     with self._lock:
                         return self._record(out)
                 note = (f"database {self.scenario}: {err or 'no verified answer'}; "
@@ -927,10 +996,11 @@ class PlannerService:
             sol = self._solve(inp, seeds)
         if sol is None:
             return refuse("no verified solution for this request (solver failed)"
-                          + (f"; {note}" if note else ""))
+                          + (f"; {note}" if note else ""), Cause.NO_VERIFIED_ANSWER)
         out = PlanOutcome("", stage, "SOLVE", sol, mass.mean, mass.sigma, "service request",
                           "service", time.perf_counter() - started, True, note, lookup=looked_up,
-                          solved=True, fallback=looked_up, theta_f=tuple(inp.theta_f))
+                          solved=True, fallback=looked_up, theta_f=tuple(inp.theta_f),
+                          cause=Cause.NO_VERIFIED_ANSWER if looked_up else Cause.NONE)
         with self._lock:
             return self._record(out)
 

@@ -14,6 +14,7 @@ Two halves (see docs/lockstep.md):
 
 from __future__ import annotations
 
+import contextlib
 import os
 import secrets
 from collections.abc import Callable, Iterable, Mapping
@@ -148,6 +149,10 @@ class ReadinessAnnouncer:
         self.pub.publish(msg)
 
     def stopping(self) -> None:
-        """Say STOPPING (a clean shutdown is not a failure)."""
+        """Say STOPPING (a clean shutdown is not a failure). After SIGINT the context may be
+        gone already, even while ``ok()`` still said yes (rclpy raises RuntimeError): then
+        there is nobody to tell, and nothing is raised."""
         self.state, self.reason = NodeState.STOPPING, "shutting down"
-        self.announce()
+        with contextlib.suppress(RuntimeError):
+            if self.node.context.ok():
+                self.announce()

@@ -10,14 +10,22 @@ small state machine. Per bag (times in s on the cell's clock, sim or wall):
 1. ``pickup``: AT_PICKUP at t_a; the arm holds theta_0 empty for the pick-up dwell (strapping).
    A stage-0 reference for the tag is checked on arrival (:mod:`reference_check`).
 2. at t_a + dwell: an accepted reference starts at its start_time t_0 (PICKED at t_0); a
-   rejected one, none by t_a + dwell + grace, or a planner "manual handling" status sends the
-   bag to manual handling (MANUAL_HANDLING + report, the arm never moves).
+   rejected one, none by t_a + dwell + grace, or the planner's MANUAL_HANDLING verdict sends
+   the bag to manual handling (MANUAL_HANDLING + report with its ``manual_cause``, the arm
+   never moves).
 3. ``motion``: plant with the TRUE mass, feed-forward with the planned mass; in scenarios 5
    and 6 a stage-1 reference that arrived and passed the checks before t_1 = t_0 + t_1_s takes
-   over at exactly t_1, else stage 0 continues and the bag is marked late_correction (unless
-   the planner said "no correction"). Lockstep (tests): the simulation pauses at t_1 - delta
-   until the stage-1 reference or a "no correction" status arrived (and at the end of the
-   dwell until the stage-0 reference arrived); the caller enforces a wall-clock timeout.
+   over at exactly t_1, else stage 0 continues (``stage1_outcome`` says why: the planner's
+   NO_CORRECTION verdict, or LATE, then also late_correction).
+
+Lockstep (sim time, docs/lockstep.md): the simulation does not advance (:attr:`paused`) at the
+end of the dwell until the stage-0 reference or a MANUAL_HANDLING verdict arrived, at
+t_1 - delta until the stage-1 reference or a NO_CORRECTION verdict arrived, while no bag is in
+the cell and the next expected one has not arrived or intake is held, and while the caller
+freezes it (``freeze``: a node restart); the caller enforces a wall-clock failure timeout
+(:meth:`lockstep_timeout`). Without lockstep, real-time rules apply: a bag whose dwell ended
+without a reference while the planner is not available waits at the pick-up and gets a new
+dwell once it is back (:attr:`planner_available`).
 4. DROPPED at t_f; ``drop`` dwell holding theta_f with the bag; release; ``return`` empty along
    theta_R; the :class:`BagReport`.
 5. A protective stop brakes the arm to rest; PROTECTIVE_STOP, the report (protective_stop and
@@ -25,7 +33,9 @@ small state machine. Per bag (times in s on the cell's clock, sim or wall):
    rest (simulated operator recovery) and the cell goes on.
 
 Sensors: the controller sees encoder angles and tachometer velocities
-(:class:`MeasurementSimulator`) and the plant receives the commanded torque plus actuator noise;
+(:class:`MeasurementSimulator`, re-seeded per bag from (seed, bag number), so the draws of a
+bag do not depend on how many idle ticks came before it) and the plant receives the commanded
+torque plus actuator noise;
 joint-state samples carry the measured q, qd and the commanded torque averaged over the
 sample period (zero-order hold), every ``joint_state_every`` ticks.
 """
@@ -42,6 +52,7 @@ import numpy as np
 from aostp_estimator.measurement import MeasurementSimulator
 from aostp_planner.config import AostpConfig
 from aostp_planner.trajectory import Trajectory
+from aostp_planner.verdicts import Cause, ManualCause, Stage1Outcome, Verdict
 from baggage_cell_sim.controller import JointController, ReferencePoint, ReferenceSchedule
 from baggage_cell_sim.cycle import CellConfig
 from baggage_cell_sim.plant import Plant, resolve_torque_limit
@@ -57,10 +68,10 @@ AT_PICKUP, PICKED, DROPPED, MANUAL_HANDLING, PROTECTIVE_STOP = range(5)
 """Event codes, equal to the BagEvent constants."""
 
 STAGE1_SCENARIOS = (5, 6)
+"""Scenarios whose bags expect a stage-1 reference at t_1."""
 STAGE1_WINDOW_AFTER_S = 0.15
 """The stage-1 window lasts this long past t_1 [s]: late estimates and the planner's
-watchdog (grace 0.1 s) are decided in it (sim time runs at real time there)."""
-"""Scenarios whose bags expect a stage-1 reference at t_1."""
+watchdog (grace 0.1 s) are decided in it (free-running sim time runs at real time there)."""
 
 
 @dataclass(frozen=True)
@@ -103,6 +114,8 @@ class BagReport:
     late_correction: bool = False
     protective_stop: bool = False
     manual_handling: bool = False
+    manual_cause: ManualCause = ManualCause.NONE
+    stage1_outcome: Stage1Outcome = Stage1Outcome.NONE
     anomalies: list[str] = field(default_factory=list)
     t_end: float = 0.0
 
@@ -118,12 +131,20 @@ class _Bag:
     tag: str
     true_mass: float
     t_pickup: float
+    number: int = 0                # 1 for the first bag the cell takes
     phase: str = "pickup"
     stage0: CheckedReference | None = None
     stage0_rejection: str = ""
+    stage0_verdict: Verdict | None = None
+    stage0_deadline_missed: bool = False
     stage1: CheckedReference | None = None
-    stage1_decided: bool = False   # stage 1 arrived (accepted) or "no correction" said
-    manual_reason: str = ""        # planner asked for manual handling
+    stage1_decided: bool = False   # stage 1 accepted, rejected, or NO_CORRECTION said
+    stage1_outcome: Stage1Outcome = Stage1Outcome.NONE
+    stage1_verdict: Verdict | None = None
+    stage1_deadline_missed: bool = False
+    manual_reason: str = ""        # why the bag must go to manual handling (decided)
+    manual_cause: ManualCause = ManualCause.NONE
+    waiting_for_planner: bool = False   # real time: dwell over, planner unavailable
     t0: float = math.nan
     t1: float = math.nan
     t_f: float = math.nan
@@ -153,7 +174,8 @@ class CellRuntime:
     def __init__(self, *, cell: CellConfig, config: AostpConfig, return_trajectory: Trajectory,
                  scenario: int, t_start: float, seed: int | None = 0, noise: bool = True,
                  joint_state_every: int = 2, grace_s: float = 0.5, lockstep: bool = False,
-                 lockstep_delta_s: float = 0.02) -> None:
+                 lockstep_delta_s: float = 0.02, expected_bags: int = 0,
+                 enforce_wall_deadlines: bool = False) -> None:
         self.cell = cell
         self.config = config
         self.scenario = scenario
@@ -161,6 +183,9 @@ class CellRuntime:
         self.grace_s = grace_s
         self.lockstep = lockstep
         self.delta_s = lockstep_delta_s
+        self.expected_bags = expected_bags      # 0: unknown (lockstep idles at the caller's pace)
+        self.enforce_wall_deadlines = enforce_wall_deadlines
+        self.seed = seed
         self.joint_state_every = joint_state_every
         self.theta_0 = np.asarray(config.problem.nominal.theta_0, dtype=float)
         self.return_trajectory = return_trajectory
@@ -171,7 +196,10 @@ class CellRuntime:
         self.queue: deque[tuple[str, float]] = deque()
         self.queued: set[str] = set()
         self.bag: _Bag | None = None
-        self.hold_intake = False   # True: no new bag is taken (the planner is lost)
+        self.hold_intake = False   # True: no new bag is taken (a node the bags need is not ready)
+        self.planner_available = True   # real time: False while the planner is not live
+        self.freeze = ""           # lockstep: non-empty = the caller holds sim time (the reason)
+        self.bags_taken = 0
         self.bags_done = 0
         self.ticks = 0
         self._phase_t0 = float(t_start)
@@ -251,18 +279,55 @@ class CellRuntime:
                 return "stage 1 accepted"
             except ReferenceRejected as exc:
                 self._anomaly(bag, f"stage-1 reference rejected: {exc}")
+                bag.stage1_decided = True
+                bag.stage1_outcome = Stage1Outcome.REJECTED
                 return f"stage-1 reference rejected: {exc}"
         return f"ignored: stage {stage} during {bag.phase}"
 
-    def planner_says(self, tag: str, verdict: str, reason: str = "") -> None:
-        """The planner's status for a tag: "no correction" or "manual handling"."""
+    def on_verdict(self, tag: str, stage: int, verdict: int, cause: int = Cause.NONE,
+                   deadline_missed: bool = False, reason: str = "") -> None:
+        """The planner's typed verdict (``PlannerVerdict``) for a tag and stage.
+
+        Stage 0 MANUAL_HANDLING during the pick-up decides manual handling (cause OVER_LIMIT
+        or PLANNER_REFUSED); stage 1 NO_CORRECTION during the motion before t_1 decides that
+        stage 0 continues. ``deadline_missed`` is kept for :attr:`enforce_wall_deadlines`.
+        A verdict for another tag, or too late for its phase, is ignored.
+        """
         bag = self.bag
         if bag is None or bag.tag != tag:
             return
-        if verdict == "no correction" and bag.phase == "motion":
+        verdict = Verdict(int(verdict))
+        if int(stage) == 0 and bag.phase == "pickup":
+            bag.stage0_verdict = verdict
+            bag.stage0_deadline_missed = bool(deadline_missed)
+            if verdict in (Verdict.MANUAL_HANDLING, Verdict.REFUSED) and not bag.manual_reason:
+                bag.manual_reason = reason or "planner asked for manual handling"
+                bag.manual_cause = (ManualCause.OVER_LIMIT if int(cause) == Cause.OVER_LIMIT
+                                    else ManualCause.PLANNER_REFUSED)
+        elif int(stage) == 1 and bag.phase == "motion" and not bag.switched:
+            bag.stage1_verdict = verdict
+            bag.stage1_deadline_missed = bool(deadline_missed)
+            if verdict == Verdict.NO_CORRECTION and not bag.stage1_decided:
+                bag.stage1_decided = True
+                bag.stage1_outcome = Stage1Outcome.NO_CORRECTION
+
+    def keep_stage0(self, outcome: Stage1Outcome, text: str) -> None:
+        """The caller decides stage 1 of the bag in motion: none comes (a node restarted)."""
+        bag = self.bag
+        if bag is not None and bag.phase == "motion" and not bag.switched \
+                and not bag.stage1_decided:
             bag.stage1_decided = True
-        elif verdict == "manual handling" and bag.phase == "pickup":
-            bag.manual_reason = reason or "planner asked for manual handling"
+            bag.stage1_outcome = outcome
+            bag.stage1 = None
+            self._anomaly(bag, text)
+
+    def pending_pickup(self) -> Event | None:
+        """The AT_PICKUP of the bag waiting for its stage-0 decision (to re-send), or None."""
+        bag = self.bag
+        if bag is None or bag.phase != "pickup" or bag.manual_reason or \
+                bag.stage0 is not None or bag.stage0_rejection or bag.waiting_for_planner:
+            return None
+        return Event(AT_PICKUP, bag.tag, bag.t_pickup)
 
     @property
     def in_stage1_window(self) -> bool:
@@ -274,33 +339,70 @@ class CellRuntime:
     # -- lockstep --------------------------------------------------------------------------------
     @property
     def paused(self) -> bool:
-        """Lockstep: the simulation waits here for the planner (the caller times out)."""
+        """Lockstep: the simulation waits here (see the module docstring; the caller times out)."""
+        return bool(self.pause_reason)
+
+    @property
+    def pause_reason(self) -> str:
+        """Lockstep: what the simulation waits for ('' = it may advance)."""
+        if not self.lockstep:
+            return ""
+        if self.freeze:
+            return self.freeze
         bag = self.bag
-        if not self.lockstep or bag is None:
-            return False
+        if bag is None:
+            if self.hold_intake:
+                return "intake held: a node the bags need is not ready"
+            if not self.queue and self.expected_bags and self.bags_taken < self.expected_bags:
+                return "waiting for the next bag"
+            return ""
         dwell_end = bag.t_pickup + self.cell.cycle.pickup_dwell_s
         if bag.phase == "pickup" and self.now >= dwell_end - _EPS:
-            return bag.stage0 is None and not bag.stage0_rejection and not bag.manual_reason
+            if bag.manual_reason:
+                return ""
+            if bag.stage0 is None and not bag.stage0_rejection:
+                return "stage-0 reference"
+            if self.enforce_wall_deadlines and bag.stage0 is not None \
+                    and bag.stage0_verdict is None:
+                return "stage-0 verdict (wall deadline enforced)"
+            return ""
         # pause once the joint-state sample stamped t_1 - delta is out (one sample period
         # after it), so the estimator can deliver at t_1 - delta
         pause_at = min(bag.t1 - self.delta_s + self.joint_state_every * self.dt, bag.t1)
-        if (bag.phase == "motion" and self.scenario in STAGE1_SCENARIOS
+        if (bag.phase == "motion" and self.scenario in STAGE1_SCENARIOS and not bag.switched
                 and self.now >= pause_at - _EPS and self.now < bag.t1 + _EPS):
-            return not bag.stage1_decided
-        return False
+            if not bag.stage1_decided:
+                return "stage-1 decision"
+            if self.enforce_wall_deadlines and bag.stage1 is not None \
+                    and bag.stage1_verdict is None:
+                return "stage-1 verdict (wall deadline enforced)"
+        return ""
+
+    @property
+    def awaits_planner(self) -> bool:
+        """Lockstep: paused for an answer of the planner (stage 0 or stage 1)."""
+        reason = self.pause_reason
+        return reason.startswith("stage-")
 
     def lockstep_timeout(self) -> None:
-        """The caller's wall-clock wait ran out: continue as without lockstep."""
+        """The caller's wall-clock failure timeout ran out: the fallback of the moment."""
+        self.freeze = ""
         bag = self.bag
         if bag is None:
+            self.hold_intake = False
             return
         if bag.phase == "pickup" and bag.stage0 is None and not bag.stage0_rejection:
-            bag.manual_reason = "no reference (lockstep timeout)"
-        elif bag.phase == "motion":
+            bag.manual_reason = "no reference (lockstep failure timeout)"
+            bag.manual_cause = ManualCause.NO_REFERENCE
+        elif bag.phase == "pickup":
+            bag.stage0_verdict = Verdict.REFERENCE     # enforced deadline: verdict lost
+        elif bag.phase == "motion" and not bag.stage1_decided:
             bag.stage1_decided = True
-            self._anomaly(bag, "stage-1 reference missing at t_1 (lockstep timeout)")
-            if bag.report is not None:
-                bag.report.late_correction = True
+            bag.stage1_outcome = Stage1Outcome.LATE
+            self._anomaly(bag, "stage-1 reference missing at t_1 (lockstep failure timeout)")
+            self._report(bag).late_correction = True
+        elif bag.phase == "motion":
+            bag.stage1_verdict = Verdict.REFERENCE
 
     # -- stepping --------------------------------------------------------------------------------
     def step(self) -> tuple[list[Event], list[JointSample], list[BagReport]]:
@@ -376,45 +478,70 @@ class CellRuntime:
             if not self.queue or self.hold_intake:
                 return
             tag, mass = self.queue.popleft()
-            self.bag = _Bag(tag, mass, self.now)
+            self.bags_taken += 1
+            self.bag = _Bag(tag, mass, self.now, number=self.bags_taken)
+            if self.sensors is not None and self.seed is not None:
+                self.sensors.rng = np.random.default_rng([int(self.seed), self.bags_taken])
             events.append(Event(AT_PICKUP, tag, self.now))
             self._start_phase(None, None)
             return
         bag = self.bag
         dwell_end = bag.t_pickup + self.cell.cycle.pickup_dwell_s
         if bag.phase == "pickup":
+            if bag.waiting_for_planner:
+                if self.planner_available:    # real time: a new dwell, a new AT_PICKUP
+                    bag.waiting_for_planner = False
+                    bag.t_pickup = self.now
+                    events.append(Event(AT_PICKUP, bag.tag, self.now))
+                return
             if bag.manual_reason:
-                self._manual(bag, bag.manual_reason, events, reports)
+                self._manual(bag, bag.manual_reason, events, reports, bag.manual_cause)
             elif self.now < dwell_end - _EPS:
                 return
             elif bag.stage0 is not None:
-                if bag.stage0.start_time_s < self.now - 0.5 * self.dt:
-                    self._manual(bag, f"stage-0 reference rejected: start_time "
+                if self.enforce_wall_deadlines and bag.stage0_deadline_missed:
+                    self._manual(bag, "the stage-0 answer missed its real-time deadline "
+                                      "(enforced)", events, reports, ManualCause.DEADLINE_MISSED)
+                elif bag.stage0.start_time_s < self.now - 0.5 * self.dt:
+                    self._manual(bag, f"stage-0 reference came too late: start_time "
                                       f"{bag.stage0.start_time_s:.3f} s is in the past", events,
-                                 reports)
+                                 reports, ManualCause.NO_REFERENCE)
                 elif bag.stage0.start_time_s > dwell_end + 5.0:
                     self._manual(bag, "stage-0 reference rejected: start_time "
                                       f"{bag.stage0.start_time_s:.3f} s is more than 5 s after "
-                                      "the end of the dwell", events, reports)
+                                      "the end of the dwell", events, reports,
+                                 ManualCause.REFERENCE_REJECTED)
                 elif bag.stage0.start_time_s <= self.now + 0.5 * self.dt:
                     self._start_motion(bag, events)
             elif bag.stage0_rejection:
-                self._manual(bag, bag.stage0_rejection, events, reports)
+                self._manual(bag, bag.stage0_rejection, events, reports,
+                             ManualCause.REFERENCE_REJECTED)
             elif self.now >= dwell_end + self.grace_s - _EPS and not self.lockstep:
-                self._manual(bag, "no reference", events, reports)
+                if self.planner_available:
+                    self._manual(bag, "no reference", events, reports, ManualCause.NO_REFERENCE)
+                else:
+                    bag.waiting_for_planner = True   # the bag waits; not lifted yet
         elif bag.phase == "motion":
             assert bag.schedule is not None
             at_t1 = abs(self.now - bag.t1) < _EPS
             if not bag.switched and at_t1 and self.scenario in STAGE1_SCENARIOS:
                 bag.switched = True       # decision taken at t_1, whatever it is
-                if bag.stage1 is not None:
+                report = self._report(bag)
+                if bag.stage1 is not None and self.enforce_wall_deadlines and \
+                        bag.stage1_deadline_missed:
+                    bag.stage1_outcome = Stage1Outcome.DEADLINE_MISSED
+                    self._anomaly(bag, "the stage-1 answer missed its real-time deadline "
+                                       "(enforced): kept stage 0")
+                elif bag.stage1 is not None:
                     bag.schedule.accept(bag.stage1.trajectory, bag.stage1.planned_mass_kg, bag.t1)
                     n = int(math.ceil((bag.schedule.t_end - self.now) / self.dt)) + 2
                     bag.schedule.prepare(self._phase_t0 + (self._phase_k + np.arange(n)) * self.dt)
+                    bag.stage1_outcome = Stage1Outcome.APPLIED
                 elif not bag.stage1_decided:
-                    assert bag.report is not None
-                    bag.report.late_correction = True
+                    report.late_correction = True
+                    bag.stage1_outcome = Stage1Outcome.LATE
                     self._anomaly(bag, "no stage-1 reference by t_1: kept stage 0")
+                report.stage1_outcome = bag.stage1_outcome
             if self.now >= bag.schedule.t_end - _EPS:
                 self._end_motion(bag, events)
         elif bag.phase == "drop":
@@ -474,7 +601,7 @@ class CellRuntime:
         report.motion_time_s = bag.t_f - bag.t0
         err = self.plant.state.q - bag.schedule.theta_f
         report.final_position_error_rad = err.tolist()
-        if len(bag.schedule.segments) > 1 and bag.stage1 is not None:
+        if len(bag.schedule.segments) > 1 and bag.stage1_outcome == Stage1Outcome.APPLIED:
             report.known_mass_mean_kg = bag.stage1.planned_mass_kg
             report.known_mass_stddev_kg = bag.stage1.planned_stddev_kg
             report.method = bag.stage1.method
@@ -492,10 +619,11 @@ class CellRuntime:
         self._start_phase(bag.schedule, self.now + self.cell.cycle.drop_dwell_s)
         events.append(Event(DROPPED, bag.tag, self.now))
 
-    def _manual(self, bag: _Bag, reason: str, events: list[Event],
-                reports: list[BagReport]) -> None:
+    def _manual(self, bag: _Bag, reason: str, events: list[Event], reports: list[BagReport],
+                cause: ManualCause) -> None:
         report = self._report(bag)
         report.manual_handling = True
+        report.manual_cause = cause
         report.anomalies.append(f"manual handling: {reason}")
         report.knowledge = "none (manual handling)"
         events.append(Event(MANUAL_HANDLING, bag.tag, self.now, reason))
@@ -507,6 +635,7 @@ class CellRuntime:
         report = self._report(bag)
         report.protective_stop = True
         report.manual_handling = True
+        report.manual_cause = ManualCause.PROTECTIVE_STOP
         report.anomalies.append(f"protective stop: {stop.reason}")
         if not stop.controlled:
             report.anomalies.append(f"holding brakes engaged at {stop.speed_at_brakes:.3f} rad/s")

@@ -6,13 +6,22 @@ steps the plant as fast as possible (``real_time_factor`` caps it; 0 = no cap; w
 is waiting it runs at 1x); otherwise it follows the wall clock. Topics and QoS:
 :mod:`aostp_planner.topics`.
 
-Planner lost: once a planner has been heard on /planner/status (periodic, steady clock), no
-new bag is taken while it has been silent for ``planner_timeout_s`` of wall time (killed,
-hung, restarting); the bag in hand finishes on its verified reference (or goes to manual
-handling when none comes), and intake resumes once the planner has been heard again for
-``PLANNER_SETTLE_S`` (its subscriptions need discovery time, else it would miss the next
-AT_PICKUP). Without this
-the cell would send the whole queue to manual handling ("no reference") during an outage.
+Lockstep (``lockstep: true``, the default in sim time; docs/lockstep.md): sim time stands
+still at every moment a node must act - the end of a pick-up dwell until the planner's
+stage-0 answer, t_1 - delta until its stage-1 answer, before each bag until every node in
+``wait_for_nodes`` is READY on /cell/node_ready, at an injected kill (``fault_barriers``)
+until the killed node's new instance is READY - and nowhere else. While it waits for the
+planner it re-sends the bag's AT_PICKUP every ``resend_period_s`` (wall) and whenever a new
+planner instance becomes READY; ``lockstep_timeout_s`` (wall, from the later of the start of
+the wait and the planner's READY) is the failure timeout after which the bag takes its
+fallback. The planner's answers are typed (/planner/verdict, ``PlannerVerdict``); nothing here
+parses prose.
+
+Readiness (sim and real time): the first bag, and every bag after a node restart, is taken
+only once every node in ``wait_for_nodes`` (less the recorder, after the start) is READY and
+live (heard within ``planner_timeout_s`` of wall time); the bag in hand finishes on its
+verified reference. In real time a bag whose dwell ends while the planner is not available
+waits at the pick-up and gets a new dwell once it is back.
 """
 
 from __future__ import annotations
@@ -21,7 +30,6 @@ import dataclasses
 import json
 import math
 import os
-import re
 import time
 
 import numpy as np
@@ -39,18 +47,29 @@ from aostp_msgs.msg import (
     BaggageSourceMessage,
     BagTruth,
     CycleReport,
-    PlannerStatus,
+    NodeReady,
+    PlannerVerdict,
     SplineTrajectory,
 )
 from aostp_planner import topics
 from aostp_planner.node_params import ParameterError, declare, run_node
-from baggage_cell_sim.cell_runtime import BagReport, CellRuntime, Event, JointSample
+from aostp_planner.readiness import ReadinessTracker
+from aostp_planner.verdicts import Stage1Outcome
+from baggage_cell_sim.cell_runtime import (
+    AT_PICKUP,
+    PICKED,
+    BagReport,
+    CellRuntime,
+    Event,
+    JointSample,
+)
 from baggage_cell_sim.cycle import CellConfigError, load_cell_config
 
 _RETURN_CACHE: dict[int, object] = {}
-PLANNER_SETTLE_S = 1.5
-"""After a planner outage, intake resumes once it has been heard again this long, wall s."""
-_STATUS_RE = re.compile(r"(no correction|manual handling)\D*(\d{10})\s*:?\s*(.*)")
+PLANNER = "aostp_planner"
+RECORDER = "aostp_recorder"
+#: Nodes whose restart during a motion means no stage-1 correction can come, per scenario.
+STAGE1_NODES = {5: ("aostp_planner", "aostp_estimator"), 6: ("aostp_planner", "aostp_vision")}
 
 
 def to_time(t: float) -> Time:
@@ -120,14 +139,17 @@ class ControllerNode(Node):
         self.bags = p["bags"]
         self.exit_when_done = p["exit_when_done"]
         self.sim_time = p["sim_time"]
+        self.lockstep = p["lockstep"] and self.sim_time
         self.rtf = p["real_time_factor"]
         self.clock_period_s = p["clock_period_s"]
-        self.real_time_stage1 = p["real_time_stage1"]
+        self.real_time_stage1 = p["real_time_stage1"] and not self.lockstep
         self._last_clock = -math.inf
         self.lockstep_timeout_s = p["lockstep_timeout_s"]
+        self.resend_period_s = p["resend_period_s"]
         self.startup_timeout_s = p["startup_timeout_s"]
         self.wait_for_planner = p["wait_for_planner"]
         self.wait_for_nodes = {n.strip() for n in p["wait_for_nodes"].split(",") if n.strip()}
+        self.fault_barriers = _parse_fault_barriers(p["fault_barriers"])
         self.bag_source = p["bag_source"]
         self.scenario = p["scenario"]
         rate = self.cell.controller.rate_hz
@@ -139,19 +161,22 @@ class ControllerNode(Node):
         self.runtime = CellRuntime(
             cell=self.cell, config=self.config, return_trajectory=return_trajectory(self.config),
             scenario=self.scenario, t_start=t_start, seed=p["seed"], noise=p["noise"],
-            joint_state_every=int(round(every)), grace_s=p["grace_s"], lockstep=p["lockstep"],
-            lockstep_delta_s=p["lockstep_delta_s"])
+            joint_state_every=int(round(every)), grace_s=p["grace_s"], lockstep=self.lockstep,
+            lockstep_delta_s=p["lockstep_delta_s"], expected_bags=self.bags,
+            enforce_wall_deadlines=p["enforce_wall_deadlines"])
         self.done = False
-        self.started = not (self.sim_time and self.wait_for_planner)
+        self.started = not self.wait_for_planner
         self._wall_start = time.monotonic()
         self._sim_anchor: tuple[float, float, float] | None = None
-        self._pause_since: float | None = None
+        self._wait: tuple[str, float] | None = None    # (what, wall s since) while paused
+        self._last_resend = -math.inf
         self._truth: dict[str, float] = {}
         self._bsm_order: list[str] = []
         self.reports_published = 0
-        self.planner_timeout_s = p["planner_timeout_s"]
-        self._planner_heard: float | None = None
-        self._heard_since: float | None = None     # start of hearing it again after a loss
+        self.readiness = ReadinessTracker(self.wait_for_nodes, p["planner_timeout_s"])
+        self.intake_nodes = self.wait_for_nodes - {RECORDER}
+        self._instances_at_t0: dict[str, int | None] = {}
+        self._fault_wait: tuple[str, int | None, float] | None = None  # (node, old id, wall)
 
         self.pub_clock = self.create_publisher(ClockMsg, topics.CLOCK, topics.clock_qos())
         self.pub_js = self.create_publisher(JointState, topics.JOINT_STATES,
@@ -166,13 +191,16 @@ class ControllerNode(Node):
         self.create_subscription(BaggageSourceMessage, topics.BSM, self._on_bsm, topics.bsm_qos())
         self.create_subscription(SplineTrajectory, topics.REFERENCE, self._on_reference,
                                  topics.reference_qos())
-        self.create_subscription(PlannerStatus, topics.PLANNER_STATUS, self._on_status,
-                                 topics.planner_status_qos())
+        self.create_subscription(PlannerVerdict, topics.PLANNER_VERDICT, self._on_verdict,
+                                 topics.planner_verdict_qos())
+        self.create_subscription(NodeReady, topics.NODE_READY, self._on_node_ready,
+                                 topics.node_ready_reader_qos())
         self.create_timer(0.001, self._on_timer, clock=Clock(clock_type=ClockType.STEADY_TIME))
         self._publish_clock()
         self.get_logger().info(
             f"scenario {self.scenario}, {'sim' if self.sim_time else 'real'} time, "
-            f"{self.bags or 'unlimited'} bags, lockstep {p['lockstep']}")
+            f"{self.bags or 'unlimited'} bags, lockstep {self.lockstep}, waiting for "
+            f"{', '.join(sorted(self.wait_for_nodes)) or 'any planner'}")
 
     # -- parameters -------------------------------------------------------------------------------
     def _declare_parameters(self) -> dict:
@@ -187,15 +215,22 @@ class ControllerNode(Node):
           float_range=(0.0, 1000.0))
         d("clock_period_s", 0.005, "sim time: publish /clock every this much sim time "
           "(and at every bag event), s", float_range=(0.0, 0.1))
-        d("real_time_stage1", True, "sim time: run [t_0, t_0 + t_1] of each motion at real "
-          "time (scenarios 5, 6), so the estimator and planner have the wall time of a real "
-          "cell for the stage-1 correction")
-        d("lockstep", False, "test option: pause sim time until the planner answered")
-        d("lockstep_timeout_s", 10.0, "lockstep: wall-clock wait at most, s",
-          float_range=(0.01, 600.0))
+        d("real_time_stage1", True, "free-running sim time (lockstep false): run [t_0, t_0 + "
+          "t_1] of each motion at real time (scenarios 5, 6)")
+        d("lockstep", True, "sim time: hold sim time at every moment a node must act until "
+          "it has (docs/lockstep.md); false: free-running sim time")
+        d("lockstep_timeout_s", 60.0, "lockstep: failure timeout of one wait, wall s",
+          float_range=(0.01, 3600.0))
+        d("resend_period_s", 1.0, "lockstep: re-send the AT_PICKUP of a bag waiting for the "
+          "planner this often, wall s", float_range=(0.05, 60.0))
         d("lockstep_delta_s", 0.02, "lockstep: pause at t_0 + t_1 - delta, s",
           float_range=(0.0, 0.1))
-        d("grace_s", 0.5, "wait this long after the dwell for a reference, s",
+        d("enforce_wall_deadlines", False, "a planner answer that missed its real-time "
+          "deadline takes its real consequence (stage 0: manual handling, stage 1: keep "
+          "stage 0)")
+        d("fault_barriers", "", "lockstep: 'BAG:NODE@picked|pickup,...': hold sim time at that "
+          "event of that bag until NODE has a new READY instance (injected kills)")
+        d("grace_s", 0.5, "real time: wait this long after the dwell for a reference, s",
           float_range=(0.0, 60.0))
         d("exit_when_done", False, "exit 0 after the last bag")
         d("bag_source", "truth", "bag order: 'truth' (/sim/bag_truth) or 'bsm' (/cell/bsm)",
@@ -204,15 +239,14 @@ class ControllerNode(Node):
         d("joint_state_rate_hz", 250.0, "JointState rate (divides the controller rate), Hz",
           float_range=(1.0, 1000.0))
         d("sim_start_s", 100.0, "sim time at start-up, s", float_range=(0.0, 1e9))
-        d("wait_for_planner", True, "sim time: hold the clock until a planner is connected")
-        d("wait_for_nodes", "", "sim time: comma-separated node names whose /cell/bag_event "
-          "subscription must be matched before the first bag ('' = any one subscriber; the "
-          "launcher names every node it starts, so none misses bag 1)")
-        d("startup_timeout_s", 30.0, "sim time: wait for the planner at most, s",
-          float_range=(0.0, 3600.0))
-        d("planner_timeout_s", 3.0, "take no new bag while the planner (once heard) has been "
-          "silent on /planner/status this long, wall s (0 = never hold)",
-          float_range=(0.0, 600.0))
+        d("wait_for_planner", True, "hold the first bag until the awaited nodes are ready")
+        d("wait_for_nodes", "", "comma-separated node names that must be READY on "
+          "/cell/node_ready before a bag is taken and whose /cell/bag_event subscription must "
+          "be matched ('' = any planner publishing references and any bag-event subscriber)")
+        d("startup_timeout_s", 300.0, "wait for the awaited nodes at most this long before "
+          "the first bag, wall s", float_range=(0.0, 3600.0))
+        d("planner_timeout_s", 3.0, "an awaited node not heard for this long is not live: "
+          "no new bag until it is READY again, wall s", float_range=(0.1, 600.0))
         d("cell_config", "", "path of a cell.yaml ('' = the packaged one)")
         try:
             cell = load_cell_config(p["cell_config"] or None)
@@ -227,6 +261,10 @@ class ControllerNode(Node):
         cycle = dataclasses.replace(c, pickup_dwell_s=p["pickup_dwell_s"],
                                     drop_dwell_s=p["drop_dwell_s"], t_1_s=p["t_1_s"])
         self.cell = dataclasses.replace(cell, cycle=cycle)
+        try:
+            _parse_fault_barriers(p["fault_barriers"])
+        except ValueError as exc:
+            raise ParameterError(f"parameter 'fault_barriers': {exc}") from exc
         return p
 
     # -- inputs -----------------------------------------------------------------------------------
@@ -252,29 +290,55 @@ class ControllerNode(Node):
         if "rejected" in note or "late" in note:
             self._diagnose(DiagnosticStatus.WARN, note, msg.tag_number)
 
-    def _on_status(self, msg: PlannerStatus) -> None:
-        now = time.monotonic()
-        if self.runtime.hold_intake and self._heard_since is None:
-            self._heard_since = now
-        self._planner_heard = now
-        match = _STATUS_RE.search(msg.message)
-        if match:
-            self.runtime.planner_says(match[2], match[1], match[3])
+    def _on_verdict(self, msg: PlannerVerdict) -> None:
+        self.runtime.on_verdict(msg.tag_number, msg.stage, msg.verdict, msg.cause,
+                                msg.deadline_missed, msg.reason)
 
-    # -- stepping ---------------------------------------------------------------------------------
+    def _on_node_ready(self, msg: NodeReady) -> None:
+        became_ready = self.readiness.update(msg.node_name, msg.instance_id, msg.state,
+                                             msg.reason, time.monotonic())
+        if became_ready and msg.node_name in self.intake_nodes and self.started:
+            self.get_logger().info(f"{msg.node_name} ready (instance {msg.instance_id:x})")
+            self._resend_pickup()        # a new instance missed the bag in hand's AT_PICKUP
+
+    # -- readiness --------------------------------------------------------------------------------
     def _planner_connected(self) -> bool:
-        """The planner publishes references and every awaited node hears the bag events."""
-        if self.count_publishers(topics.REFERENCE) == 0:
-            return False
+        """Every awaited node is READY and hears the bag events (or, with none named, a
+        planner publishes references and someone hears the bag events)."""
+        if not self.wait_for_nodes:
+            return (self.count_publishers(topics.REFERENCE) > 0
+                    and self.pub_event.get_subscription_count() > 0)
         listening = {info.node_name for info in
                      self.get_subscriptions_info_by_topic(topics.BAG_EVENT)}
         sampling = {info.node_name for info in
                     self.get_subscriptions_info_by_topic(topics.JOINT_STATES)}
         need_samples = self.wait_for_nodes & JOINT_STATE_LISTENERS
-        return (self.wait_for_nodes <= listening and self.pub_event.get_subscription_count() > 0
+        return (self.readiness.all_ready(time.monotonic())
+                and self.wait_for_nodes <= listening
+                and self.pub_event.get_subscription_count() >= len(self.wait_for_nodes)
                 and need_samples <= sampling
                 and self.pub_js.get_subscription_count() >= len(need_samples))
 
+    def _update_availability(self) -> None:
+        """Intake held while an awaited node is not READY and live (sim and real time)."""
+        if not self.intake_nodes:
+            return
+        rt = self.runtime
+        now = time.monotonic()
+        ready = self.readiness.all_ready(now, self.intake_nodes)
+        rt.planner_available = PLANNER not in self.intake_nodes or \
+            self.readiness.is_ready(PLANNER, now)
+        if ready == (not rt.hold_intake):
+            return
+        rt.hold_intake = not ready
+        text = ("no new bag until these nodes are ready: "
+                + self.readiness.waiting_for(now, self.intake_nodes)) if not ready \
+            else "every node ready: bag intake resumes"
+        self.get_logger().warning(text)
+        self._diagnose(DiagnosticStatus.WARN if not ready else DiagnosticStatus.OK, text,
+                       rt.bag.tag if rt.bag else "")
+
+    # -- stepping ---------------------------------------------------------------------------------
     def _on_timer(self) -> None:
         if self.done:
             return
@@ -282,44 +346,95 @@ class ControllerNode(Node):
             waited = time.monotonic() - self._wall_start
             if self._planner_connected() or waited > self.startup_timeout_s:
                 if waited > self.startup_timeout_s:
-                    self.get_logger().warning("no planner connected: starting anyway")
+                    self.get_logger().error(
+                        "starting without the awaited nodes after "
+                        f"{self.startup_timeout_s:g} s: "
+                        + self.readiness.waiting_for(time.monotonic()))
                 self.started = True
             return
         rt = self.runtime
-        self._check_planner()
+        self._update_availability()
         deadline = time.monotonic() + 0.005   # short batches: the executor stays responsive
         while time.monotonic() < deadline and not self.done:
+            self._check_fault_barrier()
             if rt.paused:
-                self._pause_since = self._pause_since or time.monotonic()
-                if time.monotonic() - self._pause_since > self.lockstep_timeout_s:
-                    rt.lockstep_timeout()
-                    self._diagnose(DiagnosticStatus.WARN, "lockstep timeout",
-                                   rt.bag.tag if rt.bag else "")
-                else:
-                    return
-            self._pause_since = None
+                self._waiting(rt.pause_reason)
+                return
+            self._wait = None
             if not self._may_advance():
                 return
             events, samples, reports = rt.step()
             self._publish(events, samples, reports)
 
-    def _check_planner(self) -> None:
-        """Hold the bag intake while a planner that was heard is silent (see the docstring)."""
-        heard = self._planner_heard
+    def _waiting(self, what: str) -> None:
+        """Lockstep: sim time stands still; re-send requests, apply the failure timeout."""
         now = time.monotonic()
-        silent = heard is not None and now - heard > self.planner_timeout_s
-        if silent:
-            self._heard_since = None
-        lost = self.planner_timeout_s > 0.0 and heard is not None and (
-            silent or (self.runtime.hold_intake and (
-                self._heard_since is None or now - self._heard_since < PLANNER_SETTLE_S)))
-        if lost != self.runtime.hold_intake:
-            self.runtime.hold_intake = lost
-            text = (f"planner silent for more than {self.planner_timeout_s:g} s: no new bag "
-                    "until it is back" if lost else "planner back: bag intake resumes")
-            self.get_logger().warning(text)
-            self._diagnose(DiagnosticStatus.WARN if lost else DiagnosticStatus.OK, text,
-                           self.runtime.bag.tag if self.runtime.bag else "")
+        if self._wait is None or self._wait[0] != what:
+            self._wait = (what, now)
+            self._publish_clock(force=True)     # every node sees the exact time of the wait
+        rt = self.runtime
+        since = self._wait[1]
+        if rt.awaits_planner:
+            ready = self.readiness.ready_since(PLANNER)
+            since = max(since, ready) if ready is not None else since
+            self._check_stage1_nodes()
+            if now - self._last_resend >= self.resend_period_s:
+                self._resend_pickup()
+        if now - since > self.lockstep_timeout_s:
+            text = f"lockstep failure timeout: no {what} within {self.lockstep_timeout_s:g} s"
+            self.get_logger().error(text)
+            self._diagnose(DiagnosticStatus.ERROR, text, rt.bag.tag if rt.bag else "")
+            rt.lockstep_timeout()
+            self._fault_wait = None
+            self._wait = None
+
+    def _resend_pickup(self) -> None:
+        """Re-publish the AT_PICKUP of the bag waiting for its stage-0 answer (original stamp
+        in sim time; the planner answers a repeated request with its earlier answer)."""
+        self._last_resend = time.monotonic()
+        event = self.runtime.pending_pickup()
+        if event is not None and (self.lockstep or self.runtime.now <= event.t
+                                  + self.cell.cycle.pickup_dwell_s):
+            self._publish_event(event)
+
+    def _check_stage1_nodes(self) -> None:
+        """A node the stage-1 correction needs restarted since t_0: keep stage 0."""
+        rt = self.runtime
+        if rt.pause_reason != "stage-1 decision":
+            return
+        for name in STAGE1_NODES.get(self.scenario, ()):
+            if name in self._instances_at_t0 and \
+                    self.readiness.instance(name) != self._instances_at_t0[name]:
+                rt.keep_stage0(Stage1Outcome.NODE_RESTARTED,
+                               f"{name} restarted during the motion: kept stage 0")
+                return
+
+    def _check_fault_barrier(self) -> None:
+        """Lockstep: at an injected kill, hold sim time until the node's new instance is READY."""
+        if self._fault_wait is None:
+            return
+        name, old, _ = self._fault_wait
+        now = time.monotonic()
+        if self.readiness.instance(name) not in (None, old) and self.readiness.is_ready(name, now):
+            self.get_logger().info(f"{name} back after the injected kill: sim time goes on")
+            self._fault_wait = None
+            self.runtime.freeze = ""
+            self._resend_pickup()
+
+    def _arm_fault_barrier(self, event: Event) -> None:
+        rt = self.runtime
+        kind = {AT_PICKUP: "pickup", PICKED: "picked"}.get(event.code)
+        if kind is None:
+            return
+        if event.code == PICKED:
+            self._instances_at_t0 = {n: self.readiness.instance(n)
+                                     for n in STAGE1_NODES.get(self.scenario, ())}
+        if not self.lockstep or rt.bag is None or rt.bag.tag != event.tag:
+            return
+        name = self.fault_barriers.get((rt.bag.number, kind))
+        if name is not None and self._fault_wait is None:
+            self._fault_wait = (name, self.readiness.instance(name), time.monotonic())
+            rt.freeze = f"restart of {name} (injected kill at bag {rt.bag.number} {kind})"
 
     def _may_advance(self) -> bool:
         rt = self.runtime
@@ -328,7 +443,7 @@ class ControllerNode(Node):
             return rt.now + rt.dt <= time.time()
         rtf = self.rtf if rt.busy else 1.0
         if self.real_time_stage1 and rt.in_stage1_window:
-            # the estimator and planner get the wall time they have in the real cell
+            # free-running sim time: the estimator and planner get the wall time of a real cell
             rtf = min(rtf, 1.0) if rtf > 0.0 else 1.0
         if rtf <= 0.0:
             self._sim_anchor = None
@@ -362,9 +477,8 @@ class ControllerNode(Node):
             js.header.stamp = to_time(s.t)
             self.pub_js.publish(js)
         for e in events:
-            msg = BagEvent(tag_number=e.tag, event=e.code, reason=e.reason, stamp=to_time(e.t))
-            msg.header.stamp = to_time(e.t)
-            self.pub_event.publish(msg)
+            self._publish_event(e)
+            self._arm_fault_barrier(e)
             if e.code in (BagEvent.MANUAL_HANDLING, BagEvent.PROTECTIVE_STOP):
                 self._diagnose(DiagnosticStatus.WARN if e.code == BagEvent.MANUAL_HANDLING
                                else DiagnosticStatus.ERROR, e.reason, e.tag)
@@ -380,6 +494,11 @@ class ControllerNode(Node):
             self._diagnose(DiagnosticStatus.OK, f"done: {self.reports_published} bags", "")
             self.pub_report.wait_for_all_acked(Duration(seconds=2.0))
 
+    def _publish_event(self, e: Event) -> None:
+        msg = BagEvent(tag_number=e.tag, event=e.code, reason=e.reason, stamp=to_time(e.t))
+        msg.header.stamp = to_time(e.t)
+        self.pub_event.publish(msg)
+
     def _report_msg(self, r: BagReport) -> CycleReport:
         msg = CycleReport(
             tag_number=r.tag, scenario=r.scenario, true_mass_kg=r.true_mass_kg,
@@ -390,6 +509,7 @@ class ControllerNode(Node):
             final_position_error_rad=list(r.final_position_error_rad),
             peak_torque_ratio=r.peak_torque_ratio, late_correction=r.late_correction,
             protective_stop=r.protective_stop, manual_handling=r.manual_handling,
+            manual_cause=int(r.manual_cause), stage1_outcome=int(r.stage1_outcome),
             anomalies=list(r.anomalies))
         msg.header.stamp = to_time(r.t_end)
         return msg
@@ -401,6 +521,20 @@ class ControllerNode(Node):
         array = DiagnosticArray(status=[status])
         array.header.stamp = to_time(self.runtime.now)
         self.pub_diag.publish(array)
+
+
+def _parse_fault_barriers(text: str) -> dict[tuple[int, str], str]:
+    """'BAG:NODE@picked|pickup,...' -> {(bag number, event): node name}; ValueError if bad."""
+    out: dict[tuple[int, str], str] = {}
+    for item in (part.strip() for part in text.split(",")):
+        if not item:
+            continue
+        bag, _, rest = item.partition(":")
+        name, _, event = rest.partition("@")
+        if not bag.isdigit() or int(bag) < 1 or not name or event not in ("picked", "pickup"):
+            raise ValueError(f"item {item!r} must be BAG:NODE@picked or BAG:NODE@pickup")
+        out[(int(bag), event)] = name
+    return out
 
 
 def _spin(node: ControllerNode) -> int:

@@ -1,32 +1,62 @@
 """The cell launcher: every node as its own OS process, one monitor, a summary, clean shutdown.
 
-Start order: recorder (``--record``), planner (waits until it publishes /planner/status, i.e.
-theta_0R is ready and its subscriptions exist), estimator, vision (scenarios 6 and 7),
-check-in, controller last (it owns /clock in sim-time mode and starts the bags). Each node runs
-from its console script in the venv's bin folder, found through the ``console_scripts`` entry
-point that names its module. Children run in their own session (a Ctrl-C on the terminal
-reaches only the launcher, which then stops them in reverse order: SIGINT, then SIGTERM, then
-SIGKILL after timeouts) and get SIGTERM from the kernel if the launcher itself dies
-(PR_SET_PDEATHSIG), so no orphans are left.
+Start order: recorder (``--record``), planner (waits until it publishes /planner/status or
+announces READY on /cell/node_ready, i.e. theta_0R is ready and its subscriptions exist),
+estimator, vision (scenarios 6 and 7), check-in, controller last (it owns /clock in sim-time
+mode and starts the bags). Each node runs from its console script in the venv's bin folder,
+found through the ``console_scripts`` entry point that names its module. Children run in their
+own session (a Ctrl-C on the terminal reaches only the launcher, which then stops them in
+reverse order: SIGINT, then SIGTERM, then SIGKILL after timeouts) and get SIGTERM from the
+kernel if the launcher itself dies (PR_SET_PDEATHSIG), so no orphans are left.
 
 DDS scope: ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST and the caller's ROS_DOMAIN_ID, or a random
 one (1..200) when none is set.
 
-A bag is *finished* by its CycleReport, or by a MANUAL_HANDLING event (a bag that never moves).
-A bag is *lost* if check-in announced it (BSM) and it is not finished when the run ends; the
-run fails (exit 1) on a lost bag, a node that died, or the timeout.
+Clock (docs/lockstep.md): in sim time the run is *lockstep* by default (``Options.lockstep``;
+controller and planner parameter ``lockstep``): sim time never passes a moment at which a node
+must act until it has acted, so the outcome is a function of the inputs and the seed, not of
+the machine's load. ``lockstep=False`` (``--no-lockstep``) restores the free-running sim clock
+for experiments; real time is never lockstep. ``enforce_wall_deadlines`` (controller
+parameter) gives a decision that missed its real-time deadline its real consequence (stage 0:
+manual handling, stage 1: keep stage 0).
 
-Faults and respawn (tests, soak; issue 7): ``faults`` is ``"ROLE:BAG:KIND,..."``. For the roles
-checkin, estimator and vision the items become that node's ``faults`` parameter (see the nodes;
-BAG is the cell's bag number: the n-th BSM, the n-th AT_PICKUP); ``kill:BAG:ROLE`` SIGKILLs ROLE
-(planner, estimator, vision) when bag BAG is PICKED (in motion), ``kill:BAG:ROLE@pickup`` at its
-AT_PICKUP, and the launcher restarts it (the restarted node gets the rest of its fault schedule,
-renumbered). With ``respawn`` any planner/estimator/vision/recorder process that dies
-unexpectedly is restarted as well, but still counted in ``nodes_died`` (the run fails). The
-summary counts the faults injected, the restarts, the planner's "no correction" verdicts
+The monitor reads typed fields only, never prose (``reason``, ``PlannerStatus.message``): the
+per-tag ``PlannerVerdict`` on /planner/verdict (verdict, cause, method, wall latency and
+budget, ``deadline_missed``), ``PlannerStatus.bsms_planned``, ``NodeReady`` and the
+``CycleReport`` with ``manual_cause`` and ``stage1_outcome``; method names come from
+:func:`aostp_planner.verdicts.method_name` (one table for the cell).
+
+A bag is *finished* by its CycleReport, or by a MANUAL_HANDLING event (a bag that never moves).
+A bag is *lost* if check-in announced it (BSM) and it is not finished when the run ends. A bag
+is *late (system)* if its CycleReport says ``manual_cause`` in ``LATE_MANUAL_CAUSES`` (no
+stage-0 reference in time) or ``stage1_outcome`` in ``LATE_STAGE1_OUTCOMES`` (no stage-1
+decision by t_1), or it has a MANUAL_HANDLING event but no report (cause unknown): the system
+was late, not the inputs. The run fails (exit 1) on a lost bag, a node that died, the timeout,
+or a late bag; late bags of a run that injected a kill fault or in which a node died are
+reported but do not fail it on their own (:func:`judge_run`). Outcomes the inputs call for (a
+BSM above the payload limit, a protective stop, a planner NO_CORRECTION for a bad estimate, a
+deadline consequence under ``enforce_wall_deadlines``) are not failures.
+
+Faults and respawn (tests, scripts/soak.py): ``faults`` is ``"ROLE:BAG:KIND,..."``. For the
+roles checkin, estimator and vision the items become that node's ``faults`` parameter (see the
+nodes; BAG is the cell's bag number: the n-th BSM, the n-th AT_PICKUP); ``kill:BAG:ROLE``
+SIGKILLs ROLE (planner, estimator, vision) when bag BAG is PICKED (in motion),
+``kill:BAG:ROLE@pickup`` at its AT_PICKUP, and the launcher restarts it (the restarted node
+gets the rest of its fault schedule, renumbered). Every kill also becomes an item
+``BAG:NODE_NAME@EVENT`` of the controller's ``fault_barriers`` parameter, at which the
+controller holds sim time until the killed node's new instance is READY. With ``respawn`` any
+planner/estimator/vision/recorder process that dies unexpectedly is restarted as well, but
+still counted in ``nodes_died`` (the run fails).
+
+The summary counts the faults injected, the restarts, the late bags (``late_bags``), the
+planner's decisions that would have missed their real-time deadline (``deadline_misses``, per
+method and stage, with their enforced consequences), the stage-1 NO_CORRECTION verdicts
 (fallback at t_1: principle 2), the stage-1 corrections applied, per-tag CycleReports (exactly
-one expected), the RSS of every node process (psutil; first sample after the first finished bag,
-last, max) and the planner's latency per method (from its per-tag /planner/status texts).
+one expected), the RSS of every node process (psutil; first sample after the first finished
+bag, last, max) and the planner's wall latency per method
+(``planner_wall_latency_by_method_ms``; ``planner_latency_by_method_ms`` is the same figure
+under its old name). Throughput (``bags_per_hour``) counts the bags the robot moved, over the
+cell time span from the first AT_PICKUP to the last finished bag.
 """
 
 from __future__ import annotations
@@ -36,7 +66,6 @@ import json
 import math
 import os
 import random
-import re
 import shutil
 import signal
 import subprocess
@@ -45,10 +74,21 @@ import tempfile
 import time
 from collections import Counter
 from dataclasses import dataclass, field
+from enum import IntEnum
 from importlib.metadata import entry_points
 from pathlib import Path
 from typing import Any
 
+from aostp_planner.verdicts import (
+    LATE_MANUAL_CAUSES,
+    LATE_STAGE1_OUTCOMES,
+    Cause,
+    ManualCause,
+    NodeState,
+    Stage1Outcome,
+    Verdict,
+    method_name,
+)
 from baggage_cell_sim.processes import child_env
 
 FAULT_ROLES = ("checkin", "estimator", "vision")
@@ -56,7 +96,18 @@ FAULT_ROLES = ("checkin", "estimator", "vision")
 EARLY_KNOWLEDGE = (1, 3)
 KILLABLE = ("planner", "estimator", "vision")
 RESPAWNABLE = ("planner", "estimator", "vision", "recorder")
-_STATUS_DETAIL = None  # compiled lazily (re)
+#: ``SplineTrajectory.STAGE_0`` / ``STAGE_1`` (packages/aostp_msgs_py/msg/SplineTrajectory.msg).
+STAGE_0, STAGE_1 = 0, 1
+#: ``BagEvent`` constants (packages/aostp_msgs_py/msg/BagEvent.msg), without importing ROS.
+AT_PICKUP, PICKED, MANUAL_HANDLING = 0, 1, 3
+#: Cause name of a bag that went to manual handling by a BagEvent without a CycleReport.
+UNKNOWN_CAUSE = "UNKNOWN"
+#: Prefix of a late stage-1 outcome's name in ``late_bags`` (the CycleReport constant's).
+STAGE1_PREFIX = "STAGE1_"
+#: Late bags named in the one-line failure reason; the summary lists all of them.
+LATE_LISTED = 5
+MS_PER_S = 1e3
+S_PER_H = 3600.0
 
 
 def parse_faults(spec: str) -> tuple[dict[str, dict[int, str]], dict[int, list[tuple[str, str]]]]:
@@ -104,9 +155,19 @@ def _rss_mb(pid: int) -> float | None:
         return None
 
 
-METHOD_NAMES = {0: "ORDER0", 1: "ORDER1", 2: "SOLVE", 3: "FALLBACK_KEEP_PREVIOUS",
-                4: "FALLBACK_REFERENCE", 5: "NEIGHBOUR", 6: "APPROXIMATE_IN_SINGULARITY",
-                7: "CACHED_SOLVE"}
+def fault_barriers(kills: dict[int, list[tuple[str, str]]]) -> str:
+    """The controller's ``fault_barriers`` parameter: ``"BAG:NODE_NAME@EVENT,..."``, one item
+    per kill fault (``kill:2:planner`` -> ``"2:aostp_planner@picked"``); docs/lockstep.md."""
+    return ",".join(f"{bag}:{NODE_NAMES[role]}@{event}"
+                    for bag in sorted(kills) for role, event in kills[bag])
+
+
+def enum_name(enum: type[IntEnum], value: int) -> str:
+    """Name of ``value`` in ``enum`` (aostp_planner/verdicts.py); the number itself if unknown."""
+    try:
+        return enum(int(value)).name
+    except ValueError:
+        return str(value)
 
 
 class LaunchError(Exception):
@@ -115,18 +176,28 @@ class LaunchError(Exception):
 
 @dataclass(frozen=True)
 class Options:
+    """One cell run. ``lockstep``: lockstep sim time (docs/lockstep.md); None (the default)
+    means on whenever ``sim_time``; always False in real time (set so by ``__post_init__``).
+    ``enforce_wall_deadlines``: a decision that missed its real-time deadline takes its real
+    consequence (stage 0 -> manual handling, stage 1 -> keep stage 0)."""
+
     scenario: int
     bags: int
     record: Path | None = None
     sim_time: bool = False
     seed: int | None = None
-    lockstep: bool = False
+    lockstep: bool | None = None
     json_out: Path | None = None
     timeout_s: float | None = None
     require_databases: bool = True
     quiet: bool = False
     faults: str = ""
     respawn: bool = False
+    enforce_wall_deadlines: bool = False
+
+    def __post_init__(self) -> None:
+        lockstep = self.sim_time and (self.lockstep is None or bool(self.lockstep))
+        object.__setattr__(self, "lockstep", lockstep)
 
 
 @dataclass(frozen=True)
@@ -183,6 +254,24 @@ class Child:
     rss_series_mb: list[float] = field(default_factory=list)   # one sample per finished bag
 
 
+@dataclass(frozen=True)
+class VerdictLine:
+    """One planner decision (a ``PlannerVerdict``): typed fields, wall times in ms."""
+
+    stage: int
+    verdict: str                  # Verdict name
+    cause: str                    # Cause name
+    method: str                   # Method name (method_name)
+    wall_latency_ms: float | None
+    wall_budget_ms: float | None  # None: the decision had no real-time budget
+    deadline_missed: bool
+
+    def as_dict(self) -> dict[str, Any]:
+        return {"stage": self.stage, "verdict": self.verdict, "cause": self.cause,
+                "method": self.method, "wall_latency_ms": self.wall_latency_ms,
+                "wall_budget_ms": self.wall_budget_ms, "deadline_missed": self.deadline_missed}
+
+
 @dataclass
 class BagLine:
     tag: str
@@ -190,12 +279,17 @@ class BagLine:
     manual_reason: str = ""
     reports: int = 0              # CycleReports received (exactly one expected)
     manual_events: int = 0
-    verdicts: list[str] = field(default_factory=list)   # planner per-tag status verdicts
+
+
+def _finite_ms(seconds: float) -> float | None:
+    value = float(seconds)
+    return MS_PER_S * value if math.isfinite(value) else None
 
 
 @dataclass
 class Monitor:
-    """What the launcher saw on the cell's topics."""
+    """What the launcher saw on the cell's topics (typed fields only; the ``take_*`` methods
+    are the subscriptions' pure halves, so tests feed them plain objects)."""
 
     bsm_tags: list[str] = field(default_factory=list)
     bags: dict[str, BagLine] = field(default_factory=dict)
@@ -206,13 +300,193 @@ class Monitor:
     first_pickup_s: float | None = None
     last_end_s: float | None = None
     picked: int = 0
-    latencies: dict[str, list[float]] = field(default_factory=dict)   # method -> ms
-    no_correction: set[str] = field(default_factory=set)
+    latencies: dict[str, list[float]] = field(default_factory=dict)   # method -> wall ms
+    deadline_misses: Counter[tuple[str, int]] = field(default_factory=Counter)  # (method, stage)
+    missed: list[dict[str, Any]] = field(default_factory=list)   # one item per missed decision
+    no_correction: set[str] = field(default_factory=set)   # tags with a stage-1 NO_CORRECTION
+    verdicts: dict[str, list[VerdictLine]] = field(default_factory=dict)  # tag -> decisions
+    verdict_keys: set[tuple] = field(default_factory=set)  # seen decisions (re-sends ignored)
 
     @property
     def finished(self) -> list[str]:
         return [t for t in self.order if self.bags[t].report is not None
                 or self.bags[t].manual_reason]
+
+    def bag(self, tag: str) -> BagLine:
+        """The line of ``tag`` (created in order of first appearance)."""
+        if tag not in self.bags:
+            self.bags[tag] = BagLine(tag)
+            self.order.append(tag)
+        return self.bags[tag]
+
+    def take_bsm(self, msg: Any) -> None:
+        if msg.tag_number and msg.tag_number not in self.bsm_tags:
+            self.bsm_tags.append(msg.tag_number)
+
+    def take_event(self, msg: Any) -> bool:
+        """One BagEvent; True if it finished its bag (MANUAL_HANDLING before any report)."""
+        b = self.bag(msg.tag_number)
+        if msg.event == AT_PICKUP and self.first_pickup_s is None:
+            self.first_pickup_s = _stamp(msg.stamp)
+        if msg.event == PICKED:
+            self.picked += 1
+        if msg.event != MANUAL_HANDLING:
+            return False
+        b.manual_events += 1
+        if b.report is not None or b.manual_reason:
+            return False
+        b.manual_reason = msg.reason or "manual handling"
+        self.last_end_s = _stamp(msg.stamp)
+        return True
+
+    def take_report(self, msg: Any) -> bool:
+        """One CycleReport; True if it is the first record of its bag."""
+        b = self.bag(msg.tag_number)
+        first = b.report is None and not b.manual_reason
+        b.report = msg
+        b.reports += 1
+        self.last_end_s = _stamp(msg.header.stamp)
+        return first
+
+    def take_status(self, msg: Any) -> None:
+        self.status = msg
+        self.planner_ready = self.planner_ready or msg.mode != "starting"
+        self.bsms_planned = max(self.bsms_planned, int(msg.bsms_planned))
+
+    def take_ready(self, msg: Any, planner_name: str) -> None:
+        """One NodeReady: the planner is ready once it announced READY."""
+        if msg.node_name == planner_name and msg.state == NodeState.READY:
+            self.planner_ready = True
+
+    def take_verdict(self, msg: Any) -> bool:
+        """One PlannerVerdict; True if it is a new decision (a re-sent one is ignored).
+
+        A refused /planner/plan request (empty tag) is no bag's decision and is not counted.
+        A verdict does not make a bag line (bag numbers follow the BagEvents: scenarios 1 and
+        3 plan a bag before it reaches the pick-up).
+        """
+        if not msg.tag_number:
+            return False
+        key = (msg.tag_number, int(msg.stage), int(msg.verdict), int(msg.cause),
+               int(msg.method), int(msg.trajectory_id), float(msg.wall_latency_s),
+               bool(msg.deadline_missed))
+        if key in self.verdict_keys:
+            return False
+        self.verdict_keys.add(key)
+        line = VerdictLine(int(msg.stage), enum_name(Verdict, msg.verdict),
+                           enum_name(Cause, msg.cause), method_name(msg.method),
+                           _finite_ms(msg.wall_latency_s), _finite_ms(msg.wall_budget_s),
+                           bool(msg.deadline_missed))
+        self.verdicts.setdefault(msg.tag_number, []).append(line)
+        if line.wall_latency_ms is not None:
+            self.latencies.setdefault(line.method, []).append(line.wall_latency_ms)
+        if line.deadline_missed:
+            self.deadline_misses[(line.method, line.stage)] += 1
+            self.missed.append({"tag": msg.tag_number, **line.as_dict()})
+        if line.stage == STAGE_1 and msg.verdict == Verdict.NO_CORRECTION:
+            self.no_correction.add(msg.tag_number)
+        return True
+
+
+def late_cause(b: BagLine) -> str | None:
+    """Why bag ``b`` went wrong because the *system* was late (a cause name), else None.
+
+    A CycleReport with ``manual_cause`` in LATE_MANUAL_CAUSES or ``stage1_outcome`` in
+    LATE_STAGE1_OUTCOMES (aostp_planner/verdicts.py); a MANUAL_HANDLING event without a
+    report (cause unknown). Outcomes the inputs call for (OVER_LIMIT, PROTECTIVE_STOP,
+    NO_CORRECTION, enforced DEADLINE_MISSED ...) are not late.
+    """
+    r = b.report
+    if r is None:
+        return UNKNOWN_CAUSE if b.manual_reason else None
+    if int(r.manual_cause) in LATE_MANUAL_CAUSES:
+        return enum_name(ManualCause, r.manual_cause)
+    if int(r.stage1_outcome) in LATE_STAGE1_OUTCOMES:
+        return STAGE1_PREFIX + enum_name(Stage1Outcome, r.stage1_outcome)
+    return None
+
+
+def outcome_flags(r: Any) -> list[str]:
+    """``manual_cause`` and ``stage1_outcome`` names of a CycleReport when they say more than
+    NONE / APPLIED (for the live line)."""
+    flags = []
+    if int(r.manual_cause) != ManualCause.NONE:
+        flags.append(f"manual_cause {enum_name(ManualCause, r.manual_cause)}")
+    if int(r.stage1_outcome) not in (Stage1Outcome.NONE, Stage1Outcome.APPLIED):
+        flags.append(f"stage1_outcome {enum_name(Stage1Outcome, r.stage1_outcome)}")
+    return flags
+
+
+def live_line(r: Any, n: int, bags: int) -> str:
+    """The line printed for the n-th finished of ``bags`` bags from its CycleReport ``r``."""
+    flags = []
+    if r.manual_handling:
+        flags.append("MANUAL")
+    if r.protective_stop:
+        flags.append("STOP")
+    if r.late_correction:
+        flags.append("late")
+    flags += outcome_flags(r)
+    flags += list(r.anomalies)
+    return (f"bag {n:3d}/{bags} {r.tag_number}: m {r.true_mass_kg:6.2f} kg, "
+            f"knew {r.knowledge or '?'} ({r.known_mass_mean_kg:.2f}/"
+            f"{r.known_mass_stddev_kg:.2f} kg), {method_name(r.method)}, "
+            f"motion {r.motion_time_s:.3f} s, cycle {r.cycle_time_s:.3f} s, effort "
+            f"{r.control_effort_total:.3g} V^2 s" + (f" [{'; '.join(flags)}]" if flags else ""))
+
+
+def late_bags(m: Monitor) -> list[dict[str, str]]:
+    """``[{"tag", "cause"}]`` of the bags that were late because of the system, in order."""
+    out = []
+    for tag in m.order:
+        cause = late_cause(m.bags[tag])
+        if cause is not None:
+            out.append({"tag": tag, "cause": cause})
+    return out
+
+
+def judge_run(code: int, reason: str, late: list[dict[str, str]], excuse: str
+              ) -> tuple[int, str]:
+    """(exit code, failure) of a run: late bags fail an otherwise good run, unless ``excuse``
+    (an injected kill fault, a node that died) explains them. An earlier failure stands."""
+    if code != 0 or not late or excuse:
+        return code, reason
+    named = ", ".join(f"{b['tag']} {b['cause']}" for b in late[:LATE_LISTED])
+    more = f", +{len(late) - LATE_LISTED} more" if len(late) > LATE_LISTED else ""
+    return 1, f"{len(late)} bag(s) late: {named}{more}"
+
+
+def deadline_summary(m: Monitor, enforced: bool) -> dict[str, Any]:
+    """Decisions that would have missed their real-time deadline: total, per method, per
+    stage; with ``enforced`` also their consequences counted from the CycleReports."""
+    reports = [m.bags[t].report for t in m.order if m.bags[t].report is not None]
+    by_method: Counter[str] = Counter()
+    by_stage: Counter[str] = Counter()
+    for (method, stage), n in m.deadline_misses.items():
+        by_method[method] += n
+        by_stage[f"stage {stage}"] += n
+    return {
+        "total": sum(m.deadline_misses.values()),
+        "by_method": dict(sorted(by_method.items())),
+        "by_stage": dict(sorted(by_stage.items())),
+        "missed": list(m.missed),
+        "enforced": enforced,
+        "manual_handling": sum(int(r.manual_cause) == ManualCause.DEADLINE_MISSED
+                               for r in reports),
+        "kept_stage0": sum(int(r.stage1_outcome) == Stage1Outcome.DEADLINE_MISSED
+                           for r in reports),
+    }
+
+
+def bags_per_hour(moved: int, span_s: float | None) -> float | None:
+    """Throughput [bags/h]: ``moved`` bags over the cell time span ``span_s`` [s]."""
+    return S_PER_H * moved / span_s if span_s and span_s > 0 else None
+
+
+def latency_table(latencies: dict[str, list[float]]) -> dict[str, dict[str, Any]]:
+    """Per method: n, p50, p99, max and the samples [ms]."""
+    return {k: {"n": len(v), "p50": _percentile(v, 50), "p99": _percentile(v, 99),
+                "max": max(v), "samples": list(v)} for k, v in sorted(latencies.items()) if v}
 
 
 def _stamp(t: Any) -> float:
@@ -260,15 +534,19 @@ class CellLauncher:
         if role == "planner":
             params.update(pickup_dwell_s=float(self.cell.cycle.pickup_dwell_s),
                           t_1=float(self.cell.cycle.t_1_s),
-                          require_databases=o.require_databases)
+                          require_databases=o.require_databases, lockstep=bool(o.lockstep))
         if role == "estimator":
             params["t_1"] = float(self.cell.cycle.t_1_s)
         if role == "checkin":
             params["bags"] = o.bags
         if role == "controller":
-            params.update(sim_time=o.sim_time, lockstep=o.lockstep, bags=o.bags,
+            params.update(sim_time=o.sim_time, lockstep=bool(o.lockstep), bags=o.bags,
+                          enforce_wall_deadlines=o.enforce_wall_deadlines,
                           wait_for_nodes=",".join(
                               NODE_NAMES[r] for r in self.roles if r in NODE_NAMES))
+            barriers = fault_barriers(self.kills)
+            if barriers:  # an empty string is no valid -p value
+                params["fault_barriers"] = barriers
         if o.seed is not None and role in ("checkin", "controller", "vision", "estimator"):
             params["seed"] = int(o.seed)
         if self.node_faults.get(role):
@@ -330,95 +608,53 @@ class CellLauncher:
     def _make_node(self, context: Any) -> Any:
         from rclpy.node import Node
 
-        from aostp_msgs.msg import BagEvent, BaggageSourceMessage, CycleReport, PlannerStatus
+        from aostp_msgs.msg import (
+            BagEvent,
+            BaggageSourceMessage,
+            CycleReport,
+            NodeReady,
+            PlannerStatus,
+            PlannerVerdict,
+        )
         from aostp_planner import topics
-        from aostp_planner.planner_service import parse_status
 
         node = Node("aostp_cell_launcher", context=context)
         m = self.monitor
 
-        def on_bsm(msg: Any) -> None:
-            if msg.tag_number and msg.tag_number not in m.bsm_tags:
-                m.bsm_tags.append(msg.tag_number)
-
-        def bag(tag: str) -> BagLine:
-            if tag not in m.bags:
-                m.bags[tag] = BagLine(tag)
-                m.order.append(tag)
-            return m.bags[tag]
-
         def on_event(msg: Any) -> None:
-            b = bag(msg.tag_number)
-            if msg.event == BagEvent.AT_PICKUP and m.first_pickup_s is None:
-                m.first_pickup_s = _stamp(msg.stamp)
+            finished = m.take_event(msg)
             if msg.event == BagEvent.AT_PICKUP:
                 for role, when in self.kills.get(len(m.order), []):
                     if when == "pickup":
                         self._kill(role, msg.tag_number, "AT_PICKUP")
             if msg.event == BagEvent.PICKED:
-                m.picked += 1
                 for role, when in self.kills.get(m.order.index(msg.tag_number) + 1, []):
                     if when == "picked":
                         self._kill(role, msg.tag_number, "PICKED")
-            if msg.event == BagEvent.MANUAL_HANDLING:
-                b.manual_events += 1
-            if msg.event == BagEvent.MANUAL_HANDLING and b.report is None:
-                b.manual_reason = msg.reason or "manual handling"
-                m.last_end_s = _stamp(msg.stamp)
-                if not self.o.quiet:
-                    print(f"bag {len(m.finished):3d}/{self.o.bags} {msg.tag_number}: MANUAL "
-                          f"HANDLING - {b.manual_reason}", flush=True)
+            if finished and not self.o.quiet:
+                print(f"bag {len(m.finished):3d}/{self.o.bags} {msg.tag_number}: MANUAL "
+                      f"HANDLING - {m.bags[msg.tag_number].manual_reason}", flush=True)
 
         def on_report(msg: Any) -> None:
-            b = bag(msg.tag_number)
-            first = b.report is None and not b.manual_reason
-            b.report = msg
-            b.reports += 1
-            m.last_end_s = _stamp(msg.header.stamp)
+            first = m.take_report(msg)
             self._sample_rss()
             if first and not self.o.quiet:
-                print(self._live_line(msg, len(m.finished)), flush=True)
+                print(live_line(msg, len(m.finished), self.o.bags), flush=True)
 
-        def on_status(msg: Any) -> None:
-            m.status = msg
-            m.planner_ready = m.planner_ready or msg.mode != "starting"
-            planned = re.search(r"bsms planned (\d+)", msg.message)
-            if planned:
-                m.bsms_planned = max(m.bsms_planned, int(planned.group(1)))
-            parsed = parse_status(msg.message)
-            if parsed is None:
-                return
-            tag, verdict, detail = parsed
-            if tag in m.bags:
-                m.bags[tag].verdicts.append(verdict)
-            if verdict == "no correction":
-                m.no_correction.add(tag)
-            hit = _status_detail().search(detail)
-            if hit:
-                m.latencies.setdefault(hit[2], []).append(float(hit[3]))
+        def on_ready(msg: Any) -> None:
+            m.take_ready(msg, NODE_NAMES["planner"])
 
-        node.create_subscription(BaggageSourceMessage, topics.BSM, on_bsm, topics.bsm_qos())
+        node.create_subscription(BaggageSourceMessage, topics.BSM, m.take_bsm, topics.bsm_qos())
         node.create_subscription(BagEvent, topics.BAG_EVENT, on_event, topics.bag_event_qos())
         node.create_subscription(CycleReport, topics.CYCLE_REPORT, on_report,
                                  topics.cycle_report_qos())
-        node.create_subscription(PlannerStatus, topics.PLANNER_STATUS, on_status,
+        node.create_subscription(PlannerStatus, topics.PLANNER_STATUS, m.take_status,
                                  topics.planner_status_qos())
+        node.create_subscription(PlannerVerdict, topics.PLANNER_VERDICT, m.take_verdict,
+                                 topics.planner_verdict_qos())
+        node.create_subscription(NodeReady, topics.NODE_READY, on_ready,
+                                 topics.node_ready_reader_qos())
         return node
-
-    def _live_line(self, r: Any, n: int) -> str:
-        flags = []
-        if r.manual_handling:
-            flags.append("MANUAL")
-        if r.protective_stop:
-            flags.append("STOP")
-        if r.late_correction:
-            flags.append("late")
-        flags += list(r.anomalies)
-        return (f"bag {n:3d}/{self.o.bags} {r.tag_number}: m {r.true_mass_kg:6.2f} kg, "
-                f"knew {r.knowledge or '?'} ({r.known_mass_mean_kg:.2f}/"
-                f"{r.known_mass_stddev_kg:.2f} kg), {METHOD_NAMES.get(r.method, r.method)}, "
-                f"motion {r.motion_time_s:.3f} s, cycle {r.cycle_time_s:.3f} s, effort "
-                f"{r.control_effort_total:.3g} V^2 s" + (f" [{'; '.join(flags)}]" if flags else ""))
 
     def _check_children(self, done: bool) -> None:
         for c in list(self.children):
@@ -507,10 +743,12 @@ class CellLauncher:
             for kind in schedule.values():
                 self.faults_injected[f"{role} {kind}"] += 1
         if not o.quiet:
-            print(f"cell: scenario {o.scenario}, {o.bags} bag(s), "
-                  f"{'sim' if o.sim_time else 'real'} time{', lockstep' if o.lockstep else ''}, "
-                  f"ROS_DOMAIN_ID={self.domain}" + (f", recording to {o.record}"
-                                                    if o.record else ""), flush=True)
+            clock = ("real time" if not o.sim_time else
+                     "sim time, lockstep" if o.lockstep else "sim time, free-running")
+            print(f"cell: scenario {o.scenario}, {o.bags} bag(s), {clock}"
+                  + (", wall deadlines enforced" if o.enforce_wall_deadlines else "")
+                  + f", ROS_DOMAIN_ID={self.domain}" + (f", recording to {o.record}"
+                                                        if o.record else ""), flush=True)
         context = Context()
         rclpy.init(context=context, domain_id=self.domain)
         executor = SingleThreadedExecutor(context=context)
@@ -573,13 +811,7 @@ class CellLauncher:
             executor.shutdown(timeout_sec=1.0)
             node.destroy_node()
             context.try_shutdown()
-        lost = self._lost()
-        if code == 0 and (lost or self.died):
-            code = 1
-            reason = reason or (f"lost bag(s): {', '.join(lost)}" if lost else
-                                f"node(s) died: {', '.join(self.died)}")
-        # a node that died during the shutdown after a complete run still fails the run
-        self.summary = self._summary(code, reason, lost, time.monotonic() - started)
+        code = self.finish(code, reason, time.monotonic() - started)
         self._keep_logs()
         self._write_summary()
         if not o.quiet:
@@ -593,6 +825,30 @@ class CellLauncher:
                 return True
             executor.spin_once(timeout_sec=0.05)
         return until()
+
+    def finish(self, code: int, reason: str, wall_s: float) -> int:
+        """Judge the run from what the monitor saw and fill :attr:`summary`; the exit code.
+
+        A lost bag or a node that died fails a complete run (a node that died during the
+        shutdown too); then late bags (:func:`judge_run`) unless a fault explains them.
+        """
+        lost = self._lost()
+        if code == 0 and (lost or self.died):
+            code = 1
+            reason = reason or (f"lost bag(s): {', '.join(lost)}" if lost else
+                                f"node(s) died: {', '.join(self.died)}")
+        code, reason = judge_run(code, reason, late_bags(self.monitor), self._late_excuse())
+        self.summary = self._summary(code, reason, lost, wall_s)
+        return code
+
+    def _late_excuse(self) -> str:
+        """What explains late bags: an injected kill fault, a node that died; "" if nothing."""
+        kills = sum(n for k, n in self.faults_injected.items() if k.startswith("kill "))
+        if kills:
+            return f"{kills} kill fault(s) injected"
+        if self.died:
+            return f"node(s) died: {', '.join(self.died)}"
+        return ""
 
     def _lost(self) -> list[str]:
         m = self.monitor
@@ -620,24 +876,31 @@ class CellLauncher:
         finished = len(m.finished)
         st = m.status
         anomalies = [f"{r.tag_number}: {a}" for r in reports for a in r.anomalies]
+        late = late_bags(m)
+        wall_latency = latency_table(m.latencies)
         return {
             "scenario": self.o.scenario, "bags_requested": self.o.bags,
             "bags_finished": finished, "sim_time": self.o.sim_time, "lockstep": self.o.lockstep,
+            "enforce_wall_deadlines": self.o.enforce_wall_deadlines,
             "seed": self.o.seed, "ros_domain_id": self.domain,
             "exit_code": code, "failure": reason, "lost_bags": lost,
             "nodes_died": list(self.died), "wall_time_s": wall_s,
             "cell_time_s": span,
-            "bags_per_hour": (3600.0 * finished / span) if span and span > 0 else None,
+            "bags_moved": len(moved),
+            "bags_per_hour": bags_per_hour(len(moved), span),
+            "late_bags": late,
+            "late_excused_by": (self._late_excuse() or None) if late else None,
+            "deadline_misses": deadline_summary(m, self.o.enforce_wall_deadlines),
             "mean_cycle_time_s": mean([r.cycle_time_s for r in moved]),
             "mean_motion_time_s": mean([r.motion_time_s for r in moved]),
             "mean_control_effort_V2s": mean([r.control_effort_total for r in moved]),
-            "planner_methods": dict(Counter(METHOD_NAMES.get(r.method, str(r.method))
-                                            for r in moved)),
+            "planner_methods": dict(Counter(method_name(r.method) for r in moved)),
             "knowledge": dict(Counter(r.knowledge for r in moved)),
             "planner": None if st is None else {
                 "mode": st.mode, "database_loaded": st.database_loaded,
                 "lookups": st.lookups, "solves": st.solves, "fallbacks": st.fallbacks,
-                "latency_p50_s": st.latency_p50_s, "latency_p99_s": st.latency_p99_s},
+                "latency_p50_s": st.latency_p50_s, "latency_p99_s": st.latency_p99_s,
+                "bsms_planned": m.bsms_planned},
             "late_corrections": sum(bool(r.late_correction) for r in reports),
             "protective_stops": sum(bool(r.protective_stop) for r in reports),
             "manual_handling": len(manual),
@@ -646,8 +909,7 @@ class CellLauncher:
                        "total": sum(self.faults_injected.values())},
             "restarts": dict(self.restarts),
             "no_correction": len(m.no_correction),
-            "stage1_applied": sum(r.knowledge in ("estimate at t_1", "vision correction at t_1")
-                                  for r in moved),
+            "stage1_applied": sum(r.stage1_outcome == Stage1Outcome.APPLIED for r in moved),
             "duplicate_records": [t for t in m.order
                                   if m.bags[t].reports + (m.bags[t].manual_events
                                                           if m.bags[t].reports == 0 else 0)
@@ -657,10 +919,9 @@ class CellLauncher:
                         "series": c.rss_series_mb,
                         "killed": c.killed}
                        for c in self.children if c.rss_first_mb is not None],
-            "planner_latency_by_method_ms": {
-                k: {"n": len(v), "p50": _percentile(v, 50), "p99": _percentile(v, 99),
-                    "max": max(v), "samples": list(v)} for k, v in sorted(m.latencies.items())},
-            "bags": [_report_dict(m.bags[t]) for t in m.order],
+            "planner_wall_latency_by_method_ms": wall_latency,
+            "planner_latency_by_method_ms": wall_latency,   # old name of the same figure
+            "bags": [_report_dict(m.bags[t], m.verdicts.get(t, [])) for t in m.order],
             "record": str(self.o.record) if self.o.record else None,
         }
 
@@ -684,58 +945,73 @@ class CellLauncher:
             path.write_text(text, encoding="utf-8")
 
     def _print_summary(self) -> None:
-        s = self.summary
-
-        def fmt(v: Any, unit: str = "", digits: int = 3) -> str:
-            return "-" if v is None else f"{v:.{digits}f}{unit}"
-
-        p = s["planner"] or {}
-        rows = [
-            ("scenario", str(s["scenario"])),
-            ("bags finished", f"{s['bags_finished']}/{s['bags_requested']}"),
-            ("bags/h", fmt(s["bags_per_hour"], "", 0)),
-            ("mean cycle time", fmt(s["mean_cycle_time_s"], " s")),
-            ("mean motion time", fmt(s["mean_motion_time_s"], " s")),
-            ("mean control effort", fmt(s["mean_control_effort_V2s"], " V^2 s")),
-            ("planner methods", ", ".join(f"{k} {v}" for k, v in s["planner_methods"].items())
-             or "-"),
-            ("planner latency p50/p99",
-             f"{fmt(p.get('latency_p50_s') and 1e3 * p['latency_p50_s'], ' ms', 2)} / "
-             f"{fmt(p.get('latency_p99_s') and 1e3 * p['latency_p99_s'], ' ms', 2)}"),
-            ("planner lookups/solves/fallbacks",
-             f"{p.get('lookups', '-')}/{p.get('solves', '-')}/{p.get('fallbacks', '-')}"),
-            ("late corrections", str(s["late_corrections"])),
-            ("no correction (principle 2)", str(s["no_correction"])),
-            ("stage-1 corrections applied", str(s["stage1_applied"])),
-            ("faults injected", str(s["faults"]["total"])),
-            ("restarts", ", ".join(f"{k} {v}" for k, v in s["restarts"].items()) or "0"),
-            ("protective stops", str(s["protective_stops"])),
-            ("manual handling", str(s["manual_handling"])),
-            ("anomalies", str(len(s["anomalies"]))),
-            ("lost bags", ", ".join(s["lost_bags"]) or "0"),
-            ("nodes died", ", ".join(s["nodes_died"]) or "0"),
-            ("wall time", fmt(s["wall_time_s"], " s", 1)),
-        ]
-        width = max(len(k) for k, _ in rows)
-        print("-" * (width + 40))
-        for k, v in rows:
-            print(f"{k:<{width}}  {v}")
-        print("-" * (width + 40))
-        verdict = "OK" if s["exit_code"] == 0 else f"FAILED ({s['failure']})"
-        print(f"cell: {verdict}", flush=True)
+        for line in summary_lines(self.summary):
+            print(line)
+        sys.stdout.flush()
 
 
 class _Abort(Exception):
     pass
 
 
-def _status_detail():
-    global _STATUS_DETAIL
-    if _STATUS_DETAIL is None:
-        import re
+def summary_lines(s: dict[str, Any]) -> list[str]:
+    """The printed table of a run's summary; the last line is ``cell: OK`` or
+    ``cell: FAILED (<failure>)``."""
 
-        _STATUS_DETAIL = re.compile(r"stage (\d) ([A-Z_0-9]+) \(.*, ([0-9.]+) ms\)")
-    return _STATUS_DETAIL
+    def fmt(v: Any, unit: str = "", digits: int = 3) -> str:
+        return "-" if v is None else f"{v:.{digits}f}{unit}"
+
+    def counts(d: dict[str, int]) -> str:
+        return ", ".join(f"{k} {v}" for k, v in d.items())
+
+    p = s["planner"] or {}
+    late = s["late_bags"]
+    dm = s["deadline_misses"]
+    rows = [
+        ("scenario", str(s["scenario"])),
+        ("bags finished", f"{s['bags_finished']}/{s['bags_requested']}"),
+        ("bags/h (moved bags, cell time span)", fmt(s["bags_per_hour"], "", 0)),
+        ("mean cycle time", fmt(s["mean_cycle_time_s"], " s")),
+        ("mean motion time", fmt(s["mean_motion_time_s"], " s")),
+        ("mean control effort", fmt(s["mean_control_effort_V2s"], " V^2 s")),
+        ("planner methods", counts(s["planner_methods"]) or "-"),
+        ("planner latency p50/p99",
+         f"{fmt(p.get('latency_p50_s') and MS_PER_S * p['latency_p50_s'], ' ms', 2)} / "
+         f"{fmt(p.get('latency_p99_s') and MS_PER_S * p['latency_p99_s'], ' ms', 2)}"),
+        *((f"planner wall latency {k}",
+           f"p50 {fmt(v['p50'], ' ms', 2)}, p99 {fmt(v['p99'], ' ms', 2)}, max "
+           f"{fmt(v['max'], ' ms', 2)} (n {v['n']})")
+          for k, v in s["planner_wall_latency_by_method_ms"].items()),
+        ("planner lookups/solves/fallbacks",
+         f"{p.get('lookups', '-')}/{p.get('solves', '-')}/{p.get('fallbacks', '-')}"),
+        ("deadline misses (would have missed the real-time deadline)",
+         f"{dm['total']}" + (f" ({counts(dm['by_method'])})" if dm["total"] else "")),
+    ]
+    if dm["enforced"]:
+        rows.append(("deadline consequences (enforced)",
+                     f"manual handling {dm['manual_handling']}, kept stage 0 "
+                     f"{dm['kept_stage0']}"))
+    rows += [
+        ("late corrections", str(s["late_corrections"])),
+        ("no correction (principle 2)", str(s["no_correction"])),
+        ("stage-1 corrections applied", str(s["stage1_applied"])),
+        ("faults injected", str(s["faults"]["total"])),
+        ("restarts", counts(s["restarts"]) or "0"),
+        ("protective stops", str(s["protective_stops"])),
+        ("manual handling", str(s["manual_handling"])),
+        ("late (system)", (f"{len(late)}: " + ", ".join(f"{b['tag']} {b['cause']}"
+                                                          for b in late)
+                           + (f" (excused: {s['late_excused_by']})"
+                              if s.get("late_excused_by") else "")) if late else "0"),
+        ("anomalies", str(len(s["anomalies"]))),
+        ("lost bags", ", ".join(s["lost_bags"]) or "0"),
+        ("nodes died", ", ".join(s["nodes_died"]) or "0"),
+        ("wall time", fmt(s["wall_time_s"], " s", 1)),
+    ]
+    width = max(len(k) for k, _ in rows)
+    rule = "-" * (width + 40)
+    verdict = "OK" if s["exit_code"] == 0 else f"FAILED ({s['failure']})"
+    return [rule, *(f"{k:<{width}}  {v}" for k, v in rows), rule, f"cell: {verdict}"]
 
 
 def _percentile(values: list[float], q: float) -> float | None:
@@ -765,22 +1041,28 @@ def _wait(proc: subprocess.Popen, timeout: float) -> None:
         pass
 
 
-def _report_dict(b: BagLine) -> dict[str, Any]:
+def _report_dict(b: BagLine, verdicts: list[VerdictLine]) -> dict[str, Any]:
+    """The per-bag record of the summary JSON: its CycleReport (cause and stage-1 outcome by
+    name), the planner's decisions for it and, if it was late, why."""
     r = b.report
+    typed = {"late_cause": late_cause(b), "verdicts": [v.as_dict() for v in verdicts]}
     if r is None:
         return {"tag": b.tag, "manual_handling": bool(b.manual_reason),
-                "manual_reason": b.manual_reason, "report": False}
+                "manual_reason": b.manual_reason, "report": False, "manual_cause": None,
+                "stage1_outcome": None, **typed}
     return {
         "tag": b.tag, "report": True, "true_mass_kg": r.true_mass_kg,
         "known_mass_mean_kg": r.known_mass_mean_kg,
         "known_mass_stddev_kg": r.known_mass_stddev_kg, "knowledge": r.knowledge,
-        "method": METHOD_NAMES.get(r.method, r.method), "motion_time_s": r.motion_time_s,
+        "method": method_name(r.method), "motion_time_s": r.motion_time_s,
         "cycle_time_s": r.cycle_time_s, "control_effort": list(r.control_effort),
         "control_effort_total": r.control_effort_total,
         "final_position_error_rad": list(r.final_position_error_rad),
         "peak_torque_ratio": r.peak_torque_ratio, "late_correction": r.late_correction,
         "protective_stop": r.protective_stop, "manual_handling": r.manual_handling,
-        "anomalies": list(r.anomalies),
+        "manual_cause": enum_name(ManualCause, r.manual_cause),
+        "stage1_outcome": enum_name(Stage1Outcome, r.stage1_outcome),
+        "anomalies": list(r.anomalies), **typed,
     }
 
 

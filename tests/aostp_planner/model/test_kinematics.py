@@ -38,7 +38,9 @@ def test_forward_kinematics_vectorised_and_symbolic() -> None:
     pos = kin.tcp_position(P, q)
     assert pos.shape == (3, 25)
     for k in range(25):
-        np.testing.assert_array_equal(pos[:, k], kin.tcp_position(P, q[:, k]))
+        # NumPy may evaluate sin/cos of a contiguous row with a SIMD loop and of a scalar
+        # with libm (CPU-dependent): equal to a few ulp of a 1-2 m coordinate, not bitwise
+        np.testing.assert_allclose(pos[:, k], kin.tcp_position(P, q[:, k]), rtol=0, atol=1e-14)
     s = ca.SX.sym("q", 3)
     f = ca.Function("fk", [s], [kin.tcp_position(P, s), kin.tcp_jacobian(P, s)])
     x, jac = f(q[:, 0])

@@ -12,14 +12,18 @@ from typing import Any
 
 import numpy as np
 
-METHOD_NAMES = {0: "ORDER0", 1: "ORDER1", 2: "SOLVE", 3: "FALLBACK_KEEP_PREVIOUS",
-                4: "FALLBACK_REFERENCE", 5: "NEIGHBOUR", 6: "APPROXIMATE_IN_SINGULARITY",
-                7: "CACHED_SOLVE"}
+from aostp_planner.verdicts import (
+    LATE_MANUAL_CAUSES,
+    LATE_STAGE1_OUTCOMES,
+    Stage1Outcome,
+    method_name,
+)
+from baggage_cell_sim.launcher import UNKNOWN_CAUSE, outcome_flags
+
 STAGE_NAMES = {0: "stage 0", 1: "stage 1", 2: "return"}
 TOPICS = ("/r3/joint_states", "/planner/reference", "/cell/cycle_report", "/estimator/mass",
           "/planner/status", "/cell/bag_event", "/clock")
 PICKED, DROPPED = 1, 2                     # BagEvent.PICKED (t_0), BagEvent.DROPPED (t_f)
-STAGE1_KNOWLEDGE = ("estimate at t_1", "vision correction at t_1")
 GAP_FACTOR = 2.5                           # gap > GAP_FACTOR nominal periods breaks the curves
 MANUAL = "manual handling"
 
@@ -173,14 +177,21 @@ class BagRow:
 
     @property
     def stage1_applied(self) -> bool:
-        return self.moved and self.report.knowledge in STAGE1_KNOWLEDGE
+        return self.moved and self.report.stage1_outcome == Stage1Outcome.APPLIED
 
     @property
     def final_method(self) -> str:
         if self.report is None:
             return "no cycle report"
-        return MANUAL if self.manual else METHOD_NAMES.get(self.report.method,
-                                                           str(self.report.method))
+        return MANUAL if self.manual else method_name(self.report.method)
+
+    @property
+    def late(self) -> bool:
+        """The system was late for this bag: its CycleReport's ``manual_cause`` or
+        ``stage1_outcome`` is one of the late ones (aostp_planner/verdicts.py)."""
+        return self.report is not None and (
+            int(self.report.manual_cause) in LATE_MANUAL_CAUSES
+            or int(self.report.stage1_outcome) in LATE_STAGE1_OUTCOMES)
 
     def estimate_lateness(self) -> float | None:
         """Publication time of the mass estimate minus the time it refers to (t_1) [s]."""
@@ -262,6 +273,9 @@ def summary_rows(run: RunData, bags: list[BagRow]) -> list[list[Any]]:
          sum(b.stage1_applied for b in bags)),
         ("late corrections (no stage-1 reference by t_1)", s.get("late_corrections"),
          sum(bool(b.report.late_correction) for b in reported)),
+        ("late (system) bags with a cycle report",
+         sum(b["cause"] != UNKNOWN_CAUSE for b in s["late_bags"]) if "late_bags" in s else None,
+         sum(b.late for b in bags)),
         ("mean cycle time of the moved bags [s]", s.get("mean_cycle_time_s"),
          mean_or_nan([b.report.cycle_time_s for b in moved])),
         ("mean motion time of the moved bags [s]", s.get("mean_motion_time_s"),
@@ -270,7 +284,8 @@ def summary_rows(run: RunData, bags: list[BagRow]) -> list[list[Any]]:
          mean_or_nan([b.report.control_effort_total for b in moved])),
         ("final planner methods (moved bags)", _counts(s.get("planner_methods")),
          _counts(methods)),
-        ("bags per hour", s.get("bags_per_hour"), "not recomputed"),
+        ("bags per hour (moved bags, cell time span)", s.get("bags_per_hour"),
+         "not recomputed"),
         ("wall time [s]", s.get("wall_time_s"), "not recorded"),
         ("nodes died", ", ".join(s.get("nodes_died", [])) or "none" if s else None,
          "not recorded"),
@@ -330,14 +345,17 @@ def cycle_rows(bags: list[BagRow], js: JointSeries | None) -> list[list[Any]]:
                      None if not b.moved else r.control_effort_total,
                      None if not b.moved else r.peak_torque_ratio,
                      None if cov is None else f"{100 * cov:.0f}",
-                     "" if r is None else "; ".join(r.anomalies)])
+                     "" if r is None else "; ".join(r.anomalies),
+                     "" if r is None else ", ".join(outcome_flags(r))
+                     + (" (system late)" if b.late else "")])
     return rows
 
 
 CYCLE_HEADER = ["bag", "tag", "true mass [kg]", "estimate at t_1 ± SE [kg]",
                 "estimate published - t_1 [s]", "planned mean [kg]", "final method",
                 "stage 1 applied", "late", "motion [s]", "cycle [s]", "effort [V^2 s]",
-                "peak tau ratio [1]", "joint states in motion [%]", "anomalies"]
+                "peak tau ratio [1]", "joint states in motion [%]", "anomalies",
+                "manual cause / stage-1 outcome"]
 
 
 # -- run report: figures --------------------------------------------------------------------------

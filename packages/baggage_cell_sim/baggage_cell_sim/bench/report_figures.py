@@ -9,9 +9,9 @@ from typing import Any
 
 import numpy as np
 
+from aostp_planner.verdicts import method_name
 from baggage_cell_sim.bench.report_data import (
     MANUAL,
-    METHOD_NAMES,
     STAGE_NAMES,
     BagRow,
     JointSeries,
@@ -151,12 +151,12 @@ def fig_beta(page: Page, refs: list[tuple[Any, Any]]) -> None:
     plt = pyplot()
     fig, ax = plt.subplots(figsize=(12, 4.5))
     s = np.linspace(0.0, 1.0, 200)
-    groups = Counter((int(m.stage), METHOD_NAMES.get(m.method, str(m.method))) for m, _ in refs)
+    groups = Counter((int(m.stage), method_name(m.method)) for m, _ in refs)
     colours = dict(zip(sorted(groups), plt.rcParams["axes.prop_cycle"].by_key()["color"],
                        strict=False))
     seen: set[tuple[int, str]] = set()
     for msg, traj in refs:
-        key = (int(msg.stage), METHOD_NAMES.get(msg.method, str(msg.method)))
+        key = (int(msg.stage), method_name(msg.method))
         s_global = traj.s_start + s * (1.0 - traj.s_start)
         label = None if key in seen else (f"{STAGE_NAMES.get(key[0], key[0])} {key[1]} "
                                           f"({groups[key]} references)")
@@ -188,14 +188,15 @@ def fig_planner(page: Page, run: RunData, bags: list[BagRow]) -> None:
     page.figure(fig, "planner", "Planner methods and latencies",
                 "Left: methods of the recorded references per stage and the final method "
                 "per bag (cycle reports). Middle: the planner's running latency percentiles "
-                "(/planner/status). Right: every planning latency per method as logged "
-                "by the planner (summary.json).")
+                "(/planner/status). Right: the wall latency of every planner decision per "
+                "method, from its PlannerVerdict (summary.json), red: would have missed its "
+                "real-time deadline.")
 
 
 def _methods_panel(ax: Any, run: RunData, bags: list[BagRow]) -> None:
     refs = [m for _, m in run.topics["/planner/reference"]]
     series = [(f"{STAGE_NAMES.get(st, st)} references",
-               Counter(METHOD_NAMES.get(m.method, str(m.method)) for m in refs if m.stage == st))
+               Counter(method_name(m.method) for m in refs if m.stage == st))
               for st in sorted({int(m.stage) for m in refs})]
     series.append(("final method per bag", Counter(b.final_method for b in bags if b.report)))
     names = sorted({k for _, c in series for k in c})
@@ -230,11 +231,17 @@ def _latency_panel(ax: Any, run: RunData) -> None:
 
 
 def _method_latency_panel(ax: Any, run: RunData) -> None:
-    by_method = (run.summary or {}).get("planner_latency_by_method_ms") or {}
-    ax.set_title("Planning latency per method")
-    ax.set_ylabel("planning latency [ms]")
+    summary = run.summary or {}
+    # planner_latency_by_method_ms: the name of the same figure in older summaries
+    by_method = (summary.get("planner_wall_latency_by_method_ms")
+                 or summary.get("planner_latency_by_method_ms") or {})
+    missed = [d for d in (summary.get("deadline_misses") or {}).get("missed", [])
+              if d.get("wall_latency_ms") is not None]
+    ax.set_title("Planner wall latency per method")
+    ax.set_ylabel("wall latency of the decision [ms]")
     if not by_method:
-        ax.text(0.5, 0.5, "not available\n(no summary.json with\nplanner_latency_by_method_ms)",
+        ax.text(0.5, 0.5, "not available\n(no summary.json with\n"
+                "planner_wall_latency_by_method_ms)",
                 ha="center", va="center", transform=ax.transAxes)
         return
     rng = np.random.default_rng(0)
@@ -245,6 +252,13 @@ def _method_latency_panel(ax: Any, run: RunData) -> None:
         ax.plot(k + rng.uniform(-0.15, 0.15, v.size), v, "o", ms=4, alpha=0.6, color=f"C{k}")
         ticks.append(f"{name.replace('_', '_' + chr(10), 1)}\nn {v.size}, p50 "
                      f"{np.median(v):.2g} ms\nmax {v.max():.2g} ms")
+    late = [(names.index(d["method"]), d["wall_latency_ms"]) for d in missed
+            if d.get("method") in names]
+    if late:
+        x, y = zip(*late, strict=True)
+        ax.plot(x, y, "x", ms=8, mew=1.5, color="red", zorder=3,
+                label=f"would have missed its real-time deadline ({len(late)})")
+        ax.legend(loc="upper right")
     ax.set_xticks(range(len(names)), ticks, fontsize=8)
     ax.set_xlim(-0.6, len(names) - 0.4)
     ax.margins(y=0.1)

@@ -30,13 +30,12 @@ from typing import Any
 
 import numpy as np
 
+from aostp_planner.verdicts import Cause, Verdict, method_name
 from baggage_cell_sim.bench import peers as P
 from baggage_cell_sim.bench.stats import fmt, summarize, timed
+from baggage_cell_sim.launcher import enum_name
 
 DATABASE_SCENARIOS = (2, 4, 5, 6, 7)
-_METHODS = {0: "ORDER0", 1: "ORDER1", 2: "SOLVE", 3: "FALLBACK_KEEP_PREVIOUS",
-            4: "FALLBACK_REFERENCE", 5: "NEIGHBOUR", 6: "APPROXIMATE_IN_SINGULARITY",
-            7: "CACHED_SOLVE"}
 
 
 @dataclass(frozen=True)
@@ -204,6 +203,9 @@ T_1 = 0.2
 #: After the planner reported the stage-0 reference, this long [s] for it to take PICKED (queued
 #: behind AT_PICKUP) before the estimate is published; the estimator publishes at t_1 - delta.
 PICKED_SETTLE_S = 0.02
+#: Wall time [s] to wait for the stage-1 PlannerVerdict after its reference arrived (the
+#: planner publishes both for one decision).
+VERDICT_WAIT_S = 0.5
 
 
 def _domain() -> int:
@@ -333,8 +335,7 @@ def _service_calls(s: Settings, domain: int) -> dict[str, Any]:
                 if res.success:
                     ok += 1
                     verified += bool(res.trajectory.verified)
-                    _count(methods, _METHODS.get(int(res.trajectory.method),
-                                                 str(res.trajectory.method)))
+                    _count(methods, method_name(res.trajectory.method))
                 else:
                     _count(messages, res.message[:120])
             return {"calls": len(times), "successes": ok, "verified": verified,
@@ -377,21 +378,19 @@ def _estimate_to_reference(s: Settings, domain: int) -> dict[str, Any]:
 
     This process acts as controller and estimator of a scenario-5 planner (wall clock):
     per bag AT_PICKUP (stamp now) and PICKED (t_0 = now + dwell, so t_0 + t_1 lies ahead),
-    the stage-0 reference (theta_0R) and its status are awaited, then (after
+    the stage-0 reference (theta_0R) and its PlannerVerdict are awaited, then (after
     ``PICKED_SETTLE_S``) an estimate inside DB 5's range is published and the stage-1
-    SplineTrajectory of that tag awaited; DROPPED ends the bag. One warm-up bag is not counted.
+    SplineTrajectory (or a NO_CORRECTION verdict) of that tag awaited; DROPPED ends the bag.
+    One warm-up bag is not counted. The planner's own wall latency of each stage-1 decision
+    (``PlannerVerdict.wall_latency_s``: estimate received -> decision) is reported next to the
+    round trip measured here.
     """
     from diagnostic_msgs.msg import DiagnosticArray
 
-    from aostp_msgs.msg import BagEvent, MassEstimate, PlannerStatus, SplineTrajectory
+    from aostp_msgs.msg import BagEvent, MassEstimate, PlannerVerdict, SplineTrajectory
     from aostp_planner import topics
     from aostp_planner.database.spec import default_grids
     from aostp_planner.planner_node import seconds_to_time, time_to_seconds
-    from aostp_planner.planner_service import (
-        VERDICT_NO_CORRECTION,
-        VERDICT_REFERENCE,
-        parse_status,
-    )
 
     scenario = 5
     axes = {a.name: a for a in default_grids()[scenario].axes}
@@ -399,8 +398,9 @@ def _estimate_to_reference(s: Settings, domain: int) -> dict[str, Any]:
     se_range = (axes["mass_sigma"].start, axes["mass_sigma"].stop)       # kg
     rng = np.random.default_rng(5)
     arrived: dict[tuple[str, int], tuple[float, Any]] = {}
-    no_correction: dict[str, str] = {}
+    no_correction: dict[str, str] = {}   # tag -> the verdict's cause and reason
     stage0_reported: set[str] = set()
+    decided_s: dict[str, float] = {}      # tag -> the planner's stage-1 wall latency, s
     warnings: dict[str, list[str]] = {}
     started = time.perf_counter()
     with _planner_process(scenario, domain, use_sim_time=False, pickup_dwell_s=PICKUP_DWELL_S,
@@ -413,13 +413,14 @@ def _estimate_to_reference(s: Settings, domain: int) -> dict[str, Any]:
         def on_reference(msg: Any) -> None:
             arrived.setdefault((msg.tag_number, int(msg.stage)), (time.perf_counter(), msg))
 
-        def on_status(msg: Any) -> None:
-            parsed = parse_status(msg.message)
-            if parsed is not None and parsed[1] == VERDICT_NO_CORRECTION:
-                no_correction.setdefault(parsed[0], parsed[2])
-            elif parsed is not None and parsed[1] == VERDICT_REFERENCE and \
-                    parsed[2].startswith("stage 0"):
-                stage0_reported.add(parsed[0])
+        def on_verdict(msg: Any) -> None:
+            if msg.stage == SplineTrajectory.STAGE_0 and msg.verdict == Verdict.REFERENCE:
+                stage0_reported.add(msg.tag_number)
+            elif msg.stage == SplineTrajectory.STAGE_1:
+                decided_s.setdefault(msg.tag_number, float(msg.wall_latency_s))
+                if msg.verdict == Verdict.NO_CORRECTION:
+                    no_correction.setdefault(msg.tag_number,
+                                             f"{enum_name(Cause, msg.cause)}: {msg.reason}")
 
         def on_diagnostics(msg: Any) -> None:
             for st in msg.status:
@@ -429,8 +430,8 @@ def _estimate_to_reference(s: Settings, domain: int) -> dict[str, Any]:
 
         node.create_subscription(SplineTrajectory, topics.REFERENCE, on_reference,
                                  topics.reference_qos())
-        node.create_subscription(PlannerStatus, topics.PLANNER_STATUS, on_status,
-                                 topics.planner_status_qos())
+        node.create_subscription(PlannerVerdict, topics.PLANNER_VERDICT, on_verdict,
+                                 topics.planner_verdict_qos())
         node.create_subscription(DiagnosticArray, topics.DIAGNOSTICS, on_diagnostics,
                                  topics.diagnostics_qos())
         if not _wait(executor, lambda: pub_event.get_subscription_count() > 0
@@ -479,12 +480,13 @@ def _estimate_to_reference(s: Settings, domain: int) -> dict[str, Any]:
                 if (tag, 1) not in arrived:
                     return {"failure": "planner: no correction",
                             "detail": f"tag {tag}: {no_correction[tag][:200]}"
-                            + "".join(f"; {w}" for w in warnings.get(tag, [])
-                                      if parse_status(w) is None)}
+                            + "".join(f"; {w}" for w in warnings.get(tag, []))}
                 when, msg = arrived[(tag, 1)]
                 start = time_to_seconds(msg.start_time)
+                _wait(executor, lambda: tag in decided_s, VERDICT_WAIT_S, proc)
                 return {"latency_s": when - t, "verified": bool(msg.verified),
-                        "method": _METHODS.get(int(msg.method), str(msg.method)),
+                        "method": method_name(msg.method),
+                        "planner_wall_latency_s": decided_s.get(tag),
                         "starts_at_t0_plus_t1": abs(start - (t_0 + T_1)) < 1e-3}
             finally:
                 event(tag, BagEvent.DROPPED, time.time())
@@ -492,6 +494,9 @@ def _estimate_to_reference(s: Settings, domain: int) -> dict[str, Any]:
         warm = bag("0550000000")
         results = [bag(f"0550{k:06d}") for k in range(1, s.estimate_bags + 1)]
     times = [r["latency_s"] for r in results if "latency_s" in r]
+    decided = [r["planner_wall_latency_s"] for r in results
+               if r.get("planner_wall_latency_s") is not None
+               and np.isfinite(r["planner_wall_latency_s"])]
     methods: dict[str, int] = {}
     failures: dict[str, int] = {}
     details: list[str] = []
@@ -510,12 +515,14 @@ def _estimate_to_reference(s: Settings, domain: int) -> dict[str, Any]:
         "latency": summarize(times),
         "p50_s": float(np.percentile(times, 50)) if times else None,
         "p99_s": float(np.percentile(times, 99)) if times else None,
+        "planner_wall_latency": summarize(decided),
         "warm_up": warm, "planner_ready_after_s": ready_s,
         "estimate_ranges_kg": {"mean": list(mean_range), "standard_error": list(se_range)},
         "note": ("wall time from publishing a MassEstimate (inside DB 5's range) to the "
                  "arrival of that tag's stage-1 SplineTrajectory, planner on the wall clock in "
                  f"another process; t_0 = AT_PICKUP + {PICKUP_DWELL_S:g} s, t_1 = {T_1:g} s; "
-                 "one warm-up bag not counted"),
+                 "one warm-up bag not counted; planner_wall_latency: the planner's own "
+                 "PlannerVerdict.wall_latency_s of the stage-1 decisions"),
     }
 
 
