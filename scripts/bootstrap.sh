@@ -160,8 +160,17 @@ fi
 planner="$ROOT/packages/aostp_planner/aostp_planner"
 solver_hash="$(hash_of "$STAMPS/pkgs" "$planner"/config/*.yaml "$planner"/problem.py \
     "$planner"/spline.py "$planner"/model/dynamics.py "$planner"/solver_cache.py)"
+# The stamp says the step once succeeded; the libraries live outside build/ (AOSTP_CACHE_DIR or
+# ~/.cache/aostp), so also rebuild when the solver of the current definition is not there
+# (cache wiped, another AOSTP_CACHE_DIR). The check imports no CasADi: about 0.2 s.
+solver_why=""
 if ! up_to_date solver "$solver_hash"; then
-    say "compiling the AOSTP solver (once per problem definition, about 1-2 minutes)"
+    solver_why="once per problem definition"
+elif ! "$VPY" -m aostp_planner.solver_cache --check >/dev/null 2>&1; then
+    solver_why="missing from ${AOSTP_CACHE_DIR:-~/.cache/aostp}"
+fi
+if [[ -n "$solver_why" ]]; then
+    say "compiling the AOSTP solver ($solver_why; about 1-2 minutes)"
     log="$BUILD/solver.log"
     : >"$log"
     run_logged "$log" "compiling the AOSTP solver" "$VENV/bin/python" -m aostp_planner.solver_cache

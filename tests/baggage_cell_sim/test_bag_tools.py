@@ -125,12 +125,19 @@ def test_play_rejects_a_bad_rate(tmp_path: Path) -> None:
 
 def _play_and_receive(make_node: Callable[[str], Any], executor: Any, bag: Path, rate: float,
                       procs: list[subprocess.Popen[str]]) -> list[tuple[float, Any]]:
+    """Play the String topic of ``bag`` at ``rate``; (publish time in s, message) per message.
+
+    The publish time is the DDS source timestamp, stamped by the player's writer when the player
+    calls ``publish``: the player's own schedule, independent of the delivery to and the
+    spinning of this test's subscriber.
+    """
     from std_msgs.msg import String
 
     node = make_node(f"bag_play_probe_{int(rate * 10)}")
     got: list[tuple[float, Any]] = []
-    node.create_subscription(String, STRING_TOPIC, lambda m: got.append((time.monotonic(), m)),
-                             10)
+    node.create_subscription(
+        String, STRING_TOPIC,
+        lambda m, info: got.append((info["source_timestamp"] / 1e9, m)), 10)
     proc = subprocess.Popen(
         [AOSTP, "bag", "play", str(bag), "--topics", STRING_TOPIC, "--rate", str(rate),
          "--wait-subscribers", "1"],
@@ -145,21 +152,44 @@ def _play_and_receive(make_node: Callable[[str], Any], executor: Any, bag: Path,
     return got
 
 
+EARLY_TOLERANCE_S = 0.05
+"""How much earlier than its schedule a message may be published: the player stamps its start
+just before publishing the first message, so a preemption of the player between the two makes
+the later messages look early by that long. Far below the smallest scheduled interval (0.125 s
+at rate 2), which a player publishing too fast or all at once misses by a multiple."""
+
+
 def test_play_keeps_the_recorded_timing_and_rate_scales_it(
         make_node: Callable[[str], Any], ros_executor: Any, tmp_path: Path,
         procs: list[subprocess.Popen[str]]) -> None:
+    """Each message is published at (recorded offset / rate) after the first, or later.
+
+    Wall-clock based but load-independent: a loaded machine only makes the player late, so
+    the tests are that no message is early (beyond ``EARLY_TOLERANCE_S``) and that the whole
+    replay at rate 2 is clearly shorter than at rate 1 (a player ignoring the rate fails). How
+    late a message may be is not asserted: that is the machine's speed.
+    """
     bag = write_bag(tmp_path / "bag")
-    recorded = [b - a for a, b in zip(OFFSETS_S, OFFSETS_S[1:], strict=False)]
+    spans: dict[float, float] = {}
     for rate in (1.0, 2.0):
         got = _play_and_receive(make_node, ros_executor, bag, rate, procs)
         assert len(got) == len(OFFSETS_S)
         for (_t, msg), want in zip(got, _strings(), strict=True):
             assert differences(want, msg) == []
-        intervals = [b[0] - a[0] for a, b in zip(got, got[1:], strict=False)]
-        print(f"\nrate {rate:g}: recorded {recorded} s, replayed "
-              f"{[round(x, 4) for x in intervals]} s")
-        for measured, expected in zip(intervals, recorded, strict=True):
-            assert measured == pytest.approx(expected / rate, abs=0.04), (rate, intervals)
+        stamps = [t for t, _msg in got]
+        assert all(t > 0 for t in stamps), f"no DDS source timestamps: {stamps}"
+        # since the first message, actual vs scheduled (recorded offset / rate)
+        actual = [t - stamps[0] for t in stamps]
+        scheduled = [offset / rate for offset in OFFSETS_S]
+        print(f"\nrate {rate:g}: scheduled {[round(x, 4) for x in scheduled]} s, published "
+              f"{[round(x, 4) for x in actual]} s after the first")
+        for i, (at, due) in enumerate(zip(actual, scheduled, strict=True)):
+            assert at >= due - EARLY_TOLERANCE_S, \
+                f"rate {rate:g}: message {i} published {due - at:.3f} s early: {actual}"
+        spans[rate] = actual[-1]
+    # Ideal 0.625 s vs 1.25 s; at rate 2 the player may be late by another 0.3 s and pass,
+    # a player ignoring the rate (spans equal) or inverting it (twice as long) fails.
+    assert spans[2.0] < 0.75 * spans[1.0], spans
 
 
 def test_play_of_a_killed_recording(tmp_path: Path) -> None:

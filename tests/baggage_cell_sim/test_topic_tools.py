@@ -11,6 +11,7 @@ import re
 import subprocess
 import sys
 import threading
+import time
 from collections.abc import Callable, Iterator
 from pathlib import Path
 from typing import Any
@@ -28,8 +29,13 @@ TAG = "0220123456"
 
 
 @pytest.fixture
-def publishers(make_node: Callable[[str], Any], ros_executor: Any) -> Iterator[None]:
-    """CycleReport at 5 Hz, a 50 Hz JointState stream and a latched String, spun in a thread."""
+def publishers(make_node: Callable[[str], Any], ros_executor: Any) -> Iterator[list[float]]:
+    """CycleReport at 5 Hz, a 50 Hz JointState stream and a latched String, spun in a thread.
+
+    Yields the list of the (monotonic) times at which the JointState messages were published:
+    a loaded machine publishes them less regularly or less often than 50 Hz, and ``hz`` must
+    report the rate actually published, not the nominal one.
+    """
     from rclpy.qos import DurabilityPolicy, QoSProfile
     from sensor_msgs.msg import JointState
     from std_msgs.msg import String
@@ -47,7 +53,13 @@ def publishers(make_node: Callable[[str], Any], ros_executor: Any) -> Iterator[N
     report.anomalies = ["none: just a test"]
     joint = JointState(name=["j1", "j2", "j3"], position=[0.0, 1.0, 2.0])
     node.create_timer(0.2, lambda: cycle_pub.publish(report))
-    node.create_timer(0.02, lambda: fast_pub.publish(joint))
+    fast_sent: list[float] = []
+
+    def publish_fast() -> None:
+        fast_sent.append(time.monotonic())
+        fast_pub.publish(joint)
+
+    node.create_timer(0.02, publish_fast)
     stop = threading.Event()
 
     def spin() -> None:
@@ -57,7 +69,7 @@ def publishers(make_node: Callable[[str], Any], ros_executor: Any) -> Iterator[N
     thread = threading.Thread(target=spin, name="probe-spin")
     thread.start()
     try:
-        yield
+        yield fast_sent
     finally:
         stop.set()
         thread.join(timeout=5)
@@ -70,16 +82,40 @@ def _start(procs: list[subprocess.Popen[str]], *args: str) -> subprocess.Popen[s
     return proc
 
 
-def test_list_echo_hz(publishers: None, procs: list[subprocess.Popen[str]]) -> None:
+HZ_WINDOW = 100
+HZ_TOLERANCE = 0.15
+"""Relative tolerance of ``hz``'s rate against the published one. ``hz`` times the reception,
+this test the publication; they differ by the delivery latency of the window's first and last
+message: over a 100-message window (about 2 s at 50 Hz) 15 % allows a 0.3 s difference, e.g. a
+receiving process not scheduled for that long. A rate off by a factor still fails."""
+
+
+def _published_rates(sent: list[float], window: int, start: float, end: float) -> list[float]:
+    """Rates over every ``window`` consecutive publications within [start, end]."""
+    inside = [t for t in sent if start <= t <= end]
+    return [(window - 1) / (b - a)
+            for a, b in zip(inside, inside[window - 1:], strict=False) if b > a]
+
+
+def test_published_rates_of_the_windows() -> None:
+    sent = [0.0, 0.1, 0.2, 0.4, 0.6, 5.0]
+    assert _published_rates(sent, 3, 0.0, 1.0) == pytest.approx([10.0, 2 / 0.3, 5.0])
+    assert _published_rates(sent, 3, 0.15, 10.0) == pytest.approx([5.0, 2 / 4.6])
+    assert _published_rates(sent, 10, 0.0, 10.0) == []
+
+
+def test_list_echo_hz(publishers: list[float], procs: list[subprocess.Popen[str]]) -> None:
     lst = _start(procs, "list", "-t", "--spin-time", "3")
     echo = _start(procs, "echo", CYCLE_TOPIC, "--once", "--timeout", "15")
     latched = _start(procs, "echo", LATCHED_TOPIC, "--count", "1", "--timeout", "15")
-    hz = _start(procs, "hz", FAST_TOPIC, "--window", "100", "--timeout", "6")
+    hz_start = time.monotonic()
+    hz = _start(procs, "hz", FAST_TOPIC, "--window", str(HZ_WINDOW), "--timeout", "6")
     results = {}
     for name, proc in (("list", lst), ("echo", echo), ("latched", latched), ("hz", hz)):
         out, err = proc.communicate(timeout=30)
         assert proc.returncode == 0, f"{name}: {err}"
         results[name] = out
+    hz_end = time.monotonic()
 
     assert f"{CYCLE_TOPIC} [aostp_msgs/msg/CycleReport]" in results["list"].splitlines()
     assert f"{FAST_TOPIC} [sensor_msgs/msg/JointState]" in results["list"].splitlines()
@@ -93,11 +129,24 @@ def test_list_echo_hz(publishers: None, procs: list[subprocess.Popen[str]]) -> N
     assert "header:\n  stamp:\n    sec: 0\n    nanosec: 0\n  frame_id: ''" in text
     assert "data: latched hello" in results["latched"]
 
-    rates = [float(m) for m in re.findall(r"average rate: ([0-9.]+)", results["hz"])]
-    assert rates, results["hz"]
-    assert rates[-1] == pytest.approx(50.0, rel=0.10), results["hz"]
-    window = re.findall(r"window: (\d+)", results["hz"])[-1]
-    assert int(window) == 100
+    # hz's last report covers the last HZ_WINDOW messages it received; which ones exactly is
+    # not known here, but they are HZ_WINDOW consecutive ones published while hz ran. Their
+    # published rate is the truth (50 Hz on an idle machine, less or less regular on a busy
+    # one), so the report must lie within the range of those windows' rates (+- tolerance).
+    reports = re.findall(r"average rate: ([0-9.]+)\n\tmin: ([0-9.]+)s max: ([0-9.]+)s "
+                         r"std dev: ([0-9.]+)s window: (\d+)", results["hz"])
+    assert reports, results["hz"]
+    rate, lo, hi, _std, window = reports[-1]
+    assert int(window) == HZ_WINDOW, results["hz"]
+    # the mean interval lies between the shortest and the longest one (printed to 1 ms)
+    assert float(lo) - 0.0005 <= 1 / float(rate) <= float(hi) + 0.0005, results["hz"]
+    published = _published_rates(publishers, HZ_WINDOW, hz_start, hz_end)
+    assert published, f"fewer than {HZ_WINDOW} messages published while hz ran"
+    low, high = min(published), max(published)
+    print(f"\nhz reported {float(rate):.3f} Hz; published {low:.3f}..{high:.3f} Hz over "
+          f"{len(published)} windows of {HZ_WINDOW} messages")
+    assert low * (1 - HZ_TOLERANCE) <= float(rate) <= high * (1 + HZ_TOLERANCE), \
+        (results["hz"], low, high)
 
 
 def test_echo_times_out_without_publisher(ros_context: Any) -> None:

@@ -92,8 +92,11 @@ from aostp_planner.verdicts import (
 from baggage_cell_sim.processes import child_env
 
 FAULT_ROLES = ("checkin", "estimator", "vision")
-#: Scenarios whose bag data are known long before loading (Table 2.1: "known early").
-EARLY_KNOWLEDGE = (1, 3)
+#: Scenarios whose bag data are known long before loading (Table 2.1: "known early"), and
+#: scenario 4, whose running flight statistics come from the same check-in data: the planner
+#: has read (scenario 1: planned) every BSM of the flight before the first bag, so what it
+#: knows at a pick-up does not depend on how fast the nodes started (docs/lockstep.md).
+EARLY_KNOWLEDGE = (1, 3, 4)
 KILLABLE = ("planner", "estimator", "vision")
 RESPAWNABLE = ("planner", "estimator", "vision", "recorder")
 #: ``SplineTrajectory.STAGE_0`` / ``STAGE_1`` (packages/aostp_msgs_py/msg/SplineTrajectory.msg).
@@ -766,10 +769,13 @@ class CellLauncher:
                 if role == "recorder":
                     self._spin(executor, 1.5, lambda: False)
                 if role == "checkin" and o.scenario in EARLY_KNOWLEDGE:
-                    # Scenarios 1 and 3 know the flight early (Table 2.1): the planner gets
-                    # the BSMs planned before the first bag reaches the pickup.
-                    self._spin(executor, 30.0 + 5.0 * o.bags,
-                               lambda: self.monitor.bsms_planned >= o.bags)
+                    # the planner gets the BSMs planned (read) before the first bag
+                    # reaches the pickup; a solve takes a few seconds on a busy machine
+                    if not self._spin(executor, 60.0 + 30.0 * o.bags,
+                                      lambda: self.monitor.bsms_planned >= o.bags):
+                        print(f"cell: warning: the planner planned {self.monitor.bsms_planned} "
+                              f"of {o.bags} BSMs before the first bag", file=sys.stderr,
+                              flush=True)
                 if role == "planner":
                     ok = self._spin(executor, 90.0, lambda c=child: self.monitor.planner_ready
                                     or c.proc.poll() is not None)
