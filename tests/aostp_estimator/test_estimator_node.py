@@ -1,9 +1,12 @@
 """Estimator node: mass estimate at t_1 - delta from simulated joint states (the controller's
-own runtime, measured states), NaN samples ignored; flight statistics published on change."""
+own runtime, measured states), NaN samples ignored; flight statistics published on change;
+readiness on /cell/node_ready; re-sent events answered idempotently (docs/lockstep.md); the
+``late`` fault's stamp."""
 
 from __future__ import annotations
 
 import math
+from functools import lru_cache
 
 import pytest
 from cell_probes import solved_stage0
@@ -14,9 +17,12 @@ pytest.importorskip("rclpy")
 from aostp_planner import topics  # noqa: E402
 
 TAG = "0220000011"
+OTHER_TAG = "0220000012"
 TRUE_MASS = 10.5
+NODE_NAME = "aostp_estimator"
 
 
+@lru_cache(maxsize=1)
 def _simulated_motion():
     """PICKED time and the joint samples of the first 0.25 s of a motion (CellRuntime)."""
     from cell_probes import reference_msg
@@ -42,6 +48,54 @@ def _simulated_motion():
                 t0 = e.t
         samples += new
     return t0, [s for s in samples if s.t >= t0 - 0.05]
+
+
+def _start(make_node, ros_context, ros_executor, **params):
+    """Probe (estimates, joint-state and event publishers) and a matched estimator node."""
+    from rclpy.parameter import Parameter
+    from sensor_msgs.msg import JointState
+
+    from aostp_estimator.estimator_node import EstimatorNode
+    from aostp_msgs.msg import BagEvent, MassEstimate
+
+    probe = make_node("estimator_probe")
+    got: list = []
+    probe.create_subscription(MassEstimate, topics.MASS_ESTIMATE, got.append,
+                              topics.mass_estimate_qos())
+    js = probe.create_publisher(JointState, topics.JOINT_STATES, topics.joint_states_qos())
+    ev = probe.create_publisher(BagEvent, topics.BAG_EVENT, topics.bag_event_qos())
+    node = EstimatorNode(context=ros_context,
+                         parameter_overrides=[Parameter(k, value=v) for k, v in params.items()])
+    ros_executor.add_node(node)
+    assert spin_until(ros_executor, lambda: js.get_subscription_count() > 0
+                      and ev.get_subscription_count() > 0, 5.0)
+    return node, got, js, ev
+
+
+def _event(ev, tag: str, code: int, t: float) -> None:
+    from cell_probes import to_time
+
+    from aostp_msgs.msg import BagEvent
+
+    ev.publish(BagEvent(tag_number=tag, event=code, stamp=to_time(t)))
+
+
+def _publish_samples(executor, js, samples) -> None:
+    """The samples as JointStates, stamped with their sim time; spins between them."""
+    from cell_probes import to_time
+    from sensor_msgs.msg import JointState
+
+    for s in samples:
+        msg = JointState(name=list(topics.JOINT_NAMES), position=s.q.tolist(),
+                         velocity=s.qd.tolist(), effort=s.tau.tolist())
+        msg.header.stamp = to_time(s.t)
+        js.publish(msg)
+        for _ in range(3):
+            executor.spin_once(timeout_sec=0.0)
+
+
+def _seconds(stamp) -> float:
+    return stamp.sec + 1e-9 * stamp.nanosec
 
 
 def test_mass_estimate_at_t1(make_node, ros_context, ros_executor):
@@ -130,3 +184,96 @@ def test_bad_window_refused(ros_context):
     with pytest.raises(ParameterError, match="window_samples"):
         EstimatorNode(context=ros_context,
                       parameter_overrides=[Parameter("window_samples", value=10)])
+
+
+def test_readiness_starting_until_inputs_matched(make_node, ros_context, ros_executor):
+    from sensor_msgs.msg import JointState
+
+    from aostp_estimator.estimator_node import EstimatorNode
+    from aostp_msgs.msg import BagEvent, NodeReady
+
+    probe = make_node("estimator_ready_probe")
+    heard: list = []
+    probe.create_subscription(NodeReady, topics.NODE_READY, heard.append,
+                              topics.node_ready_reader_qos())
+    node = EstimatorNode(context=ros_context)
+    ros_executor.add_node(node)
+    try:
+        def mine() -> list:
+            return [m for m in heard if m.node_name == NODE_NAME]
+
+        assert spin_until(ros_executor, lambda: mine(), 10.0)
+        first = mine()[0]
+        assert first.state == NodeReady.STARTING
+        assert topics.JOINT_STATES in first.reason and topics.BAG_EVENT in first.reason
+        probe.create_publisher(BagEvent, topics.BAG_EVENT, topics.bag_event_qos())
+        assert spin_until(ros_executor, lambda: any(
+            m.state == NodeReady.STARTING and topics.BAG_EVENT not in m.reason for m in mine()),
+            10.0)                                # only the joint states are still missing
+        assert all(topics.JOINT_STATES in m.reason for m in mine()
+                   if m.state == NodeReady.STARTING)
+        probe.create_publisher(JointState, topics.JOINT_STATES, topics.joint_states_qos())
+        assert spin_until(ros_executor, lambda: mine()[-1].state == NodeReady.READY, 10.0)
+        assert mine()[-1].reason == "" and node.announcer.ready
+        assert {m.instance_id for m in mine()} == {node.announcer.instance_id}
+        node.destroy_node()
+        assert spin_until(ros_executor, lambda: mine()[-1].state == NodeReady.STOPPING, 10.0)
+        assert mine()[-1].instance_id == node.announcer.instance_id
+    finally:
+        node.destroy_node()
+
+
+def test_resent_picked_answered_with_the_same_estimate(make_node, ros_context, ros_executor):
+    from aostp_msgs.msg import BagEvent
+
+    t0, samples = _simulated_motion()
+    node, got, js, ev = _start(make_node, ros_context, ros_executor)
+    resets: list[int] = []
+    reset = node.estimator.reset
+    node.estimator.reset = lambda: (resets.append(1), reset())[1]
+    try:
+        _event(ev, TAG, BagEvent.AT_PICKUP, t0 - 1.25)
+        _event(ev, TAG, BagEvent.PICKED, t0)
+        assert spin_until(ros_executor, lambda: node.t0 is not None, 5.0)
+        half = len(samples) // 2
+        _publish_samples(ros_executor, js, samples[:half])
+        _event(ev, TAG, BagEvent.AT_PICKUP, t0 - 1.25)     # re-sent while estimating
+        _event(ev, TAG, BagEvent.PICKED, t0)
+        _publish_samples(ros_executor, js, samples[half:])
+        assert spin_until(ros_executor, lambda: got, 5.0)
+        first = got[0]
+        assert first.tag_number == TAG and first.valid
+        _event(ev, TAG, BagEvent.PICKED, t0)                 # re-sent after the estimate
+        assert spin_until(ros_executor, lambda: len(got) >= 2, 5.0)
+        # the cached message again (same mean, same header stamp), never a new estimate
+        assert all(m == first for m in got)
+        assert got[-1].mean_kg == first.mean_kg and got[-1].header.stamp == first.header.stamp
+        assert len(resets) == 1                              # the first PICKED only
+        assert node.at_pickup == 1                           # one tag, one bag
+    finally:
+        node.destroy_node()
+
+
+def test_late_fault_stamped_after_t1_published_when_due(make_node, ros_context, ros_executor):
+    from aostp_estimator.estimator_node import LATE_BY_S
+    from aostp_msgs.msg import BagEvent
+
+    t0, samples = _simulated_motion()
+    # bag 2 is late; bag 1's AT_PICKUP is re-sent (one bag, counted once)
+    node, got, js, ev = _start(make_node, ros_context, ros_executor, faults="2:late")
+    try:
+        _event(ev, OTHER_TAG, BagEvent.AT_PICKUP, t0 - 30.0)
+        _event(ev, OTHER_TAG, BagEvent.AT_PICKUP, t0 - 30.0)
+        _event(ev, TAG, BagEvent.AT_PICKUP, t0 - 1.25)
+        _event(ev, TAG, BagEvent.PICKED, t0)
+        assert spin_until(ros_executor, lambda: node.t0 is not None, 5.0)
+        assert node.fault == "late"
+        # lockstep sim time: no joint state at or after t_1 before the planner has decided
+        _publish_samples(ros_executor, js, [s for s in samples if s.t < t0 + node.t_1 - 1e-6])
+        assert spin_until(ros_executor, lambda: got, 5.0)
+        est = got[0]
+        assert est.tag_number == TAG and est.valid
+        assert abs(_seconds(est.header.stamp) - (t0 + node.t_1 + LATE_BY_S)) < 1e-6
+        assert abs(_seconds(est.estimate_time) - (t0 + node.t_1)) < 1e-6
+    finally:
+        node.destroy_node()

@@ -1,5 +1,6 @@
 """Check-in node: generated flights (weights per scenario), BSM files with malformed messages,
-bag truth, and refused parameters - real DDS, in-process executor with a probe node."""
+bag truth, readiness, and refused parameters - real DDS, in-process executor with a probe
+node."""
 
 from __future__ import annotations
 
@@ -18,6 +19,7 @@ from aostp_planner import topics  # noqa: E402
 DATA = Path(__file__).resolve().parent / "data" / "malformed"
 SAMPLE = (Path(__file__).resolve().parents[2] / "packages" / "baggage_cell_sim"
           / "baggage_cell_sim" / "data" / "sample_flight.bsm")
+NODE_NAME = "aostp_checkin"
 
 
 def _probe(make_node):
@@ -92,6 +94,41 @@ def test_bsm_file_with_malformed_messages(make_node, ros_context, ros_executor, 
         assert any("element .N/" in r for r in reasons) and any(".F/" in r for r in reasons)
         # a bag whose tag can be read gets a truth (handled as weight unknown), one without not
         assert spin_until(ros_executor, lambda: len(got["truth"]) == 6, 5.0)
+    finally:
+        node.destroy_node()
+
+
+def _ready_probe(make_node) -> list:
+    """NodeReady messages heard by a probe (reader QoS of the cell)."""
+    from aostp_msgs.msg import NodeReady
+
+    heard: list = []
+    make_node("checkin_ready_probe").create_subscription(
+        NodeReady, topics.NODE_READY, heard.append, topics.node_ready_reader_qos())
+    return heard
+
+
+@pytest.mark.parametrize("interval_s", [0.0, 30.0])
+def test_ready_once_published_or_paced(make_node, ros_context, ros_executor, interval_s):
+    from aostp_msgs.msg import NodeReady
+
+    heard = _ready_probe(make_node)
+    node = _start(ros_context, ros_executor, scenario=5, bags=4, seed=1, interval_s=interval_s)
+
+    def mine() -> list:
+        return [m for m in heard if m.node_name == NODE_NAME]
+
+    try:
+        # the latest announcement (transient local) and one heartbeat after it: READY both
+        assert spin_until(ros_executor, lambda: len(mine()) >= 2, 10.0)
+        assert all(m.state == NodeReady.READY and m.reason == "" for m in mine())
+        assert {m.instance_id for m in mine()} == {node.announcer.instance_id}
+        assert node.done is (interval_s == 0.0)     # paced: READY before its BSMs are out
+        if interval_s == 0.0:
+            # all BSMs go out in __init__, before the first announcement; the check itself
+            node.sent = 0
+            assert "0 of 4" in node._readiness()
+            node.sent = 4
     finally:
         node.destroy_node()
 

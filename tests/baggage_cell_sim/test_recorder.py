@@ -4,7 +4,8 @@ The publisher is an in-process node of the test; the recorder is ``python -m
 baggage_cell_sim.recorder_node`` in a child process. The bag is read with the ``mcap`` library
 (``make_reader`` + ``mcap_ros2``'s ``DecoderFactory``) and with ``rosbags`` (an independent
 rosbag2 implementation), never with the recorder's own reader, except where that reader is the
-thing tested (the truncated-file cases at the end).
+thing tested (the truncated-file cases at the end). Its readiness (/cell/node_ready) is tested
+in-process, with discovery run by the test.
 """
 
 from __future__ import annotations
@@ -260,6 +261,48 @@ def test_sigkill_leaves_a_file_readable_up_to_its_last_chunk(
           f"{info.chunk_count} complete chunk(s), {len(stamps)} messages readable, "
           f"{lost} lost (open chunk + in flight); metadata.yaml says {meta['message_count']}")
     assert lost <= 0.4 * 200 + 20  # at most ~one flush period (0.2 s at 200 Hz) plus slack
+
+
+def test_ready_once_every_cell_topic_with_a_publisher_is_subscribed(
+        make_node: Callable[[str], Any], ros_context: Any, ros_executor: Any,
+        tmp_path: Path) -> None:
+    from rclpy.parameter import Parameter
+
+    from aostp_msgs.msg import CycleReport, NodeReady
+    from aostp_planner import topics
+    from baggage_cell_sim.recorder_node import NODE_NAME, Recorder
+
+    probe = make_node("recorder_ready_probe")
+    heard: list[Any] = []
+    probe.create_subscription(NodeReady, topics.NODE_READY, heard.append,
+                              topics.node_ready_reader_qos())
+    # discovery only when the test calls it (once in __init__, before its own announcer)
+    recorder = Recorder(context=ros_context, parameter_overrides=[
+        Parameter("output", value=str(tmp_path / "ready")),
+        Parameter("discovery_period", value=3600.0)])
+    ros_executor.add_node(recorder)
+
+    def mine() -> list[Any]:
+        return [m for m in heard if m.node_name == NODE_NAME]
+
+    def latest(state: int, text: str) -> bool:
+        return bool(mine()) and mine()[-1].state == state and text in mine()[-1].reason
+
+    try:
+        # its own /cell/node_ready publisher appeared after the first discovery
+        assert spin_until(ros_executor, lambda: latest(NodeReady.STARTING, topics.NODE_READY),
+                          10.0)
+        recorder.discover()
+        assert spin_until(ros_executor, lambda: latest(NodeReady.READY, ""), 10.0)
+        probe.create_publisher(CycleReport, topics.CYCLE_REPORT, topics.cycle_report_qos())
+        assert spin_until(ros_executor, lambda: latest(NodeReady.STARTING, topics.CYCLE_REPORT),
+                          10.0)                  # a new cell topic, not yet subscribed
+        recorder.discover()
+        assert spin_until(ros_executor, lambda: latest(NodeReady.READY, ""), 10.0)
+        assert {topics.NODE_READY, topics.CYCLE_REPORT} <= set(recorder.recorded_topics)
+        assert {m.instance_id for m in mine()} == {recorder.announcer.instance_id}
+    finally:
+        recorder.destroy_node()
 
 
 def _clean_stale_shm() -> None:

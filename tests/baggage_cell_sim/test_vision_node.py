@@ -1,4 +1,5 @@
-"""Vision node: corrections before the motion (scenario 7), mid-motion (scenario 6), faults."""
+"""Vision node: corrections before the motion (scenario 7), mid-motion (scenario 6), faults,
+readiness on /cell/node_ready, re-sent events answered idempotently (docs/lockstep.md)."""
 
 from __future__ import annotations
 
@@ -16,6 +17,10 @@ from aostp_planner.config import default_config  # noqa: E402
 from aostp_planner.model.kinematics import tcp_position  # noqa: E402
 
 TAG = "0220000042"
+TAG_2 = "0220000043"
+TAG_3 = "0220000044"
+BOX_RAD = (0.005, 0.005, 0.005)
+NODE_NAME = "aostp_vision"
 
 
 def _setup(make_node, ros_context, ros_executor, **params):
@@ -34,8 +39,8 @@ def _setup(make_node, ros_context, ros_executor, **params):
     ros_executor.add_node(node)
     assert spin_until(ros_executor, lambda: pub.get_subscription_count() > 0, 5.0)
 
-    def event(code: int) -> None:
-        msg = BagEvent(tag_number=TAG, event=code)
+    def event(code: int, tag: str = TAG) -> None:
+        msg = BagEvent(tag_number=tag, event=code)
         msg.stamp = node.get_clock().now().to_msg()
         pub.publish(msg)
 
@@ -95,3 +100,82 @@ def test_bad_box_refused(ros_context):
     with pytest.raises(ParameterError, match="box_rad"):
         VisionNode(context=ros_context, parameter_overrides=[
             Parameter("box_rad", value=[0.005, 0.005])])
+
+
+def _draws(seed: int, n: int) -> list:
+    """The joint targets of the first ``n`` corrections of a model seeded ``seed`` (a run in
+    which every bag's event came once)."""
+    from baggage_cell_sim.vision import VisionModel
+
+    model = VisionModel(default_config(), BOX_RAD, seed)
+    return [model.next().joint_target for _ in range(n)]
+
+
+def test_readiness_starting_until_bag_events_matched(make_node, ros_context, ros_executor):
+    from aostp_msgs.msg import BagEvent, NodeReady
+    from baggage_cell_sim.vision_node import VisionNode
+
+    probe = make_node("vision_ready_probe")
+    heard: list = []
+    probe.create_subscription(NodeReady, topics.NODE_READY, heard.append,
+                              topics.node_ready_reader_qos())
+    node = VisionNode(context=ros_context)
+    ros_executor.add_node(node)
+
+    def mine() -> list:
+        return [m for m in heard if m.node_name == NODE_NAME]
+
+    try:
+        assert spin_until(ros_executor, lambda: mine(), 10.0)
+        assert mine()[0].state == NodeReady.STARTING and topics.BAG_EVENT in mine()[0].reason
+        probe.create_publisher(BagEvent, topics.BAG_EVENT, topics.bag_event_qos())
+        assert spin_until(ros_executor, lambda: mine()[-1].state == NodeReady.READY, 10.0)
+        assert mine()[-1].reason == ""
+        assert {m.instance_id for m in mine()} == {node.announcer.instance_id}
+    finally:
+        node.destroy_node()
+
+
+def test_scenario_7_resent_at_pickup_same_correction_no_new_draw(make_node, ros_context,
+                                                                 ros_executor):
+    node, got, event = _setup(make_node, ros_context, ros_executor, scenario=7, seed=5,
+                              faults="3:nan")
+    try:
+        event(0, TAG)
+        assert spin_until(ros_executor, lambda: len(got) == 1, 5.0)
+        event(0, TAG)                            # re-sent by the controller while it waits
+        event(0, TAG_2)
+        event(0, TAG_3)                          # bag 3 (the re-send is no bag): the NaN fault
+        assert spin_until(ros_executor, lambda: len(got) == 4, 5.0)
+        assert [c.tag_number for c in got] == [TAG, TAG, TAG_2, TAG_3]
+        assert got[1] == got[0]                  # the cached message, stamp included
+        first, second = _draws(5, 2)
+        assert not np.allclose(first, second)
+        assert np.allclose(got[0].joint_target, first, rtol=0.0, atol=1e-12)
+        assert np.allclose(got[2].joint_target, second, rtol=0.0, atol=1e-12)
+        assert got[2].reachable and not got[3].reachable and "finite" in got[3].reason
+    finally:
+        node.destroy_node()
+
+
+def test_scenario_6_resent_picked_pending_ignored_published_repeated(make_node, ros_context,
+                                                                     ros_executor):
+    node, got, event = _setup(make_node, ros_context, ros_executor, scenario=6, seed=3,
+                              offset_s=0.1)
+    try:
+        event(0, TAG)
+        event(1, TAG)
+        event(1, TAG)                            # re-sent while pending: ignored
+        assert spin_until(ros_executor, lambda: len(got) == 1, 5.0)
+        event(1, TAG)                            # re-sent after the correction: the same again
+        assert spin_until(ros_executor, lambda: len(got) == 2, 5.0)
+        event(0, TAG_2)
+        event(1, TAG_2)
+        assert spin_until(ros_executor, lambda: len(got) == 3, 5.0)
+        assert [c.tag_number for c in got] == [TAG, TAG, TAG_2]
+        assert got[1] == got[0]
+        first, second = _draws(3, 2)
+        assert np.allclose(got[0].joint_target, first, rtol=0.0, atol=1e-12)
+        assert np.allclose(got[2].joint_target, second, rtol=0.0, atol=1e-12)
+    finally:
+        node.destroy_node()

@@ -36,9 +36,12 @@ def test_bad_bsms_end_to_end(tmp_path: Path) -> None:
     assert f"reference for tag {malformed['tag']}" in log and "bsm rejected" in log
     # 2: manual handling, the arm never moved with it
     assert heavy["manual_handling"] and not heavy.get("protective_stop"), heavy
+    assert heavy["manual_cause"] == "OVER_LIMIT" and heavy["motion_time_s"] == 0.0, heavy
     assert "manual handling" in log and heavy["tag"] in log
     # 3: the controller's protective stop, reported; the cell goes on
     assert absurd["protective_stop"] and absurd["manual_handling"], absurd
+    assert absurd["manual_cause"] == "PROTECTIVE_STOP", absurd
+    assert summary["late_bags"] == []       # inputs called for these outcomes, not lateness
     assert any("protective stop" in a for a in absurd["anomalies"])
     assert summary["protective_stops"] == 1
     # 4: moved normally (the duplicate BSM for bag 3's tag was ignored)

@@ -10,11 +10,21 @@ estimator; NaN/inf samples are rejected by it and counted).
 a MassDistribution is published (transient local) at start-up (the prior) and whenever it
 moved by more than the threshold.
 
-Fault injection (tests, soak): ``faults`` = ``"BAG:KIND,..."`` (BAG counts AT_PICKUP events from
-1, i.e. the cell's bag number): ``nan`` / ``inf`` (mean), ``negative_se`` / ``huge_se``
-(standard error -0.1 / 1e6 kg), ``wrong_tag`` (another tag number), ``withhold`` (no estimate
-for that bag), ``late`` (published with a stamp after t_0 + t_1, once the first joint state >=
-t_0 + t_1 + 0.05 s is in).
+Repeated events are answered idempotently (docs/lockstep.md: while the clock waits, and when a
+new instance becomes READY, the controller re-sends the bag's AT_PICKUP with its original
+stamp): an AT_PICKUP is counted once per tag; a repeated PICKED for the tag being estimated does
+not reset the estimator, and one for a tag whose estimate was published re-publishes that same
+MassEstimate message (cached per tag; nothing for a withheld one).
+
+Readiness (/cell/node_ready, :class:`aostp_planner.readiness.ReadinessAnnouncer`): READY while
+/r3/joint_states and /cell/bag_event each have a matched publisher.
+
+Fault injection (tests, soak): ``faults`` = ``"BAG:KIND,..."`` (BAG counts the tags of AT_PICKUP
+events from 1, each tag once, i.e. the cell's bag number): ``nan`` / ``inf`` (mean),
+``negative_se`` / ``huge_se`` (standard error -0.1 / 1e6 kg), ``wrong_tag`` (another tag
+number), ``withhold`` (no estimate for that bag), ``late`` (published at the normal due time
+but with header stamp t_0 + t_1 + 0.05 s: the planner judges lateness by the stamp, and in
+lockstep sim time no joint state after t_1 comes before the planner has decided).
 """
 
 from __future__ import annotations
@@ -33,10 +43,11 @@ from aostp_estimator.mass_estimator import PayloadMassEstimator
 from aostp_msgs.msg import BagEvent, BaggageSourceMessage, MassDistribution, MassEstimate
 from aostp_planner import topics
 from aostp_planner.node_params import ParameterError, declare, declare_faults, run_node
+from aostp_planner.readiness import ReadinessAnnouncer, unmatched_inputs
 
 FAULT_KINDS = ("nan", "inf", "negative_se", "huge_se", "wrong_tag", "withhold", "late")
 LATE_BY_S = 0.05
-"""A ``late`` estimate is published this long after t_0 + t_1, s."""
+"""A ``late`` estimate is stamped this long after t_0 + t_1, s."""
 
 
 def _seconds(stamp) -> float:
@@ -74,6 +85,7 @@ class EstimatorNode(Node):
                                  f"got {self.delta}")
         self.faults = declare_faults(self, FAULT_KINDS)
         self.at_pickup = 0
+        self.pickup_tags: set[str] = set()
         self.fault_of: dict[str, str] = {}
         self.fault = ""
         self.estimator = PayloadMassEstimator(dataclasses.replace(me, window_samples=window))
@@ -83,6 +95,8 @@ class EstimatorNode(Node):
         self.tag = ""
         self.t0: float | None = None
         self.published = True
+        # per tag: the estimate published for it (None: withheld), re-sent on a repeated PICKED
+        self.answers: dict[str, MassEstimate | None] = {}
         self.rejected = 0
 
         self.pub_mass = self.create_publisher(MassEstimate, topics.MASS_ESTIMATE,
@@ -91,21 +105,32 @@ class EstimatorNode(Node):
                                                topics.flight_stats_qos())
         self.pub_diag = self.create_publisher(DiagnosticArray, topics.DIAGNOSTICS,
                                               topics.diagnostics_qos())
-        self.create_subscription(JointState, topics.JOINT_STATES, self._on_joint_state,
-                                 topics.joint_states_qos())
-        self.create_subscription(BagEvent, topics.BAG_EVENT, self._on_event,
-                                 topics.bag_event_qos())
+        inputs = {
+            topics.JOINT_STATES: self.create_subscription(
+                JointState, topics.JOINT_STATES, self._on_joint_state, topics.joint_states_qos()),
+            topics.BAG_EVENT: self.create_subscription(
+                BagEvent, topics.BAG_EVENT, self._on_event, topics.bag_event_qos()),
+        }
         self.create_subscription(BaggageSourceMessage, topics.BSM, self._on_bsm, topics.bsm_qos())
         self._publish_stats("category_prior")
+        self.announcer = ReadinessAnnouncer(self, lambda: unmatched_inputs(inputs))
 
     # -- (a) mass ---------------------------------------------------------------------------
     def _on_event(self, msg: BagEvent) -> None:
-        if msg.event == BagEvent.AT_PICKUP:
+        if msg.event == BagEvent.AT_PICKUP and msg.tag_number not in self.pickup_tags:
+            self.pickup_tags.add(msg.tag_number)       # a re-sent AT_PICKUP is no new bag
             self.at_pickup += 1
             if self.at_pickup in self.faults:
                 self.fault_of[msg.tag_number] = self.faults[self.at_pickup]
         if msg.event != BagEvent.PICKED:
             return
+        if msg.tag_number in self.answers:             # re-sent: the earlier answer again
+            answer = self.answers[msg.tag_number]
+            if answer is not None:
+                self.pub_mass.publish(answer)
+            return
+        if msg.tag_number == self.tag and self.t0 is not None:
+            return                                     # re-sent while estimating: no reset
         self.tag, self.t0, self.published = msg.tag_number, _seconds(msg.stamp), False
         self.fault = self.fault_of.pop(msg.tag_number, "")
         self.estimator.reset()
@@ -129,28 +154,36 @@ class EstimatorNode(Node):
             return
         self.estimator.update(t - self.t0, q, qd, tau)   # rejects NaN/inf and wrong shapes
         due = self.t0 + self.t_1 - self.delta
-        if self.fault == "late":
-            due = self.t0 + self.t_1 + LATE_BY_S
         if t >= due - 1e-9:
             if self.fault == "withhold":
                 self.published = True
+                self.answers[self.tag] = None
                 self._diagnose(DiagnosticStatus.WARN, f"fault injected: estimate for {self.tag} "
                                "withheld")
                 return
-            self._publish_estimate()
+            self._publish_estimate(t)
 
-    def _publish_estimate(self) -> None:
+    def _publish_estimate(self, t_sample: float) -> None:
+        """Publish the estimate triggered by the joint state stamped ``t_sample`` [s].
+
+        Stamp: in sim time the triggering sample's time, i.e. when a real estimator fed at
+        that rate would publish (the sim clock may already be ahead of it; the planner's
+        real-time budget t_0 + t_1 - stamp then is the estimator's lead ``delta``); on the
+        wall clock the time of publication.
+        """
         est = self.estimator.estimate()
         msg = MassEstimate(tag_number=self.tag, mean_kg=float(est.mean),
                            standard_error_kg=float(est.standard_error),
                            estimate_time=_to_time(self.t0 + self.t_1),
                            elapsed_since_t0_s=self.t_1, sample_count=est.samples,
                            valid=est.valid)
-        msg.header.stamp = self.get_clock().now().to_msg()
+        sim = self.get_parameter("use_sim_time").value
+        msg.header.stamp = _to_time(t_sample) if sim else self.get_clock().now().to_msg()
         if self.fault:
             self._inject(msg)
         self.pub_mass.publish(msg)
         self.published = True
+        self.answers[self.tag] = msg
         if not est.valid or est.rejected:
             self._diagnose(DiagnosticStatus.WARN if not est.valid else DiagnosticStatus.OK,
                            f"estimate for {self.tag}: {est.reason}, {est.rejected} samples "
@@ -197,6 +230,12 @@ class EstimatorNode(Node):
         array = DiagnosticArray(status=[status])
         array.header.stamp = self.get_clock().now().to_msg()
         self.pub_diag.publish(array)
+
+    def destroy_node(self) -> None:
+        """Say STOPPING (once, while the context is up), then destroy the node."""
+        if getattr(self, "announcer", None) is not None:
+            self.announcer.stopping()
+        super().destroy_node()
 
 
 def main(args: list[str] | None = None) -> None:

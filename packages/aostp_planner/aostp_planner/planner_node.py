@@ -47,7 +47,6 @@ out of range, a corrupt or mismatching database, or a missing one while ``requir
 
 from __future__ import annotations
 
-import contextlib
 import math
 import sys
 import time
@@ -836,9 +835,7 @@ def main(args: list[str] | None = None) -> int:
     finally:
         # a clean shutdown is announced; after SIGINT the context may be gone already, even
         # while ok() still said yes (rclpy's RCLError, a RuntimeError: context invalid)
-        with contextlib.suppress(RuntimeError):
-            if node.context.ok():
-                node.announcer.stopping()
+        node.announcer.stopping()
         executor.shutdown(timeout_sec=2.0)
         node.destroy_node()
         rclpy.try_shutdown()

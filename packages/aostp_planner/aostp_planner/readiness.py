@@ -151,7 +151,9 @@ class ReadinessAnnouncer:
     def stopping(self) -> None:
         """Say STOPPING (a clean shutdown is not a failure). After SIGINT the context may be
         gone already, even while ``ok()`` still said yes (rclpy raises RuntimeError): then
-        there is nobody to tell, and nothing is raised."""
+        there is nobody to tell, and nothing is raised. Said once."""
+        if self.state == NodeState.STOPPING:
+            return
         self.state, self.reason = NodeState.STOPPING, "shutting down"
         with contextlib.suppress(RuntimeError):
             if self.node.context.ok():

@@ -9,6 +9,10 @@ truncated normal when the BSM carries none). A malformed file message is reporte
 bag (and a truth) only if a 10-digit tag can be read from its .N/ element. Paced by
 ``interval_s`` on the node clock (sim time if use_sim_time), 0 = all at once.
 
+Readiness (/cell/node_ready, :class:`aostp_planner.readiness.ReadinessAnnouncer`): READY once
+every BSM of the flight has been published (with ``interval_s`` = 0 that is before the first
+announcement); with ``interval_s`` > 0 READY from the start, since it paces itself.
+
 Fault injection (tests, soak): ``faults`` = ``"BAG:KIND,..."`` changes the n-th generated bag:
 ``malformed`` (garbled .W/ element), ``truncated`` (text cut after .N/, no ENDBSM),
 ``non_ascii`` (garbage bytes in .P/), ``duplicate`` (an extra, valid BSM repeating the previous
@@ -31,6 +35,7 @@ from rclpy.node import Node
 from aostp_msgs.msg import BaggageSourceMessage, BagTruth
 from aostp_planner import topics
 from aostp_planner.node_params import ParameterError, declare, declare_faults, run_node
+from aostp_planner.readiness import ReadinessAnnouncer
 from baggage_cell_sim.bsm import encode_bsm, parse_bsm_stream
 from baggage_cell_sim.flights import (
     bsm_for_bag,
@@ -95,18 +100,26 @@ class CheckinNode(Node):
                     previous = bags[number - 2] if number > 1 else None
                     self.items.extend(self._faulty(b, kind, previous))
         self.sent = 0
-        if interval > 0.0:
+        self.paced = interval > 0.0
+        if self.paced:
             self.timer = self.create_timer(interval, self._publish_next)
         else:
             self.timer = None
             while not self.done:
                 self._publish_next()
         self.get_logger().info(f"{len(self.items)} BSMs, scenario {self.scenario}")
+        self.announcer = ReadinessAnnouncer(self, self._readiness)
 
     @property
     def done(self) -> bool:
         """True once every BSM was published."""
         return self.sent >= len(self.items)
+
+    def _readiness(self) -> str:
+        """'' when done or paced (``interval_s`` > 0), else what is still to be published."""
+        if self.done or self.paced:
+            return ""
+        return f"publishing BSMs ({self.sent} of {len(self.items)} sent)"
 
     # -- building the messages --------------------------------------------------------------------
     def _bag_msg(self, bag) -> BaggageSourceMessage:
@@ -219,6 +232,12 @@ class CheckinNode(Node):
         array = DiagnosticArray(status=[status])
         array.header.stamp = msg.header.stamp
         self.pub_diag.publish(array)
+
+    def destroy_node(self) -> None:
+        """Say STOPPING (once, while the context is up), then destroy the node."""
+        if getattr(self, "announcer", None) is not None:
+            self.announcer.stopping()
+        super().destroy_node()
 
 
 def main(args: list[str] | None = None) -> None:

@@ -10,6 +10,12 @@ version 9) is rewritten after each chunk flush and at the end, so it always matc
 that is on disk. SIGINT/SIGTERM finish the file (summary and footer); after SIGKILL the file is
 readable up to its last flushed chunk (see :mod:`baggage_cell_sim.mcap_format`).
 
+Readiness (/cell/node_ready, :class:`aostp_planner.readiness.ReadinessAnnouncer`): the recorder
+discovers topics as they appear, so READY means "every cell topic (:data:`CELL_TOPICS`, from
+:mod:`aostp_planner.topics`) that is wanted and has a publisher now is subscribed"; STARTING
+names those it has not subscribed yet (at most one discovery period) or cannot record. It says
+nothing about topics outside the cell's table, nor about messages already lost.
+
 ROS parameters (the command-line options override them): ``output`` (str), ``topics``
 (str[]; empty = all), ``exclude`` (str[], regular expressions matched against the full topic
 name), ``include_hidden`` (bool), ``discovery_period`` (s), ``flush_period`` (s),
@@ -42,6 +48,8 @@ from rclpy.qos import (
     ReliabilityPolicy,
 )
 
+from aostp_planner import topics
+from aostp_planner.readiness import ReadinessAnnouncer
 from baggage_cell_sim.mcap_format import (
     DEFAULT_CHUNK_SIZE,
     DEFAULT_FLUSH_PERIOD_S,
@@ -54,6 +62,12 @@ from baggage_cell_sim.mcap_format import (
 
 NODE_NAME = "aostp_recorder"
 """Default node name of the recorder."""
+CELL_TOPICS = (topics.BSM, topics.BAG_TRUTH, topics.BAG_EVENT, topics.FLIGHT_STATS,
+               topics.END_POSITION, topics.JOINT_STATES, topics.MASS_ESTIMATE, topics.REFERENCE,
+               topics.JOINT_TRAJECTORY, topics.PLANNER_STATUS, topics.PLANNER_VERDICT,
+               topics.NODE_READY, topics.CYCLE_REPORT, topics.CLOCK, topics.DIAGNOSTICS)
+"""The cell's topics (aostp_planner/topics.py; not the /planner/plan service) whose recording
+the recorder's readiness covers."""
 
 
 # --- QoS and type helpers (also used by aostp bag play / topic echo|hz) ----------------------
@@ -179,11 +193,13 @@ class Recorder(Node):
         self._use_sim_time = bool(self.get_parameter("use_sim_time").value)
         self._recorded: dict[str, Any] = {}
         self._skipped: set[str] = set()
+        self.announcer: ReadinessAnnouncer | None = None
         self._write_metadata()
         self.get_logger().info(f"recording to {self.output_dir}")
         self.create_timer(discovery_period, self.discover)
         self.create_timer(flush_period, self.flush)
         self.discover()
+        self.announcer = ReadinessAnnouncer(self, self._readiness)
 
     def _string_array(self, name: str) -> list[str]:
         try:
@@ -207,8 +223,28 @@ class Recorder(Node):
         """The topics subscribed so far."""
         return sorted(self._recorded)
 
+    def _readiness(self) -> str:
+        """'' when every wanted cell topic with a publisher is subscribed, else which are not."""
+        waiting = [t for t in CELL_TOPICS if self.wanted(t) and t not in self._recorded
+                   and self.count_publishers(t) > 0]
+        pending = [t for t in waiting if t not in self._skipped]
+        unknown = [t for t in waiting if t in self._skipped]
+        parts = []
+        if pending:
+            parts.append(f"not yet subscribed to {', '.join(pending)}")
+        if unknown:
+            parts.append(f"cannot record {', '.join(unknown)} (no Python message type)")
+        return "; ".join(parts)
+
     def discover(self) -> None:
-        """Subscribe to every new wanted topic that has at least one publisher."""
+        """Subscribe to every new wanted topic that has at least one publisher (and say so on
+        /cell/node_ready at once)."""
+        subscribed = len(self._recorded)
+        self._discover_topics()
+        if self.announcer is not None and len(self._recorded) > subscribed:
+            self.announcer.announce()
+
+    def _discover_topics(self) -> None:
         for topic, types in self.get_topic_names_and_types():
             if topic in self._recorded or topic in self._skipped or not self.wanted(topic):
                 continue
@@ -280,8 +316,10 @@ class Recorder(Node):
             print(f"[{self.get_name()}] {text}", file=sys.stderr, flush=True)
 
     def destroy_node(self) -> None:
-        """Close the bag, then destroy the node."""
+        """Close the bag, say STOPPING (once, while the context is up), destroy the node."""
         self.close()
+        if getattr(self, "announcer", None) is not None:
+            self.announcer.stopping()
         super().destroy_node()
 
 

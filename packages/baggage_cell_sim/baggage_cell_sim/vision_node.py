@@ -5,11 +5,21 @@ t_0 + ``offset_s`` (t_0 = the PICKED event's stamp, offset < t_1; applies MID_MO
 other scenarios: nothing. The correction (point + IK joint target, or reachable=false with
 the reason) comes from :class:`baggage_cell_sim.vision.VisionModel`.
 
-Fault injection per bag (tests, soak): ``faults`` = ``"BAG:KIND,..."`` (BAG counts published
-AT_PICKUP events from 1, i.e. the cell's bag number): ``nan`` (NaN point), ``unreachable`` (a
-point 10 m away), and two that a faulty vision system could send as ``reachable``:
-``outside_limits`` (joint 2 target 10 rad) and ``outside_range`` (theta_f + 0.05 rad per joint:
-within the joint limits, outside the databases' +-0.005 rad grid).
+Repeated events are answered idempotently (docs/lockstep.md: while the clock waits, and when a
+new instance becomes READY, the controller re-sends the bag's AT_PICKUP with its original
+stamp): an AT_PICKUP is counted once per tag; a repeated triggering event (AT_PICKUP in 7,
+PICKED in 6) for a tag whose correction was published re-publishes that same
+EndPositionCorrection message (cached per tag), one for a tag still pending (6) is ignored.
+Neither draws from the model, so the draws stay a function of the seed and the bag order.
+
+Readiness (/cell/node_ready, :class:`aostp_planner.readiness.ReadinessAnnouncer`): READY while
+/cell/bag_event has a matched publisher.
+
+Fault injection per bag (tests, soak): ``faults`` = ``"BAG:KIND,..."`` (BAG counts the tags of
+AT_PICKUP events from 1, each tag once, i.e. the cell's bag number): ``nan`` (NaN point),
+``unreachable`` (a point 10 m away), and two that a faulty vision system could send as
+``reachable``: ``outside_limits`` (joint 2 target 10 rad) and ``outside_range`` (theta_f + 0.05
+rad per joint: within the joint limits, outside the databases' +-0.005 rad grid).
 """
 
 from __future__ import annotations
@@ -25,9 +35,12 @@ from rclpy.node import Node
 from aostp_msgs.msg import BagEvent, EndPositionCorrection
 from aostp_planner import topics
 from aostp_planner.node_params import ParameterError, declare, declare_faults, run_node
+from aostp_planner.readiness import ReadinessAnnouncer, unmatched_inputs
 from baggage_cell_sim.vision import FAULTS, VisionModel, load_perturbations
 
 FAULT_KINDS = ("nan", "unreachable", "outside_limits", "outside_range")
+TIMER_PERIOD_S = 0.002
+"""Period of the scenario-6 check for corrections due, s (node clock)."""
 
 
 class VisionNode(Node):
@@ -49,6 +62,7 @@ class VisionNode(Node):
         fault = declare(self, "fault", "none", "test fault: none, nan, unreachable", choices=FAULTS)
         self.faults = declare_faults(self, FAULT_KINDS)
         self.at_pickup = 0
+        self.pickup_tags: set[str] = set()
         self.fault_of: dict[str, str] = {}
         box = [float(v) for v in box]
         if len(box) != 3 or not all(math.isfinite(v) and 0.0 <= v <= 0.5 for v in box):
@@ -64,24 +78,35 @@ class VisionNode(Node):
             raise ParameterError(f"parameter 'perturbation_file': {exc}") from exc
         self.model = VisionModel(config, tuple(box), seed, rows, fault)
         self.pending: list[tuple[float, str]] = []
+        # per tag: the correction published for it, re-sent on a repeated triggering event
+        self.answers: dict[str, EndPositionCorrection] = {}
         self.pub = self.create_publisher(EndPositionCorrection, topics.END_POSITION,
                                          topics.end_position_qos())
         self.pub_diag = self.create_publisher(DiagnosticArray, topics.DIAGNOSTICS,
                                               topics.diagnostics_qos())
-        self.create_subscription(BagEvent, topics.BAG_EVENT, self._on_event,
-                                 topics.bag_event_qos())
-        self.create_timer(0.002, self._on_timer)
+        inputs = {topics.BAG_EVENT: self.create_subscription(
+            BagEvent, topics.BAG_EVENT, self._on_event, topics.bag_event_qos())}
+        self.create_timer(TIMER_PERIOD_S, self._on_timer)
+        self.announcer = ReadinessAnnouncer(self, lambda: unmatched_inputs(inputs))
 
     def _on_event(self, msg: BagEvent) -> None:
-        if msg.event == BagEvent.AT_PICKUP:
+        tag = msg.tag_number
+        if msg.event == BagEvent.AT_PICKUP and tag not in self.pickup_tags:
+            self.pickup_tags.add(tag)                  # a re-sent AT_PICKUP is no new bag
             self.at_pickup += 1
             if self.at_pickup in self.faults:
-                self.fault_of[msg.tag_number] = self.faults[self.at_pickup]
-        if self.scenario == 7 and msg.event == BagEvent.AT_PICKUP:
-            self._publish(msg.tag_number, EndPositionCorrection.BEFORE_START)
-        elif self.scenario == 6 and msg.event == BagEvent.PICKED:
+                self.fault_of[tag] = self.faults[self.at_pickup]
+        triggers = ((self.scenario == 7 and msg.event == BagEvent.AT_PICKUP)
+                    or (self.scenario == 6 and msg.event == BagEvent.PICKED))
+        if not triggers:
+            return
+        if tag in self.answers:                        # re-sent: the earlier answer again
+            self.pub.publish(self.answers[tag])
+        elif self.scenario == 7:
+            self._publish(tag, EndPositionCorrection.BEFORE_START)
+        elif all(p[1] != tag for p in self.pending):   # one still pending is ignored
             t0 = msg.stamp.sec + 1e-9 * msg.stamp.nanosec
-            self.pending.append((t0 + self.offset_s, msg.tag_number))
+            self.pending.append((t0 + self.offset_s, tag))
 
     def _on_timer(self) -> None:
         if not self.pending:
@@ -89,9 +114,11 @@ class VisionNode(Node):
         now = self.get_clock().now().nanoseconds * 1e-9
         for item in [p for p in self.pending if p[0] <= now + 1e-9]:
             self.pending.remove(item)
-            self._publish(item[1], EndPositionCorrection.MID_MOTION)
+            self._publish(item[1], EndPositionCorrection.MID_MOTION, item[0])
 
-    def _publish(self, tag: str, applies: int) -> None:
+    def _publish(self, tag: str, applies: int, due_s: float | None = None) -> None:
+        """Publish the tag's correction, stamped ``due_s`` [s] in sim time when it was
+        scheduled (scenario 6: t_0 + offset; the sim clock may be ahead of it), else now."""
         c = self.model.next()
         kind = self.fault_of.pop(tag, None)
         if kind == "nan":
@@ -109,9 +136,14 @@ class VisionNode(Node):
             tag_number=tag, applies=applies, reachable=c.reachable, reason=c.reason,
             target_point=Point(x=float(c.point[0]), y=float(c.point[1]), z=float(c.point[2])),
             joint_target=[float(v) for v in c.joint_target])
-        msg.header.stamp = self.get_clock().now().to_msg()
+        if due_s is not None and self.get_parameter("use_sim_time").value:
+            ns = int(round(due_s * 1e9))
+            msg.header.stamp.sec, msg.header.stamp.nanosec = divmod(ns, 1_000_000_000)
+        else:
+            msg.header.stamp = self.get_clock().now().to_msg()
         msg.header.frame_id = "r3_base"
         self.pub.publish(msg)
+        self.answers[tag] = msg
         if not c.reachable:
             status = DiagnosticStatus(level=DiagnosticStatus.WARN, name="aostp_vision",
                                       message=f"end position of {tag} not reachable: {c.reason}",
@@ -120,6 +152,12 @@ class VisionNode(Node):
             array = DiagnosticArray(status=[status])
             array.header.stamp = msg.header.stamp
             self.pub_diag.publish(array)
+
+    def destroy_node(self) -> None:
+        """Say STOPPING (once, while the context is up), then destroy the node."""
+        if getattr(self, "announcer", None) is not None:
+            self.announcer.stopping()
+        super().destroy_node()
 
 
 def main(args: list[str] | None = None) -> None:
