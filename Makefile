@@ -28,8 +28,8 @@ help:  ## list the targets
 bootstrap:  ## create .venv, install pinned deps, build aostp_msgs, install the packages
 	@bash $(ROOT)/scripts/bootstrap.sh
 
-# Sim time: the controller steps the plant as fast as it can (on 2 cores about 0.4x real time,
-# so real time would fall behind).
+# Sim time in lockstep (docs/lockstep.md): the outcome is a function of the seed, not of the
+# machine; the controller steps as fast as it can and waits wherever a node must act.
 run: bootstrap  ## the main job: scenario 5, a dozen bags, sim time, recorded to runs/<timestamp>/
 	@$(VENV)/bin/aostp cell --scenario 5 --bags 12 --sim-time \
 	    --record runs/$$(date +%Y%m%d-%H%M%S)

@@ -1,7 +1,7 @@
 # The result of one bag's handling cycle. Published once per bag on /cell/cycle_report.
 
 # manual_cause: why the bag went to manual handling (CAUSE_NONE: it was moved)
-uint8 CAUSE_NONE=0
+uint8 CAUSE_NONE=0                 # the bag was moved (no manual handling)
 uint8 CAUSE_OVER_LIMIT=1           # the planner refused it: BSM weight above the cell's limit
 uint8 CAUSE_PLANNER_REFUSED=2      # the planner said manual handling for another reason
 uint8 CAUSE_NO_REFERENCE=3         # no stage-0 reference in time (the system was late, or a node failed)

@@ -10,7 +10,7 @@ uint8 MANUAL_HANDLING=2  # stage 0: no reference is coming; the bag goes to manu
 uint8 REFUSED=3          # a /planner/plan request was refused (tag_number empty)
 
 # cause: why the answer is not the scenario's normal one (CAUSE_NONE for a normal answer)
-uint8 CAUSE_NONE=0
+uint8 CAUSE_NONE=0                # the normal answer of the scenario
 uint8 CAUSE_OVER_LIMIT=1          # the bag's BSM weight is above the cell's payload limit
 uint8 CAUSE_INPUT_REJECTED=2      # the input (estimate, correction, request) failed its checks
 uint8 CAUSE_INPUT_MISSING=3       # no input came (estimate or correction); lockstep: wall timeout
