@@ -42,8 +42,7 @@ def run_cell(args: argparse.Namespace, scenario: int, out: Path, hogs: int) -> t
     env = dict(os.environ, ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST",
                ROS_DOMAIN_ID=str(random.randint(1, 200)))
     cmd = [str(Path(sys.executable).parent / "aostp"), "cell", "--scenario", str(scenario),
-           "--bags", str(args.bags), "--sim-time", "--seed", str(args.seed), "--json", str(out),
-           "--quiet"]
+           "--bags", str(args.bags), "--sim-time", "--seed", str(args.seed), "--json", str(out)]
     if args.faults:
         cmd += ["--faults", args.faults]
     if args.respawn:
@@ -51,8 +50,11 @@ def run_cell(args: argparse.Namespace, scenario: int, out: Path, hogs: int) -> t
     busy = [subprocess.Popen([sys.executable, "-c", "while True: pass"]) for _ in range(hogs)]
     start = time.monotonic()
     try:
-        subprocess.run(cmd, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
-                       check=False, timeout=args.timeout)
+        proc = subprocess.run(cmd, env=env, capture_output=True, text=True, check=False,
+                              timeout=args.timeout)
+        if not out.exists():
+            raise SystemExit(f"aostp cell wrote no summary (exit {proc.returncode}): "
+                             f"{(proc.stdout + proc.stderr)[-2000:]}")
     finally:
         for p in busy:
             p.kill()

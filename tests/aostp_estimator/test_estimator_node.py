@@ -102,21 +102,11 @@ def test_mass_estimate_at_t1(make_node, ros_context, ros_executor):
     from cell_probes import to_time
     from sensor_msgs.msg import JointState
 
-    from aostp_estimator.estimator_node import EstimatorNode
-    from aostp_msgs.msg import BagEvent, MassEstimate
+    from aostp_msgs.msg import BagEvent
 
     t0, samples = _simulated_motion()
-    probe = make_node("estimator_probe")
-    got: list = []
-    probe.create_subscription(MassEstimate, topics.MASS_ESTIMATE, got.append,
-                              topics.mass_estimate_qos())
-    js = probe.create_publisher(JointState, topics.JOINT_STATES, topics.joint_states_qos())
-    ev = probe.create_publisher(BagEvent, topics.BAG_EVENT, topics.bag_event_qos())
-    node = EstimatorNode(context=ros_context)
-    ros_executor.add_node(node)
+    node, got, js, ev = _start(make_node, ros_context, ros_executor)
     try:
-        assert spin_until(ros_executor, lambda: js.get_subscription_count() > 0
-                          and ev.get_subscription_count() > 0, 5.0)
         ev.publish(BagEvent(tag_number=TAG, event=BagEvent.PICKED, stamp=to_time(t0)))
         spin_until(ros_executor, lambda: node.t0 is not None, 2.0)
         for i, s in enumerate(samples):

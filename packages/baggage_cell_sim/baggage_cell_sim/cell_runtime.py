@@ -234,6 +234,16 @@ class CellRuntime:
                 n = int(math.ceil((t_until - self.now) / self.dt)) + 2
                 schedule.prepare(self.now + np.arange(max(n, 1)) * self.dt)
 
+    def set_clock(self, t: float) -> None:
+        """Move the cell's clock to ``t`` [s] while no bag is in it (real time: the wall clock
+        at the start of the run, so the idle wait for the nodes is not stepped through)."""
+        if self.bag is not None:
+            raise RuntimeError("set_clock with a bag in the cell")
+        self._flush_samples()
+        self._samples_out = []
+        self.now = self._phase_t0 = float(t)
+        self._phase_k = 0
+
     # -- inputs ----------------------------------------------------------------------------------
     @property
     def busy(self) -> bool:

@@ -351,6 +351,8 @@ class ControllerNode(Node):
                         f"{self.startup_timeout_s:g} s: "
                         + self.readiness.waiting_for(time.monotonic()))
                 self.started = True
+                if not self.sim_time:
+                    self.runtime.set_clock(time.time())
             return
         rt = self.runtime
         self._update_availability()
