@@ -335,3 +335,16 @@ def test_the_launchers_message_constants_equal_the_messages() -> None:
     assert (launcher.STAGE_0, launcher.STAGE_1) == (SplineTrajectory.STAGE_0,
                                                     SplineTrajectory.STAGE_1)
     assert hasattr(CycleReport, launcher.STAGE1_PREFIX + Stage1Outcome.LATE.name)
+
+
+def test_a_wait_for_a_missing_input_is_not_planning_latency(make_launcher) -> None:
+    """A NO_CORRECTION for an estimate that never came (lockstep input timeout, 10 s) is a
+    fault's outcome: not in the latency table, not a deadline miss; still the bag's verdict."""
+    launcher = make_launcher()
+    m = launcher.monitor
+    assert m.take_verdict(_verdict(TAGS[0], 1, Method.FALLBACK_REFERENCE, 10.0, 0.05,
+                                   verdict=Verdict.NO_CORRECTION, cause=Cause.INPUT_MISSING,
+                                   trajectory_id=0))
+    assert m.take_verdict(_verdict(TAGS[1], 1, Method.ORDER1, 0.004, 0.05))
+    assert m.latencies == {"ORDER1": [4.0]}
+    assert not m.deadline_misses and TAGS[0] in m.no_correction

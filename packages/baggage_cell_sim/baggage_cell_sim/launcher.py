@@ -381,13 +381,16 @@ class Monitor:
                            _finite_ms(msg.wall_latency_s), _finite_ms(msg.wall_budget_s),
                            bool(msg.deadline_missed))
         self.verdicts.setdefault(msg.tag_number, []).append(line)
+        if line.stage == STAGE_1 and msg.verdict == Verdict.NO_CORRECTION:
+            self.no_correction.add(msg.tag_number)
+        if int(msg.cause) == Cause.INPUT_MISSING:
+            # its wall time is the wait for an input that never came (a fault), not planning
+            return True
         if line.wall_latency_ms is not None:
             self.latencies.setdefault(line.method, []).append(line.wall_latency_ms)
         if line.deadline_missed:
             self.deadline_misses[(line.method, line.stage)] += 1
             self.missed.append({"tag": msg.tag_number, **line.as_dict()})
-        if line.stage == STAGE_1 and msg.verdict == Verdict.NO_CORRECTION:
-            self.no_correction.add(msg.tag_number)
         return True
 
 
