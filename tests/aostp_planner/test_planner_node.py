@@ -645,3 +645,31 @@ def test_run_node_refuses_a_broken_configuration(tmp_path, capsys):
     assert run_node("aostp_test_node", lambda: load_config(folder), args=[]) == 2
     assert "aostp_test_node: configuration: config parameter 'limits.tau_max'" in \
         capsys.readouterr().err
+
+
+def test_lockstep_stage0_waits_for_the_bags_bsm(ros_context, ros_executor, make_node,
+                                                solver) -> None:
+    """Lockstep: the AT_PICKUP of a bag whose BSM has not arrived yet waits for it (the sim
+    clock stands still, so what the planner knows must not depend on which message won the
+    race); the BSM's weight is then planned for (scenario 2, solve-only: deterministic)."""
+    from aostp_msgs.msg import BaggageSourceMessage
+
+    node = _solve_only_planner(ros_context, solver, 2, *_lockstep(30.0))
+    ros_executor.add_node(node)
+    try:
+        probe = Probe(make_node("probe_lockstep_bsm"))
+        bsm = probe.node.create_publisher(BaggageSourceMessage, topics.BSM, topics.bsm_qos())
+        assert spin_until(ros_executor, lambda: _matched(probe, node)
+                          and bsm.get_subscription_count() > 0, 5.0)
+        probe.event(probe.BagEvent.AT_PICKUP, 1000.0)
+        spin_until(ros_executor, lambda: False, 1.0)
+        assert not probe.verdicts and not probe.refs, "planned before the bag's BSM came"
+        bsm.publish(BaggageSourceMessage(tag_number=TAG, valid=True, weight_known=True,
+                                         weight_kg=6.3, category=1, pieces=1))
+        assert spin_until(ros_executor, lambda: probe.verdicts_of(TAG, 0), 60.0)
+        (v,) = probe.verdicts_of(TAG, 0)
+        assert v.verdict == Verdict.REFERENCE and v.cause == Cause.NONE
+        assert (v.mass_mean_kg, v.mass_stddev_kg) == (6.3, 0.0)
+    finally:
+        ros_executor.remove_node(node)
+        node.destroy_node()

@@ -412,7 +412,8 @@ def _node_class() -> type:
             self._trajectory_id = 0
             self._pickup: dict[str, float] = {}
             self._pending: dict[str, _Pending] = {}
-            self._awaiting_correction: dict[str, _Awaiting] = {}   # scenario 7
+            # tags whose stage 0 waits for an input (BSM in lockstep, vision in scenario 7)
+            self._awaiting_stage0: dict[str, _Awaiting] = {}
             self._answers: dict[tuple[str, int], _Answer] = {}     # (tag, stage) -> answer
             self._last_message = self.db_note
 
@@ -614,6 +615,7 @@ def _node_class() -> type:
                 self._diagnose(DiagnosticStatus.WARN, f"tag {msg.tag_number}: {note.text}",
                                tag=msg.tag_number)
                 self.get_logger().warning(f"tag {msg.tag_number}: {note.text}")
+            self._plan_awaited(msg.tag_number)
 
         def _on_flight(self, msg: Any) -> None:
             note = self.service.on_flight_stats(msg.mean_kg, msg.stddev_kg, msg.sample_count,
@@ -638,13 +640,14 @@ def _node_class() -> type:
                 if (tag, 0) in self._answers:
                     self._answer_again(tag, start, received)
                     return
-                if tag in self._awaiting_correction:  # a repeat while waiting for vision
+                if tag in self._awaiting_stage0:  # a repeat while waiting for an input
                     return
-                if p.scenario == 7 and not self.service.has_correction(tag):
-                    # the end position is measured before t_0: give the vision node part of
-                    # the pickup dwell (lockstep: until it answers, at most the input
-                    # timeout), then plan on whatever is known
-                    self._awaiting_correction[tag] = _Awaiting(
+                if self._stage0_inputs_missing(tag):
+                    # scenario 7: the end position is measured before t_0: give the vision
+                    # node part of the pickup dwell; lockstep: wait for the bag's BSM (and
+                    # vision) until they came, at most the input timeout; then plan on
+                    # whatever is known
+                    self._awaiting_stage0[tag] = _Awaiting(
                         received, self._give_up_at(stamp + VISION_WAIT_S, received))
                     return
                 self._report(self.service.plan_stage0(tag), start, received, p.pickup_dwell_s)
@@ -660,7 +663,7 @@ def _node_class() -> type:
                                BagEvent.PROTECTIVE_STOP):
                 self._pickup.pop(tag, None)
                 self._pending.pop(tag, None)
-                self._awaiting_correction.pop(tag, None)
+                self._awaiting_stage0.pop(tag, None)
                 self._answers.pop((tag, 0), None)
                 self._answers.pop((tag, 1), None)
                 self.service.forget(tag)
@@ -738,8 +741,22 @@ def _node_class() -> type:
                 self._diagnose(DiagnosticStatus.WARN, f"tag {tag}: {note}", tag=tag)
             if self.params.scenario == 6 and msg.applies == EndPositionCorrection.MID_MOTION:
                 self._stage1(tag, received, time_to_seconds(msg.header.stamp), correction={})
-            wait = self._awaiting_correction.pop(tag, None)
-            if wait is not None:
+            self._plan_awaited(tag)
+
+        def _stage0_inputs_missing(self, tag: str) -> str:
+            """What the tag's stage 0 still waits for: '' (nothing), 'bsm' (lockstep: the
+            controller holds sim time, so the BSM check-in sent is owed to the decision) or
+            'vision correction' (scenario 7)."""
+            if self.params.lockstep and not self.service.has_bsm(tag):
+                return "bsm"
+            if self.params.scenario == 7 and not self.service.has_correction(tag):
+                return "vision correction"
+            return ""
+
+        def _plan_awaited(self, tag: str) -> None:
+            """Plan a waiting stage 0 once nothing it waits for is missing."""
+            if tag in self._awaiting_stage0 and not self._stage0_inputs_missing(tag):
+                wait = self._awaiting_stage0.pop(tag)
                 self._report(self.service.plan_stage0(tag), self._pickup[tag],
                              wait.received_wall_s, self.params.pickup_dwell_s)
 
@@ -748,9 +765,9 @@ def _node_class() -> type:
             target) and the stage-1 estimate or correction (NO_CORRECTION); ROS time, or
             wall time in lockstep."""
             now = self._watch_now()
-            for tag, wait in list(self._awaiting_correction.items()):
+            for tag, wait in list(self._awaiting_stage0.items()):
                 if now > wait.give_up_s:
-                    del self._awaiting_correction[tag]
+                    del self._awaiting_stage0[tag]
                     self._report(self.service.plan_stage0(tag), self._pickup[tag],
                                  wait.received_wall_s, self.params.pickup_dwell_s)
             for tag, pend in list(self._pending.items()):

@@ -322,6 +322,12 @@ class PlannerService:
                 return (axis.start, axis.stop)
         return None
 
+    def has_bsm(self, tag: str) -> bool:
+        """Whether a BSM (valid or not) for the tag has been recorded."""
+        with self._lock:
+            bag = self.bags.get(tag)
+            return bag is not None and bag.bsm_count > 0
+
     def has_correction(self, tag: str) -> bool:
         """Whether a vision correction (usable or not) for the tag has arrived."""
         with self._lock:

@@ -10,6 +10,17 @@ version 9) is rewritten after each chunk flush and at the end, so it always matc
 that is on disk. SIGINT/SIGTERM finish the file (summary and footer); after SIGKILL the file is
 readable up to its last flushed chunk (see :mod:`baggage_cell_sim.mcap_format`).
 
+Shutdown (:func:`main`): rclpy's own signal handlers are not installed. Theirs wake the executor
+and shut the context down from a C++ thread of rclpy, which races with the main thread: the
+executor's SIGINT guard condition, destroyed by ``Executor.shutdown()``, could still be
+triggered by that thread (rclpy 7.1 frees the list and the guard condition without waiting for
+it), a segmentation fault while the bag was being closed (exit code -11, 3 runs in 40 of the
+recorder test on a busy machine). Here SIGINT/SIGTERM only set a flag, checked by the spin loop
+at least every :data:`STOP_POLL_S`; then, all on the main thread and in this order: the executor
+stops, the subscriptions are destroyed (no message arrives any more), the bag is closed (pure
+Python: no rclpy object is touched), STOPPING is announced while the context is still valid,
+the node is destroyed, and rclpy is shut down last.
+
 Readiness (/cell/node_ready, :class:`aostp_planner.readiness.ReadinessAnnouncer`): the recorder
 discovers topics as they appear, so READY means "every cell topic (:data:`CELL_TOPICS`, from
 :mod:`aostp_planner.topics`) that is wanted and has a publisher now is subscribed"; STARTING
@@ -47,6 +58,7 @@ from rclpy.qos import (
     QoSProfile,
     ReliabilityPolicy,
 )
+from rclpy.signals import SignalHandlerOptions
 
 from aostp_planner import topics
 from aostp_planner.readiness import ReadinessAnnouncer
@@ -68,6 +80,8 @@ CELL_TOPICS = (topics.BSM, topics.BAG_TRUTH, topics.BAG_EVENT, topics.FLIGHT_STA
                topics.NODE_READY, topics.CYCLE_REPORT, topics.CLOCK, topics.DIAGNOSTICS)
 """The cell's topics (aostp_planner/topics.py; not the /planner/plan service) whose recording
 the recorder's readiness covers."""
+STOP_POLL_S = 0.1
+"""Longest wait of one executor turn, s: how soon a SIGINT/SIGTERM is seen (see :func:`main`)."""
 
 
 # --- QoS and type helpers (also used by aostp bag play / topic echo|hz) ----------------------
@@ -312,12 +326,22 @@ class Recorder(Node):
                 f"{self.bag.path}")
         if self.context.ok():
             self.get_logger().info(text)
-        else:  # after SIGINT rclpy has shut the context down: /rosout is gone
+        else:  # the context was shut down before the node was destroyed: /rosout is gone
             print(f"[{self.get_name()}] {text}", file=sys.stderr, flush=True)
 
+    def stop_recording(self) -> None:
+        """Destroy the topic subscriptions: no callback writes to the bag any more."""
+        for sub in list(getattr(self, "_recorded", {}).values()):
+            self.destroy_subscription(sub)
+
     def destroy_node(self) -> None:
-        """Close the bag, say STOPPING (once, while the context is up), destroy the node."""
-        self.close()
+        """Stop recording, close the bag, say STOPPING (once, if the context is up), destroy
+        the node. Call it with the executor stopped (or not spinning this node)."""
+        try:
+            self.stop_recording()
+        finally:
+            if getattr(self, "bag", None) is not None:
+                self.close()
         if getattr(self, "announcer", None) is not None:
             self.announcer.stopping()
         super().destroy_node()
@@ -351,31 +375,68 @@ def _overrides(opts: argparse.Namespace) -> list[Parameter]:
     return [Parameter(name, value=value) for name, value in pairs.items() if value is not None]
 
 
+class StopRequest:
+    """SIGINT/SIGTERM handlers (Python level, run on the main thread) that only set a flag.
+
+    Nothing is raised in the middle of a callback (no ``KeyboardInterrupt`` inside a bag
+    write) and nothing runs on another thread; a second signal during the shutdown is a no-op,
+    so it cannot cut the summary short. :meth:`restore` puts the previous handlers back.
+    """
+
+    SIGNALS = (signal.SIGINT, signal.SIGTERM)
+
+    def __init__(self) -> None:
+        self.signum: int | None = None
+        self._previous = {sig: signal.signal(sig, self._handle) for sig in self.SIGNALS}
+
+    def _handle(self, signum: int, _frame: Any) -> None:
+        if self.signum is None:
+            self.signum = signum
+
+    @property
+    def requested(self) -> bool:
+        """True once SIGINT or SIGTERM has arrived."""
+        return self.signum is not None
+
+    def restore(self) -> None:
+        """Reinstall the handlers that were there before."""
+        for sig, handler in self._previous.items():
+            signal.signal(sig, handler)
+
+
 def main(args: Sequence[str] | None = None) -> int:
     """Run the recorder until SIGINT/SIGTERM; finish the bag; return the exit code."""
     argv = list(sys.argv if args is None else args)
-    rclpy.init(args=argv)
-    opts = _parse_args(rclpy.utilities.remove_ros_args(argv)[1:])
+    stop = StopRequest()  # before rclpy.init: a signal during start-up is a clean stop too
     node: Recorder | None = None
-    executor = SingleThreadedExecutor()
+    executor: SingleThreadedExecutor | None = None
     code = 0
     try:
+        # No rclpy signal handlers (see the module docstring): SIGINT must not shut the
+        # context down from rclpy's thread while this one still uses it.
+        rclpy.init(args=argv, signal_handler_options=SignalHandlerOptions.NO)
+        opts = _parse_args(rclpy.utilities.remove_ros_args(argv)[1:])
+        executor = SingleThreadedExecutor()
         node = Recorder(parameter_overrides=_overrides(opts))
         executor.add_node(node)
-        executor.spin()
+        while not stop.requested and executor.context.ok():
+            executor.spin_once(timeout_sec=STOP_POLL_S)
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
     except (FileExistsError, ValueError, OSError) as exc:
         print(f"aostp_recorder: error: {exc}", file=sys.stderr)
         code = 2
     finally:
-        # A second Ctrl-C must not cut the summary short.
-        signal.signal(signal.SIGINT, signal.SIG_IGN)
-        signal.signal(signal.SIGTERM, signal.SIG_IGN)
-        executor.shutdown(timeout_sec=1.0)
-        if node is not None:
-            node.destroy_node()
-        rclpy.try_shutdown()
+        try:
+            # 1. no callback runs any more; 2. unsubscribe, close the bag (pure Python),
+            # STOPPING, destroy the node; 3. rclpy last.
+            if executor is not None:
+                executor.shutdown(timeout_sec=1.0)
+            if node is not None:
+                node.destroy_node()
+        finally:
+            rclpy.try_shutdown()
+            stop.restore()
     return code
 
 
