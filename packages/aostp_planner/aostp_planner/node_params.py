@@ -37,6 +37,33 @@ def declare(node: Any, name: str, default: Any, description: str, *,
     return value
 
 
+SHUTDOWN_WATCHDOG_S = 6.0
+"""A node still shutting down after this long (wall s) dumps its threads' stacks to stderr
+(its log) and exits with code 1: a hang is reported with where it hung, before the launcher's
+SIGKILL (its SIGINT grace is 8 s) would leave no trace."""
+
+
+def arm_shutdown_watchdog(seconds: float = SHUTDOWN_WATCHDOG_S) -> None:
+    """Start the shutdown watchdog (faulthandler's C thread: it works while Python is stuck
+    in a native call that holds the GIL)."""
+    import faulthandler
+    import io
+
+    try:
+        faulthandler.dump_traceback_later(seconds, exit=True, file=sys.stderr)
+    except (io.UnsupportedOperation, ValueError, AttributeError):
+        # stderr without a file descriptor (a node run in-process under pytest's capture):
+        # the process is the test runner's; no watchdog there
+        pass
+
+
+def disarm_shutdown_watchdog() -> None:
+    """The shutdown finished: cancel the watchdog (an in-process caller lives on)."""
+    import faulthandler
+
+    faulthandler.cancel_dump_traceback_later()
+
+
 def run_node(name: str, factory: Callable[[], Any], spin: Callable[[Any], int] | None = None,
              args: list[str] | None = None) -> int:
     """rclpy main: init, build the node (refusing bad parameters with exit 2), spin, shut down."""
@@ -70,9 +97,11 @@ def run_node(name: str, factory: Callable[[], Any], spin: Callable[[Any], int] |
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
     finally:
+        arm_shutdown_watchdog()
         if node is not None:
             node.destroy_node()
         rclpy.try_shutdown()
+        disarm_shutdown_watchdog()
     return code
 
 

@@ -836,6 +836,8 @@ def main(args: list[str] | None = None) -> int:
     import rclpy
     from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 
+    from aostp_planner.node_params import arm_shutdown_watchdog, disarm_shutdown_watchdog
+
     rclpy.init(args=args)
     try:
         node = PlannerNode()
@@ -852,10 +854,12 @@ def main(args: list[str] | None = None) -> int:
     finally:
         # a clean shutdown is announced; after SIGINT the context may be gone already, even
         # while ok() still said yes (rclpy's RCLError, a RuntimeError: context invalid)
+        arm_shutdown_watchdog()
         node.announcer.stopping()
         executor.shutdown(timeout_sec=2.0)
         node.destroy_node()
         rclpy.try_shutdown()
+        disarm_shutdown_watchdog()
     return 0
 
 
