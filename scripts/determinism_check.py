@@ -20,6 +20,7 @@ import argparse
 import json
 import os
 import random
+import signal
 import subprocess
 import sys
 import tempfile
@@ -81,6 +82,8 @@ def main() -> int:
     parser.add_argument("--timeout", type=float, default=1800.0)
     parser.add_argument("--json", type=Path, help="write both runs' summaries here")
     args = parser.parse_args()
+    # a SIGTERM unwinds like Ctrl-C, so the busy processes of a running check are killed too
+    signal.signal(signal.SIGTERM, lambda *_: sys.exit(143))
     ok = True
     results: dict[str, Any] = {}
     with tempfile.TemporaryDirectory() as tmp:
