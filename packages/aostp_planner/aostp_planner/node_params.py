@@ -8,6 +8,7 @@ code 2, without a traceback.
 
 from __future__ import annotations
 
+import signal
 import sys
 from collections.abc import Callable, Sequence
 from typing import Any
@@ -37,6 +38,39 @@ def declare(node: Any, name: str, default: Any, description: str, *,
     return value
 
 
+STOP_POLL_S = 0.1
+"""A node's spin loop looks at its :class:`StopRequest` at least this often, wall s."""
+
+
+class StopRequest:
+    """SIGINT/SIGTERM handlers (Python level, run on the main thread) that only set a flag.
+
+    Nothing is raised in the middle of a callback (no ``KeyboardInterrupt`` inside a bag
+    write) and nothing runs on another thread; a second signal during the shutdown is a no-op,
+    so it cannot cut the summary short. :meth:`restore` puts the previous handlers back.
+    """
+
+    SIGNALS = (signal.SIGINT, signal.SIGTERM)
+
+    def __init__(self) -> None:
+        self.signum: int | None = None
+        self._previous = {sig: signal.signal(sig, self._handle) for sig in self.SIGNALS}
+
+    def _handle(self, signum: int, _frame: Any) -> None:
+        if self.signum is None:
+            self.signum = signum
+
+    @property
+    def requested(self) -> bool:
+        """True once SIGINT or SIGTERM has arrived."""
+        return self.signum is not None
+
+    def restore(self) -> None:
+        """Reinstall the handlers that were there before."""
+        for sig, handler in self._previous.items():
+            signal.signal(sig, handler)
+
+
 SHUTDOWN_WATCHDOG_S = 6.0
 """A node still shutting down after this long (wall s) dumps its threads' stacks to stderr
 (its log) and exits with code 1: a hang is reported with where it hung, before the launcher's
@@ -64,21 +98,35 @@ def disarm_shutdown_watchdog() -> None:
     faulthandler.cancel_dump_traceback_later()
 
 
-def run_node(name: str, factory: Callable[[], Any], spin: Callable[[Any], int] | None = None,
-             args: list[str] | None = None) -> int:
-    """rclpy main: init, build the node (refusing bad parameters with exit 2), spin, shut down."""
+def run_node(name: str, factory: Callable[[], Any], done: Callable[[Any], bool] | None = None,
+             args: list[str] | None = None,
+             refusals: tuple[type[Exception], ...] = ()) -> int:
+    """rclpy main: init, build the node (refusing bad parameters with exit 2), spin until
+    SIGINT/SIGTERM or ``done(node)``, shut down. ``refusals``: further exception types the
+    factory raises for a start it refuses (one line ``<name>: error: <reason>``, exit 2).
+
+    rclpy's own signal handlers are off: on SIGINT its signal thread triggers guard conditions
+    and shuts the context down while this thread tears the executor down, a race that crashed
+    nodes with SIGSEGV at shutdown (found in the recorder: the signal thread triggered a guard
+    condition the main thread had just freed). Here a :class:`StopRequest` only sets a flag,
+    the loop sees it within :data:`STOP_POLL_S`, and everything is shut down on this thread:
+    the executor, the node, rclpy, under the :func:`arm_shutdown_watchdog`.
+    """
     import rclpy
     from rclpy.exceptions import (
         InvalidParameterTypeException,
         InvalidParameterValueException,
         ParameterException,
     )
-    from rclpy.executors import ExternalShutdownException
+    from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
+    from rclpy.signals import SignalHandlerOptions
 
     from aostp_planner.config import ConfigError
 
-    rclpy.init(args=args)
+    stop = StopRequest()       # before rclpy.init: a signal during start-up is a clean stop
+    rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
     node = None
+    executor = None
     code = 0
     try:
         try:
@@ -90,18 +138,29 @@ def run_node(name: str, factory: Callable[[], Any], spin: Callable[[Any], int] |
         except ConfigError as exc:
             print(f"{name}: configuration: {exc}", file=sys.stderr)
             return 2
-        if spin is not None:
-            code = spin(node)
-        else:
-            rclpy.spin(node)
+        except refusals as exc:
+            print(f"{name}: error: {exc}", file=sys.stderr, flush=True)
+            return 2
+        executor = SingleThreadedExecutor()
+        executor.add_node(node)
+        while not stop.requested and executor.context.ok() and not (done and done(node)):
+            executor.spin_once(timeout_sec=STOP_POLL_S)
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
     finally:
         arm_shutdown_watchdog()
-        if node is not None:
-            node.destroy_node()
-        rclpy.try_shutdown()
-        disarm_shutdown_watchdog()
+        try:
+            if executor is not None:
+                executor.shutdown(timeout_sec=1.0)
+            if node is not None:
+                announcer = getattr(node, "announcer", None)
+                if announcer is not None:
+                    announcer.stopping()        # a clean shutdown is not a failure
+                node.destroy_node()
+        finally:
+            rclpy.try_shutdown()
+            disarm_shutdown_watchdog()
+            stop.restore()
     return code
 
 

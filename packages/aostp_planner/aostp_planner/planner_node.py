@@ -832,35 +832,14 @@ def _node_class() -> type:
 
 
 def main(args: list[str] | None = None) -> int:
-    """Console script ``aostp_planner_node``."""
-    import rclpy
-    from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
+    """Console script ``aostp_planner_node`` (exit 2 with one line on a refused start).
 
-    from aostp_planner.node_params import arm_shutdown_watchdog, disarm_shutdown_watchdog
+    A SingleThreadedExecutor (see the module docstring); start, signals and shutdown as
+    every node of the cell (:func:`aostp_planner.node_params.run_node`).
+    """
+    from aostp_planner.node_params import run_node
 
-    rclpy.init(args=args)
-    try:
-        node = PlannerNode()
-    except StartupError as exc:
-        print(f"aostp_planner_node: error: {exc}", file=sys.stderr, flush=True)
-        rclpy.try_shutdown()
-        return 2
-    executor = SingleThreadedExecutor()
-    executor.add_node(node)
-    try:
-        executor.spin()
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    finally:
-        # a clean shutdown is announced; after SIGINT the context may be gone already, even
-        # while ok() still said yes (rclpy's RCLError, a RuntimeError: context invalid)
-        arm_shutdown_watchdog()
-        node.announcer.stopping()
-        executor.shutdown(timeout_sec=2.0)
-        node.destroy_node()
-        rclpy.try_shutdown()
-        disarm_shutdown_watchdog()
-    return 0
+    return run_node("aostp_planner_node", PlannerNode, args=args, refusals=(StartupError,))
 
 
 if __name__ == "__main__":

@@ -33,7 +33,6 @@ import os
 import time
 
 import numpy as np
-import rclpy
 from builtin_interfaces.msg import Time
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from rclpy.clock import Clock, ClockType
@@ -539,15 +538,14 @@ def _parse_fault_barriers(text: str) -> dict[tuple[int, str], str]:
     return out
 
 
-def _spin(node: ControllerNode) -> int:
-    while rclpy.ok() and not (node.done and node.exit_when_done):
-        rclpy.spin_once(node, timeout_sec=0.05)
-    return 0
+def _finished(node: ControllerNode) -> bool:
+    """The controller's run ends after the last bag when ``exit_when_done``."""
+    return node.done and node.exit_when_done
 
 
 def main(args: list[str] | None = None) -> None:
     """Run the controller node (exit 2 on a bad parameter)."""
-    raise SystemExit(run_node("aostp_controller", ControllerNode, _spin, args))
+    raise SystemExit(run_node("aostp_controller", ControllerNode, _finished, args))
 
 
 if __name__ == "__main__":

@@ -38,7 +38,6 @@ from __future__ import annotations
 import argparse
 import importlib
 import re
-import signal
 import sys
 import time
 from collections.abc import Sequence
@@ -61,6 +60,7 @@ from rclpy.qos import (
 from rclpy.signals import SignalHandlerOptions
 
 from aostp_planner import topics
+from aostp_planner.node_params import STOP_POLL_S, StopRequest
 from aostp_planner.readiness import ReadinessAnnouncer
 from baggage_cell_sim.mcap_format import (
     DEFAULT_CHUNK_SIZE,
@@ -80,7 +80,6 @@ CELL_TOPICS = (topics.BSM, topics.BAG_TRUTH, topics.BAG_EVENT, topics.FLIGHT_STA
                topics.NODE_READY, topics.CYCLE_REPORT, topics.CLOCK, topics.DIAGNOSTICS)
 """The cell's topics (aostp_planner/topics.py; not the /planner/plan service) whose recording
 the recorder's readiness covers."""
-STOP_POLL_S = 0.1
 """Longest wait of one executor turn, s: how soon a SIGINT/SIGTERM is seen (see :func:`main`)."""
 
 
@@ -373,35 +372,6 @@ def _overrides(opts: argparse.Namespace) -> list[Parameter]:
              "chunk_size": opts.chunk_size, "flush_period": opts.flush_period,
              "discovery_period": opts.discovery_period, "compression": opts.compression}
     return [Parameter(name, value=value) for name, value in pairs.items() if value is not None]
-
-
-class StopRequest:
-    """SIGINT/SIGTERM handlers (Python level, run on the main thread) that only set a flag.
-
-    Nothing is raised in the middle of a callback (no ``KeyboardInterrupt`` inside a bag
-    write) and nothing runs on another thread; a second signal during the shutdown is a no-op,
-    so it cannot cut the summary short. :meth:`restore` puts the previous handlers back.
-    """
-
-    SIGNALS = (signal.SIGINT, signal.SIGTERM)
-
-    def __init__(self) -> None:
-        self.signum: int | None = None
-        self._previous = {sig: signal.signal(sig, self._handle) for sig in self.SIGNALS}
-
-    def _handle(self, signum: int, _frame: Any) -> None:
-        if self.signum is None:
-            self.signum = signum
-
-    @property
-    def requested(self) -> bool:
-        """True once SIGINT or SIGTERM has arrived."""
-        return self.signum is not None
-
-    def restore(self) -> None:
-        """Reinstall the handlers that were there before."""
-        for sig, handler in self._previous.items():
-            signal.signal(sig, handler)
 
 
 def main(args: Sequence[str] | None = None) -> int:
