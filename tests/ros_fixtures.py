@@ -122,3 +122,15 @@ def finish_helper(proc: subprocess.Popen[str], grace_s: float = 10.0) -> tuple[i
         proc.kill()
         out, err = proc.communicate()
     return proc.returncode, out or "", err or ""
+
+
+def node_ready_log(probe: Node, node_name: str) -> Callable[[], list]:
+    """Subscribe ``probe`` to /cell/node_ready; returns a function giving the NodeReady
+    messages of ``node_name`` heard so far (oldest first)."""
+    from aostp_msgs.msg import NodeReady
+    from aostp_planner import topics
+
+    heard: list = []
+    probe.create_subscription(NodeReady, topics.NODE_READY, heard.append,
+                              topics.node_ready_reader_qos())
+    return lambda: [m for m in heard if m.node_name == node_name]

@@ -10,7 +10,7 @@ from functools import lru_cache
 
 import pytest
 from cell_probes import solved_stage0
-from ros_fixtures import spin_until
+from ros_fixtures import node_ready_log, spin_until
 
 pytest.importorskip("rclpy")
 
@@ -183,15 +183,10 @@ def test_readiness_starting_until_inputs_matched(make_node, ros_context, ros_exe
     from aostp_msgs.msg import BagEvent, NodeReady
 
     probe = make_node("estimator_ready_probe")
-    heard: list = []
-    probe.create_subscription(NodeReady, topics.NODE_READY, heard.append,
-                              topics.node_ready_reader_qos())
+    mine = node_ready_log(probe, NODE_NAME)
     node = EstimatorNode(context=ros_context)
     ros_executor.add_node(node)
     try:
-        def mine() -> list:
-            return [m for m in heard if m.node_name == NODE_NAME]
-
         assert spin_until(ros_executor, lambda: mine(), 10.0)
         first = mine()[0]
         assert first.state == NodeReady.STARTING

@@ -8,7 +8,7 @@ import time
 
 import numpy as np
 import pytest
-from ros_fixtures import spin_until
+from ros_fixtures import node_ready_log, spin_until
 
 pytest.importorskip("rclpy")
 
@@ -116,15 +116,9 @@ def test_readiness_starting_until_bag_events_matched(make_node, ros_context, ros
     from baggage_cell_sim.vision_node import VisionNode
 
     probe = make_node("vision_ready_probe")
-    heard: list = []
-    probe.create_subscription(NodeReady, topics.NODE_READY, heard.append,
-                              topics.node_ready_reader_qos())
+    mine = node_ready_log(probe, NODE_NAME)
     node = VisionNode(context=ros_context)
     ros_executor.add_node(node)
-
-    def mine() -> list:
-        return [m for m in heard if m.node_name == NODE_NAME]
-
     try:
         assert spin_until(ros_executor, lambda: mine(), 10.0)
         assert mine()[0].state == NodeReady.STARTING and topics.BAG_EVENT in mine()[0].reason
