@@ -110,19 +110,9 @@ def status_text(tag: str, verdict: str, detail: str) -> str:
 
     verdict: "reference" (a reference was published), "no correction" (no stage 1 is coming:
     the controller keeps stage 0) or "manual handling" (no reference is coming for this bag).
-    The controller matches ``(no correction|manual handling) ... <10-digit tag>: <detail>``.
+    Prose for people and logs only: components act on the typed ``PlannerVerdict``.
     """
     return f"{verdict} for tag {tag}: {detail}"
-
-
-def parse_status(text: str) -> tuple[str, str, str] | None:
-    """(tag, verdict, detail) of a :func:`status_text` message, None for other messages."""
-    for verdict in (VERDICT_REFERENCE, VERDICT_NO_CORRECTION, VERDICT_MANUAL):
-        prefix = f"{verdict} for tag "
-        if text.startswith(prefix) and ": " in text:
-            tag, detail = text[len(prefix):].split(": ", 1)
-            return tag, verdict, detail
-    return None
 
 
 @dataclass(frozen=True)
