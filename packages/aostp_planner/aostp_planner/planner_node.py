@@ -28,14 +28,16 @@ the node says NO_CORRECTION (INPUT_MISSING; "keeping theta_0R (principle 2)" on
 /planner/status and /diagnostics) and sends no stage 1. With ``lockstep`` (sim time; the
 controller holds the clock until the verdict) the waits for owed inputs are wall time
 instead, at most ``lockstep_input_timeout_s`` from PICKED (stage 1) or from AT_PICKUP
-(scenario 7's vision correction), on a steady-clock timer: the ROS clock stands still.
+(every stage 0 waits for the bag's BSM, scenario 7 also for its vision correction), on a
+steady-clock timer: the ROS clock stands still.
 
 The node spins a SingleThreadedExecutor: rclpy's MultiThreadedExecutor busy-loops
 in its wait set and starves the planning thread of the GIL (estimate -> stage-1 reference
 p50/p99 149/1126 ms with 20 of 50 too late, against 7.1/8.0 ms and 50 of 50 single-threaded;
 `aostp bench --only service`). An online solve therefore holds the callbacks (status timer
 included) for up to ``solve_time_limit_s`` per IPOPT run; events queue meanwhile (reliable
-QoS), and a controller that hears no status for its planner_timeout_s takes no new bag.
+QoS), and a controller that hears no NodeReady heartbeat for its planner_timeout_s takes no
+new bag.
 
 Heavy bags (BSM weight above the cell limit): no reference is published for the tag, only a
 MANUAL_HANDLING verdict (cause OVER_LIMIT), a status and a diagnostics entry; the controller
