@@ -127,8 +127,8 @@ def finish_helper(proc: subprocess.Popen[str], grace_s: float = 10.0) -> tuple[i
 def node_ready_log(probe: Node, node_name: str) -> Callable[[], list]:
     """Subscribe ``probe`` to /cell/node_ready; returns a function giving the NodeReady
     messages of ``node_name`` heard so far (oldest first)."""
+    from aostp_common import topics
     from aostp_msgs.msg import NodeReady
-    from aostp_planner import topics
 
     heard: list = []
     probe.create_subscription(NodeReady, topics.NODE_READY, heard.append,

@@ -3,12 +3,13 @@
 <package format="3">
   <name>baggage_cell_sim</name>
   <version>0.1.0</version>
-  <description>Simulated airport baggage cell: BSM codec, bag and flight generator, MANUTEC r3 plant, controller, vision, recorder and the smoke demo.</description>
+  <description>Simulated airport baggage cell: flights and bags, the MANUTEC r3 plant and its control law, the pick-and-place cycle, the joint-sensor and vision models, and the check-in, vision and controller nodes.</description>
   <maintainer email="aostp@example.org">AOSTP maintainers</maintainer>
   <license>Apache-2.0</license>
 
   <exec_depend>rclpy</exec_depend>
   <exec_depend>aostp_msgs</exec_depend>
+  <exec_depend>aostp_common</exec_depend>
   <exec_depend>aostp_planner</exec_depend>
   <exec_depend>aostp_estimator</exec_depend>
   <exec_depend>builtin_interfaces</exec_depend>
@@ -20,7 +21,6 @@
   <exec_depend>rosgraph_msgs</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>pinocchio</exec_depend>
-  <!-- mcap and mcap-ros2-support have no rosdep key: pip install mcap mcap-ros2-support -->
 
   <test_depend>python3-pytest</test_depend>
 

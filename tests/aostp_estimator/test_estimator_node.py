@@ -14,7 +14,7 @@ from ros_fixtures import node_ready_log, spin_until
 
 pytest.importorskip("rclpy")
 
-from aostp_planner import topics  # noqa: E402
+from aostp_common import topics  # noqa: E402
 
 TAG = "0220000011"
 OTHER_TAG = "0220000012"
@@ -168,8 +168,8 @@ def test_flight_statistics_published_on_change(make_node, ros_context, ros_execu
 def test_bad_window_refused(ros_context):
     from rclpy.parameter import Parameter
 
+    from aostp_common.node_params import ParameterError
     from aostp_estimator.estimator_node import EstimatorNode
-    from aostp_planner.node_params import ParameterError
 
     with pytest.raises(ParameterError, match="window_samples"):
         EstimatorNode(context=ros_context,

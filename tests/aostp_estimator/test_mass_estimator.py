@@ -24,9 +24,9 @@ from aostp_estimator.config import (
     parse_config,
 )
 from aostp_estimator.mass_estimator import PayloadMassEstimator
-from aostp_estimator.measurement import MeasurementSimulator, SensorReading, quantise
 from aostp_planner.config import default_config
 from aostp_planner.model.dynamics import forward_dynamics, inverse_dynamics, mass_matrix
+from baggage_cell_sim.measurement import MeasurementSimulator, SensorReading, quantise
 
 ROBOT = default_config().robot
 KP = np.full(3, 34.08)

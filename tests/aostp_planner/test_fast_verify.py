@@ -10,11 +10,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from aostp_planner.codegen.cache import build_mode, find_compiler
 from aostp_planner.config import default_config
 from aostp_planner.fast_verify import FastVerifier, QuickCheck
 from aostp_planner.problem import MassModel, coefficients
 from aostp_planner.solve import AostpSolver, Solution
-from aostp_planner.solver_cache import _compiler, build_mode
 
 FIELDS = ("max_violation", "peak_torque_ratio", "min_beta", "duration", "energy", "objective")
 #: The kernel and the NumPy path agree only to rounding (other summation order, BLAS vs a C
@@ -94,7 +94,7 @@ def args_of(sol: Solution) -> Args:
 def require_kernel(v: FastVerifier) -> FastVerifier:
     """Skip without a compiler (check() is then check_reference()); a failed build fails."""
     if v.kernel is None:
-        if build_mode() == "expand" or _compiler() is None:
+        if build_mode() == "expand" or find_compiler() is None:
             pytest.skip("no C compiler or AOSTP_SOLVER_BUILD=expand: no compiled kernel")
         pytest.fail("a C compiler is available but the fast verifier's kernel was not built")
     return v

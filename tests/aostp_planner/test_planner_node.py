@@ -21,10 +21,10 @@ import time
 import pytest
 from ros_fixtures import spin_until
 
-from aostp_planner import topics
+from aostp_common import topics
+from aostp_common.verdicts import Cause, Method, NodeState, Verdict
 from aostp_planner.planner_node import PlannerNode, StartupError, msg_to_trajectory
 from aostp_planner.planner_service import PRINCIPLE_2
-from aostp_planner.verdicts import Cause, Method, NodeState, Verdict
 
 TAG = "0220000042"
 TAG2 = "0220000043"  # the next bag (tags are never reused in a cell)
@@ -638,8 +638,8 @@ def test_planner_refuses_a_broken_configuration_with_one_line(tmp_path, monkeypa
 
 def test_run_node_refuses_a_broken_configuration(tmp_path, capsys):
     """The other nodes (run_node): the same one-line refusal, exit 2."""
+    from aostp_common.node_params import run_node
     from aostp_planner.config import load_config
-    from aostp_planner.node_params import run_node
 
     folder = _broken_config_dir(tmp_path)
     assert run_node("aostp_test_node", lambda: load_config(folder), args=[]) == 2

@@ -17,11 +17,11 @@ import math
 
 import pytest
 
+from aostp_common.verdicts import Cause
 from aostp_planner.database.lookup import TrajectoryDatabase
 from aostp_planner.errors import InputError
 from aostp_planner.planner_service import PRINCIPLE_2, BsmNote, PlannerService
 from aostp_planner.problem import MassModel
-from aostp_planner.verdicts import Cause
 
 TAG = "0220000001"
 

@@ -14,11 +14,11 @@ from ros_fixtures import child_env, spin_until
 
 pytest.importorskip("rclpy")
 
-from aostp_planner import topics  # noqa: E402
+from aostp_common import topics  # noqa: E402
 
-DATA = Path(__file__).resolve().parent / "data" / "malformed"
-SAMPLE = (Path(__file__).resolve().parents[2] / "packages" / "baggage_cell_sim"
-          / "baggage_cell_sim" / "data" / "sample_flight.bsm")
+DATA = Path(__file__).resolve().parents[1] / "data" / "malformed_bsm"
+SAMPLE = (Path(__file__).resolve().parents[2] / "packages" / "aostp_common"
+          / "aostp_common" / "data" / "sample_flight.bsm")
 NODE_NAME = "aostp_checkin"
 
 

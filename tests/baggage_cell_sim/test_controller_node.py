@@ -11,7 +11,7 @@ from ros_fixtures import spin_until
 
 pytest.importorskip("rclpy")
 
-from aostp_planner import topics  # noqa: E402
+from aostp_common import topics  # noqa: E402
 
 TAG = "0220000007"
 TRUE_MASS = 9.3
@@ -118,8 +118,8 @@ def test_one_bag_in_sim_time(make_node, ros_context, ros_executor):
 def test_first_bag_waits_for_every_named_node_ready(make_node, ros_context, ros_executor):
     """wait_for_nodes: no bag (and no sim time) until each named node hears /cell/bag_event
     and has announced READY on /cell/node_ready; a subscription alone is not enough."""
+    from aostp_common.readiness import ReadinessAnnouncer
     from aostp_msgs.msg import BagEvent
-    from aostp_planner.readiness import ReadinessAnnouncer
 
     probe = Probe(make_node)
     node = _controller(ros_context, ros_executor, wait_for_nodes="late_listener")

@@ -8,8 +8,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from aostp_common.bsm import parse_bsm
 from aostp_planner.config import ConfigError
-from baggage_cell_sim.bsm import parse_bsm
 from baggage_cell_sim.flights import (
     CHECKIN_CONFIG,
     Bag,

@@ -12,7 +12,7 @@ from ros_fixtures import node_ready_log, spin_until
 
 pytest.importorskip("rclpy")
 
-from aostp_planner import topics  # noqa: E402
+from aostp_common import topics  # noqa: E402
 from aostp_planner.config import default_config  # noqa: E402
 from aostp_planner.model.kinematics import tcp_position  # noqa: E402
 
@@ -94,7 +94,7 @@ def test_faults_reported_unreachable(make_node, ros_context, ros_executor, fault
 def test_bad_box_refused(ros_context):
     from rclpy.parameter import Parameter
 
-    from aostp_planner.node_params import ParameterError
+    from aostp_common.node_params import ParameterError
     from baggage_cell_sim.vision_node import VisionNode
 
     with pytest.raises(ParameterError, match="box_rad"):

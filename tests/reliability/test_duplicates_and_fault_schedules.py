@@ -7,9 +7,9 @@ import math
 
 import pytest
 
-from aostp_planner.node_params import ParameterError, parse_fault_schedule
+from aostp_common.node_params import ParameterError, parse_fault_schedule
 from aostp_planner.planner_service import PlannerService
-from baggage_cell_sim.launcher import LaunchError, parse_faults
+from aostp_tools.launcher import LaunchError, parse_faults
 
 TAG = "0220009001"
 

@@ -16,7 +16,7 @@ stamp): an AT_PICKUP is counted once per tag; a repeated PICKED for the tag bein
 not reset the estimator, and one for a tag whose estimate was published re-publishes that same
 MassEstimate message (cached per tag; nothing for a withheld one).
 
-Readiness (/cell/node_ready, :class:`aostp_planner.readiness.ReadinessAnnouncer`): READY while
+Readiness (/cell/node_ready, :class:`aostp_common.readiness.ReadinessAnnouncer`): READY while
 /r3/joint_states and /cell/bag_event each have a matched publisher.
 
 Fault injection (tests, soak): ``faults`` = ``"BAG:KIND,..."`` (BAG counts the tags of AT_PICKUP
@@ -37,13 +37,13 @@ from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from rclpy.node import Node
 from sensor_msgs.msg import JointState
 
+from aostp_common import topics
+from aostp_common.node_params import ParameterError, declare, declare_faults, run_node
+from aostp_common.readiness import ReadinessAnnouncer, unmatched_inputs
 from aostp_estimator.config import default_estimator_config
 from aostp_estimator.flight_statistics import FlightStatistics
 from aostp_estimator.mass_estimator import PayloadMassEstimator
 from aostp_msgs.msg import BagEvent, BaggageSourceMessage, MassDistribution, MassEstimate
-from aostp_planner import topics
-from aostp_planner.node_params import ParameterError, declare, declare_faults, run_node
-from aostp_planner.readiness import ReadinessAnnouncer, unmatched_inputs
 
 FAULT_KINDS = ("nan", "inf", "negative_se", "huge_se", "wrong_tag", "withhold", "late")
 LATE_BY_S = 0.05

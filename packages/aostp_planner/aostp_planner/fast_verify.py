@@ -9,7 +9,7 @@ where the arm slows down (uniform in time there as well). Every limit is a point
 condition along the path, so a fine path grid checks the same set as a fine time grid.
 Duration and objective use the NLP's own quadrature (exact treatment of the singular end).
 
-:meth:`FastVerifier.check` runs the compiled kernel of :mod:`aostp_planner.verify_kernel`
+:meth:`FastVerifier.check` runs the compiled kernel of :mod:`aostp_planner.codegen.verify_kernel`
 (C generated from the same CasADi expressions, built once and cached on disk; about 6 times
 faster) and gives the results of :meth:`FastVerifier.check_reference`, the NumPy
 implementation, to rounding. The NumPy path is used instead when there is no compiled kernel
@@ -24,10 +24,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from aostp_planner.codegen.verify_kernel import Grids, compiled_kernel
 from aostp_planner.config import AostpConfig, default_config
 from aostp_planner.model.dynamics import torque_split
 from aostp_planner.spline import BSplineBasis, TimeQuadrature
-from aostp_planner.verify_kernel import compiled_kernel
 
 
 @dataclass(frozen=True)
@@ -69,7 +69,8 @@ class FastVerifier:
         self._volt2 = (np.asarray(self.config.robot.tau_per_volt) ** 2)[:, None]
         self._limit_vector = np.concatenate([lim.theta_max, lim.thetadot_max, lim.tau_max])
         self._shapes = ((self.basis.size,), (3, self.basis.size))
-        self.kernel = compiled_kernel(self)
+        self.kernel = compiled_kernel(
+            self.config, Grids(self.basis, self.s, self._B, self.quadrature, self._Q))
 
     def _state(self, mats, gamma_beta, gamma_theta, c):
         B, B1, B2 = mats
@@ -104,7 +105,7 @@ class FastVerifier:
     def kernel_input(self, gamma_beta: np.ndarray, gamma_theta: np.ndarray, s_start: float,
                      mass_interval: tuple[float, float], mass_mean: float, mass_sigma: float
                      ) -> np.ndarray:
-        """The compiled kernel's input vector (order: ``verify_kernel.PARAMETERS``)."""
+        """The compiled kernel's input vector (order: ``codegen.verify_kernel.PARAMETERS``)."""
         lo, hi = mass_interval
         return np.concatenate((np.ravel(gamma_beta), np.ravel(gamma_theta),
                                (1.0 / (1.0 - s_start), lo, hi, mass_mean, mass_sigma),

@@ -5,10 +5,10 @@ Subscribes /cell/bsm, /cell/bag_event, /cell/flight_stats, /estimator/mass and
 /planner/joint_trajectory (samples with positions, velocities, accelerations and feed-forward
 efforts at the planned mean mass), /planner/verdict (PlannerVerdict: the typed decision for
 every tag and stage), /planner/status, /cell/node_ready (NodeReady; READY once its inputs are
-matched, :mod:`aostp_planner.readiness`) and /diagnostics; serves /planner/plan
+matched, :mod:`aostp_common.readiness`) and /diagnostics; serves /planner/plan
 (PlanTrajectory: a database lookup where the scenario's stage-0 database describes the
 request, else an online solve; see :meth:`PlannerService.plan_request`; it answers in its
-response, no verdict). Names and QoS come from :mod:`aostp_planner.topics`; the protocol is
+response, no verdict). Names and QoS come from :mod:`aostp_common.topics`; the protocol is
 docs/lockstep.md.
 
 Verdicts: every per-tag decision (stage 0: REFERENCE or MANUAL_HANDLING; stage 1: REFERENCE or
@@ -57,7 +57,9 @@ from typing import Any
 
 import numpy as np
 
-from aostp_planner import topics
+from aostp_common import topics
+from aostp_common.readiness import ReadinessAnnouncer, unmatched_inputs
+from aostp_common.verdicts import Cause, Method, Verdict
 from aostp_planner.config import AostpConfig, ConfigError, default_config
 from aostp_planner.planner_service import (
     DB_SCENARIOS,
@@ -70,9 +72,7 @@ from aostp_planner.planner_service import (
     ServiceLimits,
     status_text,
 )
-from aostp_planner.readiness import ReadinessAnnouncer, unmatched_inputs
 from aostp_planner.trajectory import Trajectory
-from aostp_planner.verdicts import Cause, Method, Verdict
 
 
 class StartupError(Exception):
@@ -837,9 +837,9 @@ def main(args: list[str] | None = None) -> int:
     """Console script ``aostp_planner_node`` (exit 2 with one line on a refused start).
 
     A SingleThreadedExecutor (see the module docstring); start, signals and shutdown as
-    every node of the cell (:func:`aostp_planner.node_params.run_node`).
+    every node of the cell (:func:`aostp_common.node_params.run_node`).
     """
-    from aostp_planner.node_params import run_node
+    from aostp_common.node_params import run_node
 
     return run_node("aostp_planner_node", PlannerNode, args=args, refusals=(StartupError,))
 

@@ -48,7 +48,7 @@ is the universal safe stage-0 answer):
 * a lookup whose answer does not verify, or a solve that fails: stage 0 falls back to
   theta_0R, stage 1 keeps stage 0.
 
-Every outcome carries a typed ``PlanOutcome.cause`` (:class:`aostp_planner.verdicts.Cause`,
+Every outcome carries a typed ``PlanOutcome.cause`` (:class:`aostp_common.verdicts.Cause`,
 equal to ``PlannerVerdict.CAUSE_*``): OVER_LIMIT for a weight above the limit, INPUT_REJECTED
 for an input (BSM weight, estimate, correction, service request) that fails its checks,
 INPUT_MISSING where none came, INPUT_LATE for an estimate stamped after t_0 + t_1,
@@ -74,12 +74,12 @@ from typing import Any
 
 import numpy as np
 
+from aostp_common.verdicts import Cause
 from aostp_planner.config import AostpConfig, default_config
 from aostp_planner.errors import AostpError, InputError
 from aostp_planner.problem import MassModel, PlanningInput, StartState
 from aostp_planner.solve import AostpSolver, Solution, validate_input, validate_target
 from aostp_planner.trajectory import Trajectory
-from aostp_planner.verdicts import Cause
 
 #: Method names, as the SplineTrajectory constants.
 METHODS = ("ORDER0", "ORDER1", "SOLVE", "FALLBACK_KEEP_PREVIOUS", "FALLBACK_REFERENCE",

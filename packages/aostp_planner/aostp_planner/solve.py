@@ -19,6 +19,7 @@ import casadi as ca
 import numpy as np
 
 from aostp_planner.active_set_newton import ActiveSetNewton
+from aostp_planner.codegen.solver import library_folder
 from aostp_planner.config import AostpConfig, default_config
 from aostp_planner.errors import InputError
 from aostp_planner.problem import (
@@ -29,7 +30,6 @@ from aostp_planner.problem import (
     StartState,
     coefficients,
 )
-from aostp_planner.solver_cache import library_folder
 from aostp_planner.trajectory import Trajectory, Verification
 
 _MAX_TIGHTENING = 4

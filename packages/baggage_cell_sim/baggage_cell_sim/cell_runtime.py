@@ -49,12 +49,12 @@ from typing import Any
 
 import numpy as np
 
-from aostp_estimator.measurement import MeasurementSimulator
+from aostp_common.verdicts import Cause, ManualCause, Stage1Outcome, Verdict
 from aostp_planner.config import AostpConfig
 from aostp_planner.trajectory import Trajectory
-from aostp_planner.verdicts import Cause, ManualCause, Stage1Outcome, Verdict
 from baggage_cell_sim.controller import JointController, ReferencePoint, ReferenceSchedule
 from baggage_cell_sim.cycle import CellConfig
+from baggage_cell_sim.measurement import MeasurementSimulator
 from baggage_cell_sim.plant import Plant, resolve_torque_limit
 from baggage_cell_sim.reference_check import (
     CheckedReference,

@@ -1,7 +1,7 @@
 """ROS 2 node: simulated check-in, publishing a flight's BSMs and the sim-only bag truth.
 
 Bags come from :func:`baggage_cell_sim.flights.generate_flight` (scenario, bags, seed,
-flight, category) or from a BSM file (``bsm_file``, parsed by :mod:`baggage_cell_sim.bsm`).
+flight, category) or from a BSM file (``bsm_file``, parsed by :mod:`aostp_common.bsm`).
 Each bag: one BaggageSourceMessage on /cell/bsm, then its BagTruth on /sim/bag_truth
 (generated bags: the drawn mass; file bags: the BSM weight, or a draw from the category's
 truncated normal when the BSM carries none). A malformed file message is reported on
@@ -9,7 +9,7 @@ truncated normal when the BSM carries none). A malformed file message is reporte
 bag (and a truth) only if a 10-digit tag can be read from its .N/ element. Paced by
 ``interval_s`` on the node clock (sim time if use_sim_time), 0 = all at once.
 
-Readiness (/cell/node_ready, :class:`aostp_planner.readiness.ReadinessAnnouncer`): READY once
+Readiness (/cell/node_ready, :class:`aostp_common.readiness.ReadinessAnnouncer`): READY once
 every BSM of the flight has been published (with ``interval_s`` = 0 that is before the first
 announcement); with ``interval_s`` > 0 READY from the start, since it paces itself.
 
@@ -32,11 +32,11 @@ import numpy as np
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from rclpy.node import Node
 
+from aostp_common import topics
+from aostp_common.bsm import encode_bsm, parse_bsm_stream
+from aostp_common.node_params import ParameterError, declare, declare_faults, run_node
+from aostp_common.readiness import ReadinessAnnouncer
 from aostp_msgs.msg import BaggageSourceMessage, BagTruth
-from aostp_planner import topics
-from aostp_planner.node_params import ParameterError, declare, declare_faults, run_node
-from aostp_planner.readiness import ReadinessAnnouncer
-from baggage_cell_sim.bsm import encode_bsm, parse_bsm_stream
 from baggage_cell_sim.flights import (
     bsm_for_bag,
     default_checkin_config,

@@ -4,7 +4,7 @@ Thin adapter around :class:`baggage_cell_sim.cell_runtime.CellRuntime` (plant, c
 effort, protective stop, sequence). In sim-time mode (``sim_time: true``) it owns /clock and
 steps the plant as fast as possible (``real_time_factor`` caps it; 0 = no cap; while no bag
 is waiting it runs at 1x); otherwise it follows the wall clock. Topics and QoS:
-:mod:`aostp_planner.topics`.
+:mod:`aostp_common.topics`.
 
 Lockstep (``lockstep: true``, the default in sim time; docs/lockstep.md): sim time stands
 still at every moment a node must act - the end of a pick-up dwell until the planner's
@@ -41,6 +41,10 @@ from rclpy.node import Node
 from rosgraph_msgs.msg import Clock as ClockMsg
 from sensor_msgs.msg import JointState
 
+from aostp_common import topics
+from aostp_common.node_params import ParameterError, declare, run_node
+from aostp_common.readiness import ReadinessTracker
+from aostp_common.verdicts import Stage1Outcome
 from aostp_msgs.msg import (
     BagEvent,
     BaggageSourceMessage,
@@ -50,10 +54,6 @@ from aostp_msgs.msg import (
     PlannerVerdict,
     SplineTrajectory,
 )
-from aostp_planner import topics
-from aostp_planner.node_params import ParameterError, declare, run_node
-from aostp_planner.readiness import ReadinessTracker
-from aostp_planner.verdicts import Stage1Outcome
 from baggage_cell_sim.cell_runtime import (
     AT_PICKUP,
     PICKED,
@@ -86,8 +86,9 @@ def return_trajectory(config):
     key = id(config)
     if key in _RETURN_CACHE:
         return _RETURN_CACHE[key]
+    from aostp_planner.codegen.cache import cache_dir
+    from aostp_planner.codegen.solver import cache_key
     from aostp_planner.problem import AostpProblem, MassModel
-    from aostp_planner.solver_cache import cache_dir, cache_key
     from aostp_planner.trajectory import Trajectory
 
     path = cache_dir() / cache_key(AostpProblem(config)) / "return_trajectory.json"

@@ -18,8 +18,8 @@ from typing import Any
 import numpy as np
 import yaml
 
+from aostp_common.bsm import encode_bsm
 from aostp_planner.config import ConfigError
-from baggage_cell_sim.bsm import encode_bsm
 
 CHECKIN_CONFIG = Path(__file__).resolve().parent / "config" / "checkin.yaml"
 """The version-controlled check-in configuration."""

@@ -12,7 +12,7 @@ PICKED in 6) for a tag whose correction was published re-publishes that same
 EndPositionCorrection message (cached per tag), one for a tag still pending (6) is ignored.
 Neither draws from the model, so the draws stay a function of the seed and the bag order.
 
-Readiness (/cell/node_ready, :class:`aostp_planner.readiness.ReadinessAnnouncer`): READY while
+Readiness (/cell/node_ready, :class:`aostp_common.readiness.ReadinessAnnouncer`): READY while
 /cell/bag_event has a matched publisher.
 
 Fault injection per bag (tests, soak): ``faults`` = ``"BAG:KIND,..."`` (BAG counts the tags of
@@ -32,10 +32,10 @@ from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from geometry_msgs.msg import Point
 from rclpy.node import Node
 
+from aostp_common import topics
+from aostp_common.node_params import ParameterError, declare, declare_faults, run_node
+from aostp_common.readiness import ReadinessAnnouncer, unmatched_inputs
 from aostp_msgs.msg import BagEvent, EndPositionCorrection
-from aostp_planner import topics
-from aostp_planner.node_params import ParameterError, declare, declare_faults, run_node
-from aostp_planner.readiness import ReadinessAnnouncer, unmatched_inputs
 from baggage_cell_sim.vision import FAULTS, VisionModel, load_perturbations
 
 FAULT_KINDS = ("nan", "unreachable", "outside_limits", "outside_range")

@@ -9,7 +9,7 @@
 #  - actuator: 5 mV rms noise on the amplifier voltage -> |rho V| * 0.005 N m at the joint
 #    (rho V = [126, -252, -72] N m/V).
 
-sensors:                                      # used by aostp_estimator.measurement
+sensors:                                      # used by baggage_cell_sim.measurement
   encoder_resolution: [3.652e-6, 1.826e-6, 6.392e-6]   # rad, quantisation step per joint
   velocity_noise_std: [9.5e-4, 4.8e-4, 1.7e-3]          # rad/s, tachometer white noise
   torque_noise_std: [0.63, 1.26, 0.36]                  # N m, actuator noise on tau_applied

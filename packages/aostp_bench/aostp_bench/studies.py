@@ -1,0 +1,306 @@
+"""``aostp study NAME``: the dissertation's studies, our figures next to the printed ones.
+
+Studies (printed values from the condensed specification, sections 1.5, 9.6, 11 and 12):
+
+- ``table-11-1``: run time, energy and objective of the seven scenarios (Table 11.1);
+- ``control-effort``: Fig. 10.19, deterministic m_0 = 5/7.5/10 kg against robust means
+  5/7.5/10 kg with sigma 5/10/15/20 kg over realised masses (pure simulated controller,
+  feed-forward at the planned mean);
+- ``scenario5-cases``: Fig. 10.37/10.38, cases 1-4 (keep theta_0R; switch at t_1 = 0.2 s
+  with mean = m; m = mean - 3 sigma; m = mean + 3 sigma);
+- ``weighting``: k_t = 0.9 vs 0.99 and t_1 = 0.2 vs 0.05 s: run times; singularity counts
+  only where a database has been built (the other weightings would need their own builds).
+
+Each study returns a JSON-ready dict with ``rows`` and ``text`` (the printed table).
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+import time
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from aostp_bench import peers as P
+
+STUDIES = ("table-11-1", "control-effort", "scenario5-cases", "weighting")
+
+#: Table 11.1 as printed: (run time s, energy, objective).
+TABLE_11_1 = {1: (1.349, 8.691, 2.084), 2: (1.349, 8.691, 2.084), 3: (1.350, 8.720, 2.088),
+              4: (1.350, 8.720, 2.088), 5: (1.334, 8.784, 2.080), 6: (1.334, 8.821, 2.083),
+              7: (1.35, 8.72, 2.088)}
+SIGMA_1 = 0.04  # kg, the estimator's standard error used for stage 1 (DB 5 spans 0.02..0.06)
+
+
+def _solver(config=None):
+    from aostp_planner.solve import AostpSolver
+
+    return AostpSolver(config)
+
+
+def _stage0_energy(traj: Any, t_1: float, mean: float, sigma: float, config: Any) -> float:
+    """Energy E[sum u^2] over [0, t_1] of a stage-0 trajectory (incl. the sigma^2 term)."""
+    from aostp_planner.model.dynamics import motor_voltage, torque_split
+
+    t = np.linspace(traj.t_start, t_1, 800)
+    th, qd, qdd = traj.kinematic_state(t)
+    tau0, tau1 = torque_split(config.robot, th, qd, qdd)
+    u0 = np.asarray(motor_voltage(config.robot, tau0))
+    u1 = np.asarray(motor_voltage(config.robot, tau1))
+    integrand = np.sum((u0 + mean * u1) ** 2 + sigma**2 * u1**2, axis=0)
+    return float(np.trapezoid(integrand, t))
+
+
+def _db(scenario: int, solver: Any):
+    from aostp_planner.database.lookup import TrajectoryDatabase
+    from aostp_planner.database.storage import default_path
+
+    if not Path(default_path(scenario)).exists():
+        return None
+    return TrajectoryDatabase.load(scenario, solver=solver)
+
+
+# -- Table 11.1 -------------------------------------------------------------------------------
+def study_table_11_1(quick: bool = False) -> dict[str, Any]:
+    from aostp_planner.problem import MassModel
+
+    solver = _solver()
+    cfg = solver.config
+    k_t, k_e = cfg.problem.k_t, cfg.problem.k_e
+    started = time.perf_counter()
+    det = solver.solve(solver.stage0_input(MassModel(7.5)))
+    rob = solver.solve(solver.stage0_input(MassModel(7.5, 2.5)))
+    rows = []
+
+    def add(sc: int, how: str, t_f: float, energy: float, verified: bool) -> None:
+        d = TABLE_11_1[sc]
+        obj = k_t * t_f + k_e * energy
+        rows.append({"scenario": sc, "method": how, "run_time_s": t_f, "energy": energy,
+                     "objective": obj, "verified": verified,
+                     "dissertation": {"run_time_s": d[0], "energy": d[1], "objective": d[2]}})
+
+    add(1, "solve 7.5 kg", det.t_f, det.energy, det.verified)
+    db2 = _db(2, solver)
+    if db2 is not None:
+        r = db2.lookup({"mass": 7.5}) if "mass" in [a.name for a in db2.spec.axes] else None
+        if r is not None and r.solution is not None:
+            s = r.solution
+            add(2, f"database 2 ({r.method})", s.t_f, s.energy, s.verified)
+    if len(rows) == 1:
+        add(2, "solve (no database 2)", det.t_f, det.energy, det.verified)
+    add(3, "solve 7.5/2.5 kg", rob.t_f, rob.energy, rob.verified)
+    add(4, "solve 7.5/2.5 kg (database 4 lookup if built)", rob.t_f, rob.energy, rob.verified)
+    db4 = _db(4, solver)
+    if db4 is not None:
+        values = {a.name: (7.5 if "mean" in a.name else 2.5) for a in db4.spec.axes}
+        r = db4.lookup(values)
+        if r.solution is not None:
+            rows[-1] = {**rows[-1], "method": f"database 4 ({r.method})",
+                        "run_time_s": r.solution.t_f, "energy": r.solution.energy,
+                        "objective": k_t * r.solution.t_f + k_e * r.solution.energy}
+    t_1 = 0.2
+    e0 = _stage0_energy(rob.trajectory, t_1, 7.5, 2.5, cfg)
+    s5 = solver.solve(solver.stage1_input(rob.trajectory, t_1, MassModel(7.5, SIGMA_1)),
+                      x0=rob.x)
+    add(5, f"theta_0R, stage 1 at t_1 = 0.2 s, 7.5/{SIGMA_1} kg", s5.t_f, e0 + s5.energy,
+        s5.verified)
+    s6 = solver.solve(solver.stage1_input(rob.trajectory, t_1, MassModel(7.5, 2.5)), x0=rob.x)
+    add(6, "theta_0R, stage 1 at t_1 = 0.2 s, 7.5/2.5 kg, nominal end", s6.t_f,
+        e0 + s6.energy, s6.verified)
+    add(7, "stage 0, 7.5/2.5 kg, nominal end", rob.t_f, rob.energy, rob.verified)
+    lines = [f"{'sc':>2} {'run time [s]':>14} {'energy [V^2 s]':>16} {'objective':>14}  "
+             f"method (ours / dissertation)"]
+    for r in rows:
+        d = r["dissertation"]
+        lines.append(f"{r['scenario']:>2} {r['run_time_s']:6.3f}/{d['run_time_s']:<7.3f} "
+                     f"{r['energy']:7.3f}/{d['energy']:<8.3f} {r['objective']:6.3f}/"
+                     f"{d['objective']:<7.3f}  {r['method']}{'' if r['verified'] else ' (!)'}")
+    lines.append("energies: integral E[sum u^2] dt, u = tau/(rho V), whole motion t_0..t_f "
+                 "(stage 1: stage-0 part of theta_0R sampled + stage-1 NLP integral); "
+                 f"objective = {k_t} t_f + {k_e} E")
+    return {"study": "table-11-1", "rows": rows, "text": "\n".join(lines),
+            "wall_s": time.perf_counter() - started}
+
+
+# -- Fig. 10.19 -------------------------------------------------------------------------------
+def study_control_effort(quick: bool = False) -> dict[str, Any]:
+    from aostp_planner.problem import MassModel
+
+    solver = _solver()
+    cfg = solver.config
+    started = time.perf_counter()
+    means = (7.5,) if quick else (5.0, 7.5, 10.0)
+    sigmas = (5.0, 20.0) if quick else (5.0, 10.0, 15.0, 20.0)
+    masses = P.QUICK_SWEEP if quick else P.FULL_SWEEP
+    cell = P.motion_only_cell()
+    rows = []
+    for mean in means:
+        prev = solver.solve(solver.stage0_input(MassModel(mean)))
+        plans = [(0.0, prev)]
+        for sigma in sigmas:
+            sol = solver.solve(solver.stage0_input(MassModel(mean, sigma)), x0=plans[-1][1].x)
+            if not sol.verified:
+                sol = solver.solve(solver.stage0_input(MassModel(mean, sigma)), multistart=True)
+            plans.append((sigma, sol))
+        for sigma, sol in plans:
+            efforts = [P.execute(sol.trajectory, m, cfg, mean, cell)["control_effort"]
+                       for m in masses]
+            rows.append({"mean": mean, "sigma": sigma, "t_f": sol.t_f, "verified": sol.verified,
+                         "status": sol.status, "masses": list(masses), "effort": efforts})
+    lines = [f"{'plan':<22} {'t_f [s]':>8}  {'control effort [V^2 s] at realised masses':<41}"
+             + " ".join(f"{m:>6g}" for m in masses) + "   saving vs det. at the extremes"]
+    for r in rows:
+        det = next(x for x in rows if x["mean"] == r["mean"] and x["sigma"] == 0.0)
+        ext = [0, len(masses) - 1]
+        saving = [100.0 * (1 - r["effort"][i] / det["effort"][i]) if det["effort"][i] > 0
+                  else 0.0 for i in ext]
+        r["saving_percent_at_extremes"] = saving
+        label = (f"det. m_0 = {r['mean']:g}" if r["sigma"] == 0 else
+                 f"robust {r['mean']:g}/{r['sigma']:g}")
+        lines.append(f"{label:<22} {r['t_f']:8.3f}  {'':<41}"
+                     + " ".join(f"{e:6.3f}" for e in r["effort"])
+                     + f"   {saving[0]:+5.1f}% / {saving[1]:+5.1f}%"
+                     + ("" if r["verified"] else f"  (not verified: {r['status']})"))
+    best = max((max(r["saving_percent_at_extremes"]) for r in rows if r["sigma"] > 0),
+               default=float("nan"))
+    lines.append(f"largest saving of a robust plan against the deterministic one with the same "
+                 f"mean under mismatch: {best:.1f}% (dissertation: up to 14% at sigma = 20 kg);"
+                 " dissertation: effort parabolic in the realised mass, ~0 at the nominal "
+                 "mass, decreasing with sigma")
+    return {"study": "control-effort", "rows": rows, "text": "\n".join(lines),
+            "wall_s": time.perf_counter() - started}
+
+
+# -- scenario 5 cases -----------------------------------------------------------------------------
+def _effort_after(result: Any, t_from: float) -> float:
+    ts = result.time_series
+    sel = (ts["phase"] == "motion") & (ts["t"] >= t_from - 1e-9)
+    t = ts["t"][sel]
+    du = ts["du"][:, sel]
+    if t.size < 2:
+        return 0.0
+    dt = np.diff(t, append=t[-1])
+    return float(np.sum(du**2 * dt[None, :]))
+
+
+def study_scenario5_cases(quick: bool = False) -> dict[str, Any]:
+    from aostp_planner.problem import MassModel
+    from baggage_cell_sim.cycle import run_cycle
+
+    solver = _solver()
+    cfg = solver.config
+    started = time.perf_counter()
+    rob = solver.solve(solver.stage0_input(MassModel(7.5, 2.5)))
+    t_1 = 0.2
+    masses = P.QUICK_SWEEP if quick else P.FULL_SWEEP
+    cell = P.motion_only_cell()
+    three = 3.0 * SIGMA_1
+    cases = {1: None, 2: 0.0, 3: +three, 4: -three}  # planned mean = m + offset
+    rows = []
+    warm = None
+    for m in masses:
+        for case, offset in cases.items():
+            on_t1 = None
+            if offset is not None:
+                mean = max(0.0, m + offset)
+                inp = solver.stage1_input(rob.trajectory, t_1, MassModel(mean, SIGMA_1))
+                s1 = solver.solve(inp, warm=warm) if warm is not None else solver.solve(
+                    inp, x0=rob.x)
+                warm = s1 if s1.verified else warm
+                on_t1 = (lambda traj, mm: (lambda state, t: (traj, mm)))(s1.trajectory, mean)
+            r = run_cycle(rob.trajectory, 7.5, m, None, on_t1=on_t1, cell=cell, config=cfg,
+                          record=True)
+            rows.append({"case": case, "true_mass": m, "effort_total": r.control_effort_total,
+                         "effort_after_t1": _effort_after(r, t_1), "switched": r.switched,
+                         "motion_time": r.motion_time, "anomalies": r.anomalies})
+    lines = [f"{'case':<44} " + " ".join(f"{m:>7g}" for m in masses) + "  (true mass, kg)"]
+    names = {1: "1 keep theta_0R", 2: "2 switch at t_1, mean = m",
+             3: "3 switch, m = mean - 3 sigma", 4: "4 switch, m = mean + 3 sigma"}
+    for case in cases:
+        sel = [r for r in rows if r["case"] == case]
+        lines.append(f"{names[case] + ' effort [V^2 s]':<44} "
+                     + " ".join(f"{r['effort_total']:7.4f}" for r in sel))
+        lines.append(f"{'   of which after t_1':<44} "
+                     + " ".join(f"{r['effort_after_t1']:7.4f}" for r in sel))
+    lines.append(f"sigma_1 = {SIGMA_1} kg (3 sigma = {three:.2f} kg); stage 1 planned from the "
+                 "reference state of theta_0R at t_1. Dissertation (Fig. 10.37/10.38): after "
+                 "t_1 the effort of cases 2-4 stays flat (increase below integrator accuracy); "
+                 "case 1 shows the full parabola in the realised mass.")
+    return {"study": "scenario5-cases", "rows": rows, "text": "\n".join(lines),
+            "wall_s": time.perf_counter() - started}
+
+
+# -- weighting ------------------------------------------------------------------------------------
+def study_weighting(quick: bool = False) -> dict[str, Any]:
+    from aostp_planner.config import default_config
+    from aostp_planner.database.spec import default_grids
+    from aostp_planner.problem import MassModel
+
+    started = time.perf_counter()
+    base = default_config()
+    rows = []
+    for k_t, k_e in ((0.9, 0.1), (0.99, 0.01)):
+        solver = _solver(base.with_problem(k_t=k_t, k_e=k_e))
+        t = time.perf_counter()
+        rob = solver.solve(solver.stage0_input(MassModel(7.5, 2.5)))
+        for t_1 in (0.2, 0.05):
+            s1 = solver.solve(solver.stage1_input(rob.trajectory, t_1, MassModel(7.5, SIGMA_1)),
+                              x0=rob.x)
+            rows.append({"k_t": k_t, "k_e": k_e, "t_1": t_1, "stage0_t_f": rob.t_f,
+                         "scenario5_t_f": s1.t_f, "verified": rob.verified and s1.verified,
+                         "solve_wall_s": time.perf_counter() - t})
+    counts = {}
+    printed = {2: "29 of 1495 (1.94%)", 4: "96 (3.31%)", 5: "223 (11.26%)", 6: "64 (6.4%)",
+               7: "0"}
+    solver = _solver()
+    for sc in sorted(default_grids()):
+        db = _db(sc, solver)
+        counts[sc] = (db.singularity_counts() if db is not None
+                      else {"note": "database not built: no count"})
+    lines = [f"{'k_t':>5} {'k_e':>5} {'t_1 [s]':>8} {'stage-0 t_f [s]':>16} "
+             f"{'scenario-5 t_f [s]':>19}"]
+    for r in rows:
+        lines.append(f"{r['k_t']:5.2f} {r['k_e']:5.2f} {r['t_1']:8.2f} {r['stage0_t_f']:16.4f} "
+                     f"{r['scenario5_t_f']:19.4f}" + ("" if r["verified"] else " (!)"))
+    lines.append("dissertation: run time 1.35 s (k_t = 0.9) vs 1.25 s (k_t = 0.99, t_1 = 0.05 s)")
+    lines.append("singularity intervals (k_t = 0.9, t_1 = 0.2 s; only databases built here; "
+                 "k_t = 0.99 or t_1 = 0.05 s would need their own database builds, not done):")
+    for sc, c in counts.items():
+        ours = (f"{c['total']} of {c['intervals']} ({c['percent']:.2f}%)" if "total" in c
+                else c["note"])
+        lines.append(f"  DB {sc}: ours {ours}; dissertation {printed.get(sc, '-')}")
+    return {"study": "weighting", "rows": rows, "singularities": counts,
+            "text": "\n".join(lines), "wall_s": time.perf_counter() - started}
+
+
+RUNNERS = {"table-11-1": study_table_11_1, "control-effort": study_control_effort,
+           "scenario5-cases": study_scenario5_cases, "weighting": study_weighting}
+
+
+def run_study(name: str, quick: bool = False) -> dict[str, Any]:
+    return RUNNERS[name](quick)
+
+
+def register(subparsers: Any) -> None:
+    p = subparsers.add_parser(
+        "study", help="reproduce a study of the dissertation: " + ", ".join(STUDIES),
+        description="Run one of the dissertation's studies and print our figures next to "
+        "the printed ones.")
+    p.add_argument("name", choices=STUDIES)
+    p.add_argument("--quick", action="store_true", help="fewer masses / plans")
+    p.add_argument("--json", dest="json_out", type=Path, metavar="OUT", help="write JSON here")
+    p.set_defaults(func=main)
+
+
+def main(args: Any) -> int:
+    result = run_study(args.name, args.quick)
+    print(f"study {args.name} ({result['wall_s']:.0f} s)")
+    print(result["text"])
+    if args.json_out:
+        args.json_out.parent.mkdir(parents=True, exist_ok=True)
+        args.json_out.write_text(json.dumps(result, indent=2, default=str))
+        print(f"study: JSON written to {args.json_out}", file=sys.stderr)
+    return 0

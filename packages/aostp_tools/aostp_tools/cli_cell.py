@@ -1,0 +1,83 @@
+"""``aostp cell``: run the baggage cell, every node in its own process (see :mod:`launcher`)."""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+from typing import Any
+
+
+def register(subparsers: Any) -> None:
+    """Add the ``cell`` subcommand to the ``aostp`` command."""
+    p = subparsers.add_parser(
+        "cell",
+        help="run the baggage cell: check-in, vision, estimator, planner, controller "
+        "(and recorder) as separate processes; live line per bag and a summary",
+        description="Run K bags through the simulated cell in an isolated DDS scope. Exit "
+        "code 0 when every bag ended with a CycleReport or a manual-handling record, no node "
+        "died and no bag was late because of the system (no stage-0 reference or stage-1 "
+        "decision in time; reported, but not failed, when a kill fault or a dead node explains "
+        "it); 1 otherwise; 2 on bad options; 130 on Ctrl-C.",
+    )
+    p.add_argument("--scenario", type=int, required=True, choices=range(1, 8), metavar="N",
+                   help="scenario 1..7")
+    p.add_argument("--bags", type=int, required=True, metavar="K", help="number of bags")
+    p.add_argument("--record", type=Path, metavar="DIR",
+                   help="record every topic to this (new or empty) bag directory; the JSON "
+                   "summary goes to DIR/summary.json and the node logs to DIR/logs/")
+    p.add_argument("--sim-time", action="store_true",
+                   help="the controller drives /clock faster than real time, in lockstep "
+                   "(default: real time)")
+    p.add_argument("--seed", type=int, help="random seed of the flight and the simulation")
+    p.add_argument("--lockstep", action=argparse.BooleanOptionalAction, default=None,
+                   help="lockstep sim time (docs/lockstep.md): sim time never passes a moment "
+                   "at which a node must act until it has acted, so the outcome depends on the "
+                   "inputs and the seed, not on the machine's load; the default with "
+                   "--sim-time (--lockstep is accepted for compatibility). --no-lockstep: "
+                   "free-running sim time, for experiments. Real time is never lockstep")
+    p.add_argument("--enforce-wall-deadlines", action="store_true",
+                   help="a decision that missed its real-time deadline takes its real "
+                   "consequence: stage 0 -> manual handling, stage 1 -> keep stage 0 (default: "
+                   "counted as a deadline miss only, the outcome stays deterministic)")
+    p.add_argument("--json", dest="json_out", type=Path, metavar="OUT",
+                   help="write the JSON summary here (default DIR/summary.json with --record)")
+    p.add_argument("--timeout", type=float, metavar="S",
+                   help="give up after this wall time, s (default 60 + 30 per bag)")
+    p.add_argument("--allow-missing-databases", action="store_true",
+                   help="let the planner run in solve-only mode if its database file is "
+                   "missing (a corrupt or mismatching database is always refused)")
+    p.add_argument("--faults", default="", metavar="SPEC",
+                   help="test/soak fault injection, comma-separated ROLE:BAG:KIND items: "
+                   "checkin:BAG:{malformed,truncated,non_ascii,duplicate,heavy,absurd_mass,"
+                   "pounds,absent_weight}, estimator:BAG:{nan,inf,negative_se,huge_se,"
+                   "wrong_tag,withhold,late}, vision:BAG:{nan,unreachable,outside_limits,"
+                   "outside_range}, kill:BAG:{planner,estimator,vision}[@pickup] (SIGKILL "
+                   "when bag BAG is picked, or at its pick-up; the node is restarted, and in "
+                   "lockstep sim time waits there for its new instance to be READY)")
+    p.add_argument("--respawn", action="store_true",
+                   help="restart a planner, estimator, vision or recorder process that died "
+                   "(the run still fails if one died unexpectedly)")
+    p.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    from aostp_planner.cli.main import UsageError
+    from aostp_tools.launcher import CellLauncher, LaunchError, Options
+
+    if args.bags < 1:
+        raise UsageError(f"--bags must be >= 1, got {args.bags}")
+    if args.timeout is not None and not args.timeout > 0:
+        raise UsageError(f"--timeout must be > 0 s, got {args.timeout}")
+    if args.record is not None and args.record.exists() and (
+            not args.record.is_dir() or any(args.record.iterdir())):
+        raise UsageError(f"--record {args.record} exists and is not an empty directory")
+    options = Options(scenario=args.scenario, bags=args.bags, record=args.record,
+                      sim_time=args.sim_time, seed=args.seed, lockstep=args.lockstep,
+                      enforce_wall_deadlines=args.enforce_wall_deadlines,
+                      json_out=args.json_out, timeout_s=args.timeout,
+                      require_databases=not args.allow_missing_databases,
+                      faults=args.faults, respawn=args.respawn)
+    try:
+        return CellLauncher(options).run()
+    except LaunchError as exc:
+        raise UsageError(str(exc)) from exc
