@@ -8,11 +8,10 @@ from functools import lru_cache
 @lru_cache(maxsize=4)
 def solved_stage0(mean: float = 7.5, sigma: float = 2.5):
     """The real solver's verified stage-0 solution for N(mean, sigma^2) kg (cached)."""
-    from aostp_planner.problem import MassModel
     from aostp_planner.solve import AostpSolver
 
     solver = AostpSolver()
-    sol = solver.solve(solver.stage0_input(MassModel(mean, sigma)))
+    sol = solver.solve(solver.stage0_input(solver.config.mass_model(mean, sigma)))
     assert sol.verified
     return sol
 

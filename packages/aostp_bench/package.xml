@@ -7,13 +7,23 @@
   <maintainer email="aostp@example.org">AOSTP maintainers</maintainer>
   <license>Apache-2.0</license>
 
+  <exec_depend>rclpy</exec_depend>
+  <exec_depend>aostp_msgs</exec_depend>
+  <exec_depend>aostp_common</exec_depend>
   <exec_depend>aostp_planner</exec_depend>
-  <exec_depend>aostp_estimator</exec_depend>
   <exec_depend>baggage_cell_sim</exec_depend>
   <exec_depend>aostp_tools</exec_depend>
+  <exec_depend>diagnostic_msgs</exec_depend>
+  <exec_depend>sensor_msgs</exec_depend>
+  <exec_depend>rosgraph_msgs</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-matplotlib</exec_depend>
+  <exec_depend>python3-psutil</exec_depend>
+  <exec_depend>python3-toppra-pip</exec_depend>
+  <!-- ruckig has no rosdep key: pip install ruckig (the ROS ruckig package has no Python module) -->
 
   <test_depend>python3-pytest</test_depend>
+  <test_depend>builtin_interfaces</test_depend>
 
   <export>
     <build_type>ament_python</build_type>

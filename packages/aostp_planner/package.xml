@@ -8,17 +8,16 @@
   <license>Apache-2.0</license>
 
   <exec_depend>rclpy</exec_depend>
+  <exec_depend>rcl_interfaces</exec_depend>
   <exec_depend>aostp_msgs</exec_depend>
   <exec_depend>aostp_common</exec_depend>
   <exec_depend>builtin_interfaces</exec_depend>
-  <exec_depend>std_msgs</exec_depend>
-  <exec_depend>geometry_msgs</exec_depend>
   <exec_depend>trajectory_msgs</exec_depend>
   <exec_depend>diagnostic_msgs</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
-  <exec_depend>python3-yaml</exec_depend>
-  <exec_depend>casadi</exec_depend>
+  <exec_depend>casadi-pip</exec_depend>
   <exec_depend>pinocchio</exec_depend>
+  <!-- dask has no rosdep key: pip install dask[distributed] (extra "distributed": aostp db build) -->
 
   <test_depend>python3-pytest</test_depend>
 

@@ -13,12 +13,17 @@
   <exec_depend>aostp_planner</exec_depend>
   <exec_depend>aostp_estimator</exec_depend>
   <exec_depend>baggage_cell_sim</exec_depend>
-  <exec_depend>rosidl_runtime_py</exec_depend>
-  <exec_depend>rosgraph_msgs</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-yaml</exec_depend>
+  <exec_depend>python3-psutil</exec_depend>
+  <!-- mcap and zstandard have no rosdep key: pip install mcap zstandard -->
 
-  <!-- mcap and mcap-ros2-support have no rosdep key: pip install mcap mcap-ros2-support -->
   <test_depend>python3-pytest</test_depend>
+  <test_depend>builtin_interfaces</test_depend>
+  <test_depend>sensor_msgs</test_depend>
+  <test_depend>std_msgs</test_depend>
+  <test_depend>mcap-ros2-support</test_depend>
+  <test_depend>python3-rosbags-pip</test_depend>
 
   <export>
     <build_type>ament_python</build_type>

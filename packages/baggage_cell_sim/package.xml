@@ -12,17 +12,17 @@
   <exec_depend>aostp_common</exec_depend>
   <exec_depend>aostp_planner</exec_depend>
   <exec_depend>aostp_estimator</exec_depend>
-  <exec_depend>builtin_interfaces</exec_depend>
-  <exec_depend>std_msgs</exec_depend>
   <exec_depend>geometry_msgs</exec_depend>
   <exec_depend>sensor_msgs</exec_depend>
-  <exec_depend>trajectory_msgs</exec_depend>
   <exec_depend>diagnostic_msgs</exec_depend>
   <exec_depend>rosgraph_msgs</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
-  <exec_depend>pinocchio</exec_depend>
+  <exec_depend>casadi-pip</exec_depend>
 
   <test_depend>python3-pytest</test_depend>
+  <test_depend>python3-yaml</test_depend>
+  <test_depend>mcap-ros2-support</test_depend>
+  <!-- mcap has no rosdep key: pip install mcap -->
 
   <export>
     <build_type>ament_python</build_type>

@@ -1,6 +1,6 @@
 """aostp report: render the HTML page of a tiny synthesized recording and check it in chromium.
 
-The MCAP is written with mcap_format.BagWriter (the recorder's writer) from CDR-serialized
+The MCAP is written with recording.writer.BagWriter (the recorder's writer) from CDR-serialized
 messages of the topics the report reads; the page must render in headless Debian chromium
 (screenshot of non-trivial size) and every <img> must carry a PNG data URI.
 
@@ -53,8 +53,8 @@ def write_tiny_run(folder) -> None:
     from sensor_msgs.msg import JointState
 
     from aostp_msgs.msg import CycleReport, MassEstimate, PlannerStatus
-    from aostp_planner.planner_node import trajectory_to_msg
-    from aostp_tools.mcap_format import BagWriter
+    from aostp_planner.conversions import trajectory_to_msg
+    from aostp_tools.recording.writer import BagWriter
 
     config = default_config()
     traj = _reference(config)

@@ -165,6 +165,24 @@ def test_flight_statistics_published_on_change(make_node, ros_context, ros_execu
         node.destroy_node()
 
 
+def test_parameter_defaults_come_from_the_configuration(ros_context):
+    """t_1 from cell_constants.yaml, delta and window_samples from estimator.yaml (node:)."""
+    from aostp_common.config_schema import cell_constants
+    from aostp_estimator.config import default_estimator_config
+    from aostp_estimator.estimator_node import EstimatorNode
+
+    cfg = default_estimator_config()
+    node = EstimatorNode(context=ros_context)
+    try:
+        values = {name: node.get_parameter(name).value
+                  for name in ("t_1", "delta", "window_samples")}
+        assert values == {"t_1": cell_constants().t_1_s, "delta": cfg.node.delta_s,
+                          "window_samples": cfg.node.window_samples}
+        assert node.estimator.config.window_samples == cfg.node.window_samples
+    finally:
+        node.destroy_node()
+
+
 def test_bad_window_refused(ros_context):
     from rclpy.parameter import Parameter
 

@@ -16,8 +16,8 @@ from functools import lru_cache
 import numpy as np
 import pytest
 
+from aostp_common.config_schema import ConfigError
 from aostp_estimator.config import (
-    EstimatorConfigError,
     SensorConfig,
     default_estimator_config,
     load_estimator_config,
@@ -53,11 +53,10 @@ class _SyntheticMotion:
 @lru_cache(maxsize=1)
 def _reference():
     """The robust stage-0 trajectory theta_0R (7.5 kg, sigma 2.5 kg) from the real solver."""
-    from aostp_planner.problem import MassModel
     from aostp_planner.solve import AostpSolver
 
     solver = AostpSolver()
-    solution = solver.solve(solver.stage0_input(MassModel(7.5, 2.5)))
+    solution = solver.solve(solver.stage0_input(solver.config.mass_model(7.5, 2.5)))
     assert solution.success
     return solution.trajectory
 
@@ -329,17 +328,21 @@ def test_config_loads_and_errors_name_the_parameter(tmp_path):
 
     raw = yaml.safe_load(config_module.CONFIG_FILE.read_text(encoding="utf-8"))
     raw["mass_estimator"]["filter"]["window_samples"] = 20
-    with pytest.raises(EstimatorConfigError, match=r"mass_estimator\.filter\.window_samples"):
+    with pytest.raises(ConfigError, match=r"mass_estimator\.filter\.window_samples"):
         parse_config(raw)
     raw["mass_estimator"]["filter"]["window_samples"] = 21
     raw["sensors"]["velocity_noise_std"] = [1.0, "x", 1.0]
-    with pytest.raises(EstimatorConfigError, match=r"sensors\.velocity_noise_std\[1\]"):
+    with pytest.raises(ConfigError, match=r"sensors\.velocity_noise_std\[1\]"):
         parse_config(raw)
     raw["sensors"]["velocity_noise_std"] = [1.0, 1.0, 1.0]
     del raw["flight_statistics"]["min_samples"]
-    with pytest.raises(EstimatorConfigError, match=r"flight_statistics\.min_samples"):
+    with pytest.raises(ConfigError, match=r"flight_statistics\.min_samples"):
+        parse_config(raw)
+    raw["flight_statistics"]["min_samples"] = 5
+    raw["node"]["window_samples"] = 12
+    with pytest.raises(ConfigError, match=r"estimator\.node\.window_samples' must be odd"):
         parse_config(raw)
     bad = tmp_path / "e.yaml"
     bad.write_text("sensors: [", encoding="utf-8")
-    with pytest.raises(EstimatorConfigError, match="not valid YAML"):
+    with pytest.raises(ConfigError, match="not valid YAML"):
         load_estimator_config(bad)

@@ -13,7 +13,7 @@ import pytest
 from aostp_planner.codegen.cache import build_mode, find_compiler
 from aostp_planner.config import default_config
 from aostp_planner.fast_verify import FastVerifier, QuickCheck
-from aostp_planner.problem import MassModel, coefficients
+from aostp_planner.problem import coefficients
 from aostp_planner.solve import AostpSolver, Solution
 
 FIELDS = ("max_violation", "peak_torque_ratio", "min_beta", "duration", "energy", "objective")
@@ -107,7 +107,7 @@ def verifier() -> FastVerifier:
 
 @pytest.fixture(scope="module")
 def stage1(solver: AostpSolver, robust: Solution) -> Solution:
-    inp = solver.stage1_input(robust.trajectory, 0.2, MassModel(7.0, 0.04))
+    inp = solver.stage1_input(robust.trajectory, 0.2, solver.config.mass_model(7.0, 0.04))
     return solver.solve(inp, x0=robust.x)
 
 

@@ -23,7 +23,8 @@ from ros_fixtures import spin_until
 
 from aostp_common import topics
 from aostp_common.verdicts import Cause, Method, NodeState, Verdict
-from aostp_planner.planner_node import PlannerNode, StartupError, msg_to_trajectory
+from aostp_planner.conversions import msg_to_trajectory
+from aostp_planner.planner_node import PlannerNode, StartupError
 from aostp_planner.planner_service import PRINCIPLE_2
 
 TAG = "0220000042"
@@ -99,14 +100,14 @@ class Probe:
         self.BagEvent, self.MassEstimate = BagEvent, MassEstimate
 
     def event(self, kind: int, t: float, tag: str = TAG) -> None:
-        from aostp_planner.planner_node import seconds_to_time
+        from aostp_planner.conversions import seconds_to_time
 
         msg = self.BagEvent(tag_number=tag, event=kind, stamp=seconds_to_time(t))
         msg.header.stamp = seconds_to_time(t)
         self.events.publish(msg)
 
     def estimate(self, mean: float, se: float, stamp: float, tag: str = TAG) -> None:
-        from aostp_planner.planner_node import seconds_to_time
+        from aostp_planner.conversions import seconds_to_time
 
         msg = self.MassEstimate(tag_number=tag, mean_kg=mean, standard_error_kg=se, valid=True)
         msg.header.stamp = seconds_to_time(stamp)

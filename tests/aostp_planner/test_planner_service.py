@@ -20,8 +20,8 @@ import pytest
 from aostp_common.verdicts import Cause
 from aostp_planner.database.lookup import TrajectoryDatabase
 from aostp_planner.errors import InputError
+from aostp_planner.inputs import MassEstimateInput
 from aostp_planner.planner_service import PRINCIPLE_2, BsmNote, PlannerService
-from aostp_planner.problem import MassModel
 
 TAG = "0220000001"
 
@@ -323,8 +323,8 @@ def test_scenario5_stage1_from_estimate(services) -> None:
     s0 = svc.plan_stage0(TAG)
     _assert_verified(s0)
     assert s0.solution is svc.theta_0r
-    s1 = svc.plan_stage1(TAG, estimate={"mean_kg": 10.2, "standard_error_kg": 0.03,
-                                        "valid": True, "tag_number": TAG})
+    s1 = svc.plan_stage1(TAG, estimate=MassEstimateInput(mean_kg=10.2, standard_error_kg=0.03,
+                                                         valid=True, tag_number=TAG))
     _assert_verified(s1, stage=1)
     traj = s1.solution.trajectory
     assert traj.t_start == pytest.approx(svc.t_1)
@@ -355,7 +355,7 @@ def test_scenario5_bad_estimate_keeps_theta_0r(services, estimate, why) -> None:
     tag = "0220000501"
     svc.plan_stage0(tag)
     fallbacks = svc.counters.fallbacks
-    out = svc.plan_stage1(tag, estimate=estimate)
+    out = svc.plan_stage1(tag, estimate=MassEstimateInput(**estimate))
     assert out is not None and out.solution is None and not out.publishes
     assert out.method == "FALLBACK_REFERENCE" and out.fallback
     assert out.reason.startswith(PRINCIPLE_2) and why in out.reason
@@ -375,9 +375,9 @@ def test_late_and_bad_estimate_is_rejected_not_late(services) -> None:
 
 
 def test_stage1_without_stage0_or_in_other_scenarios(services) -> None:
-    assert services(3).plan_stage1(TAG, estimate={"mean_kg": 8.0}) is None
-    out = services(5).plan_stage1("0220000599", estimate={"mean_kg": 8.0,
-                                                           "standard_error_kg": 0.03})
+    assert services(3).plan_stage1(TAG, estimate=MassEstimateInput(mean_kg=8.0)) is None
+    out = services(5).plan_stage1("0220000599", estimate=MassEstimateInput(
+        mean_kg=8.0, standard_error_kg=0.03))
     assert out.solution is None and "no stage-0 reference" in out.reason
     assert out.cause == Cause.NO_VERIFIED_ANSWER
 
@@ -388,7 +388,7 @@ def test_scenario6_vision_mid_motion(services) -> None:
     _assert_verified(svc.plan_stage0(tag))
     target = (2.352, 1.045, 0.788)
     assert svc.on_vision(tag, target, True, 1) == ""
-    out = svc.plan_stage1(tag, correction={})
+    out = svc.plan_stage1(tag)
     _assert_verified(out, stage=1)
     assert out.solution.input.theta_f == pytest.approx(target)
     assert out.cause == Cause.NONE
@@ -406,7 +406,7 @@ def test_scenario6_bad_correction_keeps_stage0(services, target, reachable, why)
     tag = "0220000602"
     svc.plan_stage0(tag)
     svc.on_vision(tag, target, reachable, 1, "beyond the cart")
-    out = svc.plan_stage1(tag, correction={})
+    out = svc.plan_stage1(tag)
     assert out.solution is None and out.fallback
     assert why in out.reason and "nominal target" in out.reason
     assert out.cause == Cause.INPUT_REJECTED
@@ -424,7 +424,7 @@ def test_scenario6_without_mid_motion_correction_keeps_stage0(services, tag, bef
     if before_t0:
         assert svc.on_vision(tag, (2.352, 1.045, 0.788), True, 0) == ""
     counted = (svc.counters.solves, svc.counters.lookups, svc.counters.fallbacks)
-    out = svc.plan_stage1(tag, correction={})
+    out = svc.plan_stage1(tag)
     assert out is not None and out.stage == 1 and out.tag == tag
     assert out.solution is None and not out.publishes and not out.verified
     assert out.method == "FALLBACK_REFERENCE" and out.fallback and not out.solved
@@ -695,9 +695,8 @@ def test_plan_request_coverage_read_from_the_spec(solver, scenario, covered, out
     assert out.solution.input.mass.sigma == covered["mass_stddev_kg"]
     for changes, why in outside:  # the decision only (each would be a 1 s solve)
         req = {**covered, **changes}
-        mass = MassModel(req["mass_mean_kg"], req["mass_stddev_kg"],
-                         "uniform" if req.get("distribution") else "normal",
-                         solver.config.problem.alpha_tau)
+        mass = solver.config.mass_model(req["mass_mean_kg"], req["mass_stddev_kg"],
+                                        "uniform" if req.get("distribution") else "normal")
         target = req.get("target_joint_angles")
         query = svc._request_query(mass, tuple(target) if target else None, None)
         assert isinstance(query, str) and why in query, query

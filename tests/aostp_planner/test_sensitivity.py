@@ -2,10 +2,12 @@
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pytest
 
-from aostp_planner.problem import MassModel, PlanningInput, StartState
+from aostp_planner.problem import PlanningInput, StartState
 from aostp_planner.sensitivity import sensitivities
 from aostp_planner.solve import AostpSolver, Solution
 
@@ -14,9 +16,9 @@ def perturbed(inp: PlanningInput, component: str, delta: float) -> PlanningInput
     m = inp.mass
     st = inp.start
     if component in ("mass", "mass_mean"):
-        return PlanningInput(st, inp.theta_f, MassModel(m.mean + delta, m.sigma))
+        return PlanningInput(st, inp.theta_f, dataclasses.replace(m, mean=m.mean + delta))
     if component == "mass_sigma":
-        return PlanningInput(st, inp.theta_f, MassModel(m.mean, m.sigma + delta))
+        return PlanningInput(st, inp.theta_f, dataclasses.replace(m, sigma=m.sigma + delta))
     index = int(component[-1]) - 1
     if component.startswith("theta_f"):
         tf = list(inp.theta_f)
@@ -60,8 +62,8 @@ def test_robust_stage0(solver: AostpSolver, robust: Solution, component: str) ->
 
 @pytest.mark.parametrize("component", ["mass_mean", "mass_sigma", "theta_j3", "thetadot_j1"])
 def test_stage1(solver: AostpSolver, robust: Solution, component: str) -> None:
-    stage1 = solver.solve(solver.stage1_input(robust.trajectory, 0.2, MassModel(7.5, 0.04)),
-                          x0=robust.x)
+    stage1 = solver.solve(solver.stage1_input(robust.trajectory, 0.2,
+                                              solver.config.mass_model(7.5, 0.04)), x0=robust.x)
     sens = sensitivities(solver, stage1, (component,))
     fd = finite_difference(solver, stage1, component)
     assert relative_error(sens.derivatives[component], fd) < 1e-4
@@ -70,7 +72,8 @@ def test_stage1(solver: AostpSolver, robust: Solution, component: str) -> None:
 def test_first_order_prediction_beats_zeroth_order(solver: AostpSolver,
                                                    deterministic: Solution) -> None:
     sens = sensitivities(solver, deterministic, ("mass",))
-    target = solver.solve(solver.stage0_input(MassModel(7.55)), warm=deterministic)
+    target = solver.solve(solver.stage0_input(solver.config.mass_model(7.55)),
+                          warm=deterministic)
     zeroth = np.linalg.norm(deterministic.x - target.x)
     first = np.linalg.norm(deterministic.x + 0.05 * sens.derivatives["mass"] - target.x)
     assert first < 0.05 * zeroth

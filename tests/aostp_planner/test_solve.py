@@ -83,7 +83,7 @@ def test_chance_constraint_binds_and_protects_the_whole_interval() -> None:
     while the plan for the mean mass alone breaks it for heavy bags."""
     config = default_config().with_limits(tau_max=(1134.0, 1890.0, 170.0))
     solver = AostpSolver(config)
-    mass = MassModel(10.0, 1.5)
+    mass = config.mass_model(10.0, 1.5)
     lo, hi = mass.interval
     robust = solver.solve(solver.stage0_input(mass))
     assert robust.verified
@@ -91,14 +91,14 @@ def test_chance_constraint_binds_and_protects_the_whole_interval() -> None:
     assert torque_ratio(robust, hi)[2] == pytest.approx(1.0, abs=1e-4)
     assert torque_ratio(robust, lo)[2] < 1.0 + 1e-4
     assert torque_ratio(robust, 16.0)[2] > 1.01  # outside the interval nothing is promised
-    mean_only = solver.solve(solver.stage0_input(MassModel(10.0)))
+    mean_only = solver.solve(solver.stage0_input(solver.config.mass_model(10.0)))
     assert mean_only.verified
     assert torque_ratio(mean_only, hi)[2] > 1.05
     assert robust.duration > mean_only.duration  # the guarantee costs time
 
 
 def test_stage_1_replans_from_the_state_at_t1(solver: AostpSolver, robust: Solution) -> None:
-    inp = solver.stage1_input(robust.trajectory, 0.2, MassModel(4.0, 0.04))
+    inp = solver.stage1_input(robust.trajectory, 0.2, solver.config.mass_model(4.0, 0.04))
     sol = solver.solve(inp, x0=robust.x)
     assert sol.verified
     assert sol.input.start.stage == 1
@@ -116,7 +116,7 @@ def test_stage_1_replans_from_the_state_at_t1(solver: AostpSolver, robust: Solut
 def test_newton_fast_path_reaches_the_ipopt_optimum(solver: AostpSolver,
                                                     deterministic: Solution,
                                                     delta: float) -> None:
-    inp = solver.stage0_input(MassModel(7.5 + delta))
+    inp = solver.stage0_input(solver.config.mass_model(7.5 + delta))
     fast = solver.solve(inp, warm=deterministic)
     ipopt = solver.solve(inp, warm=deterministic, newton=False)
     assert fast.status == "Newton_Converged"
@@ -131,9 +131,9 @@ def test_newton_fast_path_refuses_a_changed_active_set(solver: AostpSolver) -> N
     Newton step must notice (a multiplier changes sign) and IPOPT must answer."""
     config = default_config().with_limits(tau_max=(1134.0, 1890.0, 170.0))
     tight = AostpSolver(config)
-    heavy = tight.solve(tight.stage0_input(MassModel(10.0, 1.5)))
+    heavy = tight.solve(tight.stage0_input(config.mass_model(10.0, 1.5)))
     assert ("tau_hi", 2) in {(k, j) for k, j, _, _ in heavy.active}
-    light = tight.solve(tight.stage0_input(MassModel(2.0, 1.5)), warm=heavy)
+    light = tight.solve(tight.stage0_input(config.mass_model(2.0, 1.5)), warm=heavy)
     assert light.status != "Newton_Converged"
     assert light.verified
     assert ("tau_hi", 2) not in {(k, j) for k, j, _, _ in light.active}
@@ -142,11 +142,11 @@ def test_newton_fast_path_refuses_a_changed_active_set(solver: AostpSolver) -> N
 @pytest.mark.parametrize(
     ("mass", "message"),
     [
-        (MassModel(-1.0), "mass mean"),
-        (MassModel(float("nan")), "mass mean"),
-        (MassModel(7.5, -0.1), "standard deviation"),
-        (MassModel(7.5, float("inf")), "standard deviation"),
-        (MassModel(7.5, 1.0, "cauchy"), "distribution"),
+        (default_config().mass_model(-1.0), "mass mean"),
+        (default_config().mass_model(float("nan")), "mass mean"),
+        (default_config().mass_model(7.5, -0.1), "standard deviation"),
+        (default_config().mass_model(7.5, float("inf")), "standard deviation"),
+        (default_config().mass_model(7.5, 1.0, "cauchy"), "distribution"),
     ],
 )
 def test_invalid_mass_is_refused(solver: AostpSolver, mass: MassModel, message: str) -> None:
@@ -155,6 +155,7 @@ def test_invalid_mass_is_refused(solver: AostpSolver, mass: MassModel, message: 
 
 
 def test_target_outside_the_joint_limits_is_refused(solver: AostpSolver) -> None:
-    inp = PlanningInput(StartState((0.0, 0.785, 1.57)), (3.1, 1.0, 0.7), MassModel(7.5))
+    inp = PlanningInput(StartState((0.0, 0.785, 1.57)), (3.1, 1.0, 0.7),
+                        solver.config.mass_model(7.5))
     with pytest.raises(InputError, match="target joint 1"):
         solver.solve(inp)

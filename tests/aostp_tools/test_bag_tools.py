@@ -1,6 +1,6 @@
 """``aostp bag info|play``, run as a user runs them (the ``aostp`` console script).
 
-The bags are written with :class:`aostp_tools.mcap_format.BagWriter` and known log
+The bags are written with :class:`aostp_tools.recording.writer.BagWriter` and known log
 times, so the replay timing can be checked against exact recorded intervals; the subscriber is
 an in-process node of the test, the player a separate process.
 """
@@ -19,7 +19,9 @@ import pytest
 from msg_samples import differences
 from ros_fixtures import child_env
 
-from aostp_tools import mcap_format
+from aostp_tools.recording.metadata import write_metadata_yaml
+from aostp_tools.recording.qos import QosSpec
+from aostp_tools.recording.writer import BagWriter
 
 AOSTP = str(Path(sys.executable).parent / "aostp")
 STRING_TOPIC = "/probe/bag_string"
@@ -58,8 +60,8 @@ def write_bag(directory: Path, *, finish: bool = True) -> Path:
     from rclpy.serialization import serialize_message
 
     directory.mkdir()
-    writer = mcap_format.BagWriter(directory / f"{directory.name}_0.mcap")
-    qos = [mcap_format.QosSpec(history="unknown", depth=0)]
+    writer = BagWriter(directory / f"{directory.name}_0.mcap")
+    qos = [QosSpec(history="unknown", depth=0)]
     s = writer.add_topic(STRING_TOPIC, "std_msgs/msg/String", qos)
     c = writer.add_topic(CYCLE_TOPIC, "aostp_msgs/msg/CycleReport", qos)
     for offset, msg in zip(OFFSETS_S, _strings(), strict=True):
@@ -71,7 +73,7 @@ def write_bag(directory: Path, *, finish: bool = True) -> Path:
     writer.flush()
     if finish:
         writer.close()
-        mcap_format.write_metadata_yaml(directory, [writer.stats], list(writer.topics.values()))
+        write_metadata_yaml(directory, [writer.stats], list(writer.topics.values()))
     else:
         writer.abandon()
     return directory

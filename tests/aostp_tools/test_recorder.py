@@ -30,7 +30,10 @@ from mcap_ros2.decoder import DecoderFactory
 from msg_samples import differences, filled
 from ros_fixtures import child_env, spin_until
 
-from aostp_tools import mcap_format
+from aostp_tools.recording.qos import QosSpec
+from aostp_tools.recording.reader import iter_bag_messages, read_bag_info
+from aostp_tools.recording.schemas import message_definition, msg_dependencies
+from aostp_tools.recording.writer import BagWriter
 
 CYCLE_TOPIC = "/probe/cycle_report"
 JOINT_TOPIC = "/probe/joint_states"
@@ -251,7 +254,7 @@ def test_sigkill_leaves_a_file_readable_up_to_its_last_chunk(
     assert stamps, "no complete chunk survived"
     assert stamps == list(range(stamps[0], stamps[0] + len(stamps)))  # in order, no gap
 
-    info = mcap_format.read_bag_info(bag_dir)
+    info = read_bag_info(bag_dir)
     assert not info.has_summary and info.message_count == len(stamps)
     assert info.chunk_count >= 3
     meta = yaml.safe_load((bag_dir / "metadata.yaml").read_text())["rosbag2_bagfile_information"]
@@ -338,8 +341,8 @@ def _write_bag(path: Path, n: int, per_chunk: int) -> list[bytes]:
     from rclpy.serialization import serialize_message
     from std_msgs.msg import String  # message class only, no rclpy node
 
-    writer = mcap_format.BagWriter(path, chunk_size=1 << 20)
-    channel = writer.add_topic("/t", "std_msgs/msg/String", [mcap_format.QosSpec()])
+    writer = BagWriter(path, chunk_size=1 << 20)
+    channel = writer.add_topic("/t", "std_msgs/msg/String", [QosSpec()])
     payloads = []
     for i in range(n):
         data = serialize_message(String(data=f"message {i:04d} " + "x" * 50))
@@ -355,7 +358,7 @@ def test_truncated_file_reads_up_to_the_last_complete_chunk(tmp_path: Path) -> N
     src = tmp_path / "partial.mcap"
     payloads = _write_bag(src, n=50, per_chunk=10)  # 5 flushed chunks, nothing open
     data = src.read_bytes()
-    full = mcap_format.read_bag_info(src)
+    full = read_bag_info(src)
     assert not full.has_summary and full.message_count == 50 and full.chunk_count == 5
     chunk_ends = []
     with open(src, "rb") as stream:
@@ -373,8 +376,8 @@ def test_truncated_file_reads_up_to_the_last_complete_chunk(tmp_path: Path) -> N
     for cut in range(len(data) - 1, 30, -13):  # cut everywhere, also inside chunks
         cut_file = cut_dir / "cut.mcap"
         cut_file.write_bytes(data[:cut])
-        info = mcap_format.read_bag_info(cut_file)
-        messages = list(mcap_format.iter_bag_messages(cut_file))
+        info = read_bag_info(cut_file)
+        messages = list(iter_bag_messages(cut_file))
         whole_chunks = sum(1 for end in chunk_ends if end <= cut)
         assert info.message_count == len(messages)
         assert len(messages) in (10 * whole_chunks, 10 * (whole_chunks + 1)), cut
@@ -383,7 +386,7 @@ def test_truncated_file_reads_up_to_the_last_complete_chunk(tmp_path: Path) -> N
 
 
 def test_message_definition_text_follows_rosbag2() -> None:
-    encoding, text = mcap_format.message_definition("sensor_msgs/msg/JointState")
+    encoding, text = message_definition("sensor_msgs/msg/JointState")
     assert encoding == "ros2msg"
     sep = "\n" + "=" * 80 + "\n"
     parts = text.split(sep)
@@ -392,13 +395,13 @@ def test_message_definition_text_follows_rosbag2() -> None:
     share = Path(sys.prefix) / "share"
     assert parts[0] == (share / "sensor_msgs/msg/JointState.msg").read_text()
     assert parts[1].split("\n", 1)[1] == (share / "std_msgs/msg/Header.msg").read_text()
-    assert mcap_format.msg_dependencies("# c\nuint8 A=1\nHeader h\nfoo/Bar[<=3] b\n", "pkg") \
+    assert msg_dependencies("# c\nuint8 A=1\nHeader h\nfoo/Bar[<=3] b\n", "pkg") \
         == ["foo/Bar", "pkg/Header"]
-    assert mcap_format.message_definition("nope_msgs/msg/Nothing") == ("", "")
+    assert message_definition("nope_msgs/msg/Nothing") == ("", "")
 
 
 def test_writer_ends_a_chunk_every_chunk_size_bytes(tmp_path: Path) -> None:
-    writer = mcap_format.BagWriter(tmp_path / "c.mcap", chunk_size=1000, compression="lz4")
+    writer = BagWriter(tmp_path / "c.mcap", chunk_size=1000, compression="lz4")
     channel = writer.add_topic("/t", "std_msgs/msg/String", [])
     rng = random.Random(1)
     ended = [writer.write(channel, b"\x00\x01\x00\x00" + rng.randbytes(296),  # incompressible
@@ -407,6 +410,6 @@ def test_writer_ends_a_chunk_every_chunk_size_bytes(tmp_path: Path) -> None:
     assert writer.chunks_written == 3 and writer.pending_messages == 0
     size_before_close = (tmp_path / "c.mcap").stat().st_size
     writer.close()
-    info = mcap_format.read_bag_info(tmp_path / "c.mcap")
+    info = read_bag_info(tmp_path / "c.mcap")
     assert info.has_summary and info.chunk_count == 3 and info.message_count == 12
     assert size_before_close > 12 * 300  # every chunk was on disk before close()

@@ -133,6 +133,20 @@ def test_ready_once_published_or_paced(make_node, ros_context, ros_executor, int
         node.destroy_node()
 
 
+def test_parameter_defaults_come_from_the_configuration(ros_context):
+    """flight and category default to checkin.yaml's default flight (YAML and node agree)."""
+    from baggage_cell_sim.checkin_node import CheckinNode
+    from baggage_cell_sim.flights import default_checkin_config
+
+    home = default_checkin_config().default_flight
+    node = CheckinNode(context=ros_context)
+    try:
+        assert node.get_parameter("flight").value == home.flight
+        assert node.get_parameter("category").value == home.category
+    finally:
+        node.destroy_node()
+
+
 def test_out_of_range_parameter_refused(ros_context):
     from rclpy.exceptions import InvalidParameterValueException
     from rclpy.parameter import Parameter

@@ -9,9 +9,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from aostp_common.config_schema import ConfigError
 from aostp_planner.config import default_config
 from aostp_planner.model.dynamics import inverse_dynamics
-from aostp_planner.problem import MassModel
 from baggage_cell_sim.controller import (
     ComputedTorqueLaw,
     Gains,
@@ -20,7 +20,6 @@ from baggage_cell_sim.controller import (
 )
 from baggage_cell_sim.cycle import (
     CONFIG_FILE,
-    CellConfigError,
     load_cell_config,
     parse_cell_config,
     run_cycle,
@@ -37,9 +36,9 @@ def plans():
 
     solver = AostpSolver()
     nominal = solver.config.problem.nominal
-    robust = solver.solve(solver.stage0_input(MassModel(7.5, 2.5)))
-    det = solver.solve(solver.stage0_input(MassModel(M_PLAN)))
-    ret = solver.solve(solver.stage0_input(MassModel(0.0), theta_f=nominal.theta_0,
+    robust = solver.solve(solver.stage0_input(CFG.mass_model(7.5, 2.5)))
+    det = solver.solve(solver.stage0_input(CFG.mass_model(M_PLAN)))
+    ret = solver.solve(solver.stage0_input(CFG.mass_model(0.0), theta_f=nominal.theta_0,
                                            theta_0=nominal.theta_f))
     assert robust.verified and det.verified and ret.verified
     return {"solver": solver, "robust": robust, "det": det, "return": ret}
@@ -126,8 +125,8 @@ def test_saturation_at_u_max() -> None:
 def test_schedule_switches_at_exact_time_and_holds_at_end(plans) -> None:
     solver = plans["solver"]
     robust = plans["robust"]
-    stage1 = solver.solve(solver.stage1_input(robust.trajectory, 0.2, MassModel(10.0, 0.05)),
-                          x0=robust.x)
+    stage1 = solver.solve(solver.stage1_input(robust.trajectory, 0.2,
+                                              CFG.mass_model(10.0, 0.05)), x0=robust.x)
     sched = ReferenceSchedule(robust.trajectory, 7.5)
     sched.accept(stage1.trajectory, 10.0, 0.2)
     assert sched.switch_times == [0.2]
@@ -177,7 +176,7 @@ def test_switch_at_t1_in_the_cycle(plans) -> None:
     def on_t1(state, t):
         seen.append(t)
         assert state.history["t"][-1] < t and state.history["q"].shape[0] == 3
-        inp = solver.stage1_input(robust.trajectory, t, MassModel(10.0, 0.05))
+        inp = solver.stage1_input(robust.trajectory, t, CFG.mass_model(10.0, 0.05))
         return solver.solve(inp, x0=robust.x).trajectory, 10.0
 
     r = run_cycle(robust.trajectory, 7.5, 10.0, plans["return"].trajectory, on_t1=on_t1,
@@ -266,16 +265,19 @@ def test_cell_config_loader_names_the_parameter(tmp_path: Path) -> None:
     data = yaml.safe_load(CONFIG_FILE.read_text())
     broken = dict(data, controller=dict(data["controller"]))
     del broken["controller"]["kd"]
-    with pytest.raises(CellConfigError, match="controller.kd"):
+    with pytest.raises(ConfigError, match="controller.kd"):
         parse_cell_config(broken)
     broken = dict(data, cycle=dict(data["cycle"], drop_dwell_s="long"))
-    with pytest.raises(CellConfigError, match="cycle.drop_dwell_s"):
+    with pytest.raises(ConfigError, match="cycle.drop_dwell_s"):
         parse_cell_config(broken)
     broken = dict(data, plant=dict(data["plant"], rate_hz=750.0))
-    with pytest.raises(CellConfigError, match="plant.rate_hz"):
+    with pytest.raises(ConfigError, match="plant.rate_hz"):
         parse_cell_config(broken)
     broken = dict(data, plant=dict(data["plant"], torque_limit="max"))
-    with pytest.raises(CellConfigError, match="plant.torque_limit"):
+    with pytest.raises(ConfigError, match="plant.torque_limit"):
+        parse_cell_config(broken)
+    broken = dict(data, cycle=dict(data["cycle"], t_1_s=0.3))   # a shared constant
+    with pytest.raises(ConfigError, match="cell.cycle.t_1_s' is a shared constant"):
         parse_cell_config(broken)
     path = tmp_path / "cell.yaml"
     path.write_text(yaml.safe_dump(dict(data, plant=dict(data["plant"],

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from aostp_common.bsm import parse_bsm
-from aostp_planner.config import ConfigError
+from aostp_common.config_schema import ConfigError
 from baggage_cell_sim.flights import (
     CHECKIN_CONFIG,
     Bag,
@@ -147,12 +147,14 @@ def test_invalid_arguments() -> None:
     [
         ("2: {name: scheduled shuttle, mean_kg: 6.5, sigma_kg: 1.8}",
          "2: {name: scheduled shuttle, mean_kg: 6.5, sigma_kg: -1.8}", "categories.2.sigma_kg"),
-        ("3: {name: other, mean_kg: 7.5, sigma_kg: 2.5}",
-         "3: {name: other, mean_kg: seven, sigma_kg: 2.5}", "categories.3.mean_kg"),
+        ("1: {name: charter, mean_kg: 8.5, sigma_kg: 2.0}",
+         "1: {name: charter, mean_kg: seven, sigma_kg: 2.0}", "categories.1.mean_kg"),
+        ("3: {name: other}", "3: {name: other, sigma_kg: 0}", "categories.3.sigma_kg"),
+        ("3: {name: other}", "3: {name: other, weight: 2}", "categories.3.weight"),
         ("  7: false\n", "", "weight_in_bsm"),
         ("  5: false\n", "  5: no-way\n", "weight_in_bsm.5"),
         ('airline_prefix: "220"', "airline_prefix: 220", "airline_prefix"),
-        ("max_mass_kg: 15.0", "max_mass_kg: 0", "max_mass_kg"),
+        ("station: FRA", "max_mass_kg: 15.0\nstation: FRA", "max_mass_kg"),  # shared
         ("  category: 3\n", "  category: 4\n", "default_flight.category"),
         ("  date: 15MAR", "  date: 15-03", "default_flight.date"),
         ("  DE: 1", "  DE: 9", "flight_categories.DE"),

@@ -1,4 +1,5 @@
-"""The controller's invariant checker (reference_check) fed doctored references (issue 7, 4).
+"""The controller's invariant checker (reference_check) fed doctored references
+(docs/reliability.md).
 
 Every doctored SplineTrajectory must be rejected with a one-line reason that names what is
 wrong; the genuine one (the real solver's verified theta_0R) passes. Pure Python: the message

@@ -1,4 +1,5 @@
-"""Bad BSMs end to end through check-in -> planner -> controller, separate processes (issue 7).
+"""Bad BSMs end to end through check-in -> planner -> controller, separate processes
+(docs/reliability.md).
 
 Scenario 2 (weight known at pick-up): bag 1 malformed BSM (garbled .W/), bag 2 heavy
 (18-25 kg weighed at check-in), bag 3 absurd true mass (60 kg, BSM says a normal weight),

@@ -1,4 +1,4 @@
-"""Start-up refusals of the node processes (issue 7, item 1): exit code 2, one line on stderr.
+"""Start-up refusals of the node processes (docs/reliability.md): exit code 2, one line on stderr.
 
 * the planner with a doctored database folder (``database_dir``): a missing, truncated,
   corrupted file, or one built for another problem definition - the line names the file;

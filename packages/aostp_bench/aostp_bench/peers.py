@@ -28,10 +28,11 @@ from typing import Any
 
 import numpy as np
 
+from aostp_common.config_schema import cell_constants
 from aostp_planner.config import AostpConfig, default_config
 from aostp_planner.model.dynamics import inverse_dynamics, motor_voltage, torque_split
 
-NOMINAL_MASS = 7.5
+NOMINAL_MASS = cell_constants().prior_mean_kg   # kg, the category prior (cell_constants.yaml)
 FULL_SWEEP: tuple[float, ...] = (0.0, 2.5, 5.0, 7.5, 10.0, 12.5, 15.0)
 QUICK_SWEEP: tuple[float, ...] = (0.0, 5.0, 10.0, 15.0)
 
@@ -84,7 +85,11 @@ class SampledReference:
 
 # -- TOPP-RA ---------------------------------------------------------------------------------
 def _toppra():
-    import toppra as ta
+    try:
+        import toppra as ta
+    except ImportError as exc:
+        raise ModuleNotFoundError("the TOPP-RA peer needs toppra, which is not installed: "
+                                  "pip install 'aostp_bench[peers]'", name="toppra") from exc
 
     ta.setup_logging("WARNING")
     return ta
@@ -165,7 +170,11 @@ def toppra_reference(name: str, path: Any, config: AostpConfig, mass: float = NO
 def ruckig_reference(name: str, config: AostpConfig, a_max: Sequence[float],
                      j_max: Sequence[float], theta_0=None, theta_f=None) -> SampledReference:
     """Ruckig from rest to rest with the config's velocity limits and the given a/j limits."""
-    import ruckig
+    try:
+        import ruckig
+    except ImportError as exc:
+        raise ModuleNotFoundError("the Ruckig peer needs ruckig, which is not installed: "
+                                  "pip install 'aostp_bench[peers]'", name="ruckig") from exc
 
     nominal = config.problem.nominal
     inp = ruckig.InputParameter(3)

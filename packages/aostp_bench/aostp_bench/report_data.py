@@ -12,6 +12,7 @@ from typing import Any
 
 import numpy as np
 
+from aostp_common.stamps import stamp_to_s
 from aostp_common.verdicts import (
     LATE_MANUAL_CAUSES,
     LATE_STAGE1_OUTCOMES,
@@ -28,10 +29,6 @@ GAP_FACTOR = 2.5                           # gap > GAP_FACTOR nominal periods br
 MANUAL = "manual handling"
 
 
-def _stamp(t: Any) -> float:
-    return float(t.sec) + 1e-9 * float(t.nanosec)
-
-
 def get_message(type_name: str) -> Any:
     """The Python class of ``pkg/msg/Type`` (or ``pkg/Type``)."""
     import importlib
@@ -45,7 +42,7 @@ def read_run(run_dir: Path | str) -> dict[str, list[tuple[float, Any]]]:
     """Deserialized messages per topic as (log time [s], message), in log-time order."""
     from rclpy.serialization import deserialize_message
 
-    from aostp_tools.mcap_format import iter_bag_messages
+    from aostp_tools.recording.reader import iter_bag_messages
 
     types: dict[str, Any] = {}
     out: dict[str, list[tuple[float, Any]]] = {t: [] for t in TOPICS}
@@ -80,7 +77,7 @@ class RunData:
     def time(self, log_time: float, stamp: Any | None = None) -> float:
         """Cell time [s] of a message: its stamp, or (stamp missing or 0, i.e. sent before the
         clock ran) its log time mapped through /clock."""
-        t = _stamp(stamp) if stamp is not None else 0.0
+        t = stamp_to_s(stamp) if stamp is not None else 0.0
         if t <= 0.0:
             t = (float(np.interp(log_time, self.clock[0], self.clock[1]))
                  if self.clock.shape[1] else log_time)
@@ -93,11 +90,11 @@ def load_run(run_dir: Path | str, summary_json: Path | str | None = None) -> Run
     path = Path(summary_json) if summary_json else Path(run_dir) / "summary.json"
     summary = json.loads(path.read_text()) if path.is_file() else None
     clock = np.array([[lt for lt, _ in topics["/clock"]],
-                      [_stamp(m.clock) for _, m in topics["/clock"]]]).reshape(2, -1)
+                      [stamp_to_s(m.clock) for _, m in topics["/clock"]]]).reshape(2, -1)
     run = RunData(topics, summary, clock)
     sim = clock.shape[1] > 0 or bool(summary and summary.get("sim_time"))
     if not sim:
-        stamps = [_stamp(m.header.stamp) for tp in TOPICS[:5] for _, m in topics[tp]]
+        stamps = [stamp_to_s(m.header.stamp) for tp in TOPICS[:5] for _, m in topics[tp]]
         run.origin = min((s for s in stamps if s > 0.0), default=0.0)
     return run
 

@@ -80,7 +80,7 @@ def fig_torques(page: Page, run: RunData, js: JointSeries, cfg: Any) -> None:
 
 def reference_paths(bags: list[BagRow], cfg: Any) -> list[tuple[Any, Any]]:
     """(message, Trajectory) of every recorded reference that matches the configured basis."""
-    from aostp_planner.planner_node import msg_to_trajectory
+    from aostp_planner.conversions import msg_to_trajectory
 
     out = []
     for b in bags:

@@ -12,7 +12,11 @@ from typing import Any
 
 def pyplot():
     """matplotlib.pyplot on the Agg backend with the report's font sizes."""
-    import matplotlib
+    try:
+        import matplotlib
+    except ImportError as exc:
+        raise ModuleNotFoundError("the report's plots need matplotlib, which is not installed: "
+                                  "pip install 'aostp_bench[report]'", name="matplotlib") from exc
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import statistics
 import time
 from collections.abc import Callable, Sequence
 from typing import Any
@@ -51,7 +50,3 @@ def fmt(summary: dict[str, Any] | None, scale: float = 1.0, digits: int = 3,
         return f"{m:.{digits}f} / {summary['p99'] * scale:.{digits}f}"
     return (f"{m:.{digits}f} [{summary['q1'] * scale:.{digits}f}, "
             f"{summary['q3'] * scale:.{digits}f}]")
-
-
-def median_of(values: Sequence[float]) -> float:
-    return float(statistics.median(values)) if values else float("nan")

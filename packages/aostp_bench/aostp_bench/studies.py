@@ -65,14 +65,14 @@ def _db(scenario: int, solver: Any):
 
 # -- Table 11.1 -------------------------------------------------------------------------------
 def study_table_11_1(quick: bool = False) -> dict[str, Any]:
-    from aostp_planner.problem import MassModel
-
     solver = _solver()
     cfg = solver.config
     k_t, k_e = cfg.problem.k_t, cfg.problem.k_e
+    nominal = cfg.problem.nominal      # the category prior and t_1 (cell_constants.yaml)
+    m0, s0, t_1 = nominal.prior_mean, nominal.prior_sigma, nominal.t_1
     started = time.perf_counter()
-    det = solver.solve(solver.stage0_input(MassModel(7.5)))
-    rob = solver.solve(solver.stage0_input(MassModel(7.5, 2.5)))
+    det = solver.solve(solver.stage0_input(cfg.mass_model(m0)))
+    rob = solver.solve(solver.stage0_input(cfg.mass_model(m0, s0)))
     rows = []
 
     def add(sc: int, how: str, t_f: float, energy: float, verified: bool) -> None:
@@ -82,35 +82,36 @@ def study_table_11_1(quick: bool = False) -> dict[str, Any]:
                      "objective": obj, "verified": verified,
                      "dissertation": {"run_time_s": d[0], "energy": d[1], "objective": d[2]}})
 
-    add(1, "solve 7.5 kg", det.t_f, det.energy, det.verified)
+    add(1, f"solve {m0:g} kg", det.t_f, det.energy, det.verified)
     db2 = _db(2, solver)
     if db2 is not None:
-        r = db2.lookup({"mass": 7.5}) if "mass" in [a.name for a in db2.spec.axes] else None
+        r = db2.lookup({"mass": m0}) if "mass" in [a.name for a in db2.spec.axes] else None
         if r is not None and r.solution is not None:
             s = r.solution
             add(2, f"database 2 ({r.method})", s.t_f, s.energy, s.verified)
     if len(rows) == 1:
         add(2, "solve (no database 2)", det.t_f, det.energy, det.verified)
-    add(3, "solve 7.5/2.5 kg", rob.t_f, rob.energy, rob.verified)
-    add(4, "solve 7.5/2.5 kg (database 4 lookup if built)", rob.t_f, rob.energy, rob.verified)
+    add(3, f"solve {m0:g}/{s0:g} kg", rob.t_f, rob.energy, rob.verified)
+    add(4, f"solve {m0:g}/{s0:g} kg (database 4 lookup if built)", rob.t_f, rob.energy,
+        rob.verified)
     db4 = _db(4, solver)
     if db4 is not None:
-        values = {a.name: (7.5 if "mean" in a.name else 2.5) for a in db4.spec.axes}
+        values = {a.name: (m0 if "mean" in a.name else s0) for a in db4.spec.axes}
         r = db4.lookup(values)
         if r.solution is not None:
             rows[-1] = {**rows[-1], "method": f"database 4 ({r.method})",
                         "run_time_s": r.solution.t_f, "energy": r.solution.energy,
                         "objective": k_t * r.solution.t_f + k_e * r.solution.energy}
-    t_1 = 0.2
-    e0 = _stage0_energy(rob.trajectory, t_1, 7.5, 2.5, cfg)
-    s5 = solver.solve(solver.stage1_input(rob.trajectory, t_1, MassModel(7.5, SIGMA_1)),
+    e0 = _stage0_energy(rob.trajectory, t_1, m0, s0, cfg)
+    s5 = solver.solve(solver.stage1_input(rob.trajectory, t_1, cfg.mass_model(m0, SIGMA_1)),
                       x0=rob.x)
-    add(5, f"theta_0R, stage 1 at t_1 = 0.2 s, 7.5/{SIGMA_1} kg", s5.t_f, e0 + s5.energy,
-        s5.verified)
-    s6 = solver.solve(solver.stage1_input(rob.trajectory, t_1, MassModel(7.5, 2.5)), x0=rob.x)
-    add(6, "theta_0R, stage 1 at t_1 = 0.2 s, 7.5/2.5 kg, nominal end", s6.t_f,
+    add(5, f"theta_0R, stage 1 at t_1 = {t_1:g} s, {m0:g}/{SIGMA_1} kg", s5.t_f,
+        e0 + s5.energy, s5.verified)
+    s6 = solver.solve(solver.stage1_input(rob.trajectory, t_1, cfg.mass_model(m0, s0)),
+                      x0=rob.x)
+    add(6, f"theta_0R, stage 1 at t_1 = {t_1:g} s, {m0:g}/{s0:g} kg, nominal end", s6.t_f,
         e0 + s6.energy, s6.verified)
-    add(7, "stage 0, 7.5/2.5 kg, nominal end", rob.t_f, rob.energy, rob.verified)
+    add(7, f"stage 0, {m0:g}/{s0:g} kg, nominal end", rob.t_f, rob.energy, rob.verified)
     lines = [f"{'sc':>2} {'run time [s]':>14} {'energy [V^2 s]':>16} {'objective':>14}  "
              f"method (ours / dissertation)"]
     for r in rows:
@@ -127,8 +128,6 @@ def study_table_11_1(quick: bool = False) -> dict[str, Any]:
 
 # -- Fig. 10.19 -------------------------------------------------------------------------------
 def study_control_effort(quick: bool = False) -> dict[str, Any]:
-    from aostp_planner.problem import MassModel
-
     solver = _solver()
     cfg = solver.config
     started = time.perf_counter()
@@ -138,12 +137,14 @@ def study_control_effort(quick: bool = False) -> dict[str, Any]:
     cell = P.motion_only_cell()
     rows = []
     for mean in means:
-        prev = solver.solve(solver.stage0_input(MassModel(mean)))
+        prev = solver.solve(solver.stage0_input(cfg.mass_model(mean)))
         plans = [(0.0, prev)]
         for sigma in sigmas:
-            sol = solver.solve(solver.stage0_input(MassModel(mean, sigma)), x0=plans[-1][1].x)
+            sol = solver.solve(solver.stage0_input(cfg.mass_model(mean, sigma)),
+                               x0=plans[-1][1].x)
             if not sol.verified:
-                sol = solver.solve(solver.stage0_input(MassModel(mean, sigma)), multistart=True)
+                sol = solver.solve(solver.stage0_input(cfg.mass_model(mean, sigma)),
+                                   multistart=True)
             plans.append((sigma, sol))
         for sigma, sol in plans:
             efforts = [P.execute(sol.trajectory, m, cfg, mean, cell)["control_effort"]
@@ -187,14 +188,15 @@ def _effort_after(result: Any, t_from: float) -> float:
 
 
 def study_scenario5_cases(quick: bool = False) -> dict[str, Any]:
-    from aostp_planner.problem import MassModel
     from baggage_cell_sim.cycle import run_cycle
 
     solver = _solver()
     cfg = solver.config
     started = time.perf_counter()
-    rob = solver.solve(solver.stage0_input(MassModel(7.5, 2.5)))
-    t_1 = 0.2
+    nominal = cfg.problem.nominal      # the category prior and t_1 (cell_constants.yaml)
+    rob = solver.solve(solver.stage0_input(cfg.mass_model(nominal.prior_mean,
+                                                          nominal.prior_sigma)))
+    t_1 = nominal.t_1
     masses = P.QUICK_SWEEP if quick else P.FULL_SWEEP
     cell = P.motion_only_cell()
     three = 3.0 * SIGMA_1
@@ -206,13 +208,13 @@ def study_scenario5_cases(quick: bool = False) -> dict[str, Any]:
             on_t1 = None
             if offset is not None:
                 mean = max(0.0, m + offset)
-                inp = solver.stage1_input(rob.trajectory, t_1, MassModel(mean, SIGMA_1))
+                inp = solver.stage1_input(rob.trajectory, t_1, cfg.mass_model(mean, SIGMA_1))
                 s1 = solver.solve(inp, warm=warm) if warm is not None else solver.solve(
                     inp, x0=rob.x)
                 warm = s1 if s1.verified else warm
                 on_t1 = (lambda traj, mm: (lambda state, t: (traj, mm)))(s1.trajectory, mean)
-            r = run_cycle(rob.trajectory, 7.5, m, None, on_t1=on_t1, cell=cell, config=cfg,
-                          record=True)
+            r = run_cycle(rob.trajectory, nominal.prior_mean, m, None, on_t1=on_t1, cell=cell,
+                          config=cfg, record=True)
             rows.append({"case": case, "true_mass": m, "effort_total": r.control_effort_total,
                          "effort_after_t1": _effort_after(r, t_1), "switched": r.switched,
                          "motion_time": r.motion_time, "anomalies": r.anomalies})
@@ -237,17 +239,20 @@ def study_scenario5_cases(quick: bool = False) -> dict[str, Any]:
 def study_weighting(quick: bool = False) -> dict[str, Any]:
     from aostp_planner.config import default_config
     from aostp_planner.database.spec import default_grids
-    from aostp_planner.problem import MassModel
 
     started = time.perf_counter()
     base = default_config()
+    nominal = base.problem.nominal     # the category prior and t_1 (cell_constants.yaml)
     rows = []
     for k_t, k_e in ((0.9, 0.1), (0.99, 0.01)):
         solver = _solver(base.with_problem(k_t=k_t, k_e=k_e))
+        cfg = solver.config
         t = time.perf_counter()
-        rob = solver.solve(solver.stage0_input(MassModel(7.5, 2.5)))
-        for t_1 in (0.2, 0.05):
-            s1 = solver.solve(solver.stage1_input(rob.trajectory, t_1, MassModel(7.5, SIGMA_1)),
+        rob = solver.solve(solver.stage0_input(cfg.mass_model(nominal.prior_mean,
+                                                              nominal.prior_sigma)))
+        for t_1 in (nominal.t_1, 0.05):
+            s1 = solver.solve(solver.stage1_input(rob.trajectory, t_1,
+                                                  cfg.mass_model(nominal.prior_mean, SIGMA_1)),
                               x0=rob.x)
             rows.append({"k_t": k_t, "k_e": k_e, "t_1": t_1, "stage0_t_f": rob.t_f,
                          "scenario5_t_f": s1.t_f, "verified": rob.verified and s1.verified,

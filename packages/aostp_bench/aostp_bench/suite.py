@@ -32,10 +32,12 @@ import numpy as np
 
 from aostp_bench import peers as P
 from aostp_bench.stats import fmt, summarize, timed
+from aostp_common.config_schema import cell_constants
+from aostp_common.scenarios import database_scenarios
 from aostp_common.verdicts import Cause, Verdict, method_name
 from aostp_tools.launcher import enum_name
 
-DATABASE_SCENARIOS = (2, 4, 5, 6, 7)
+DATABASE_SCENARIOS = database_scenarios()
 
 
 @dataclass(frozen=True)
@@ -105,15 +107,16 @@ def machine_info(settings: Settings) -> dict[str, Any]:
 
 # -- solve ----------------------------------------------------------------------------------------
 def bench_solve(ctx: dict[str, Any], s: Settings) -> dict[str, Any]:
-    from aostp_planner.problem import MassModel
-
     solver = ctx["solver"]
+    cfg = solver.config
+    nominal = cfg.problem.nominal      # the category prior and t_1 (cell_constants.yaml)
     out: dict[str, Any] = {}
-    for name, mass in (("stage0_deterministic", MassModel(7.5)),
-                       ("stage0_robust", MassModel(7.5, 2.5))):
+    for name, mass in (("stage0_deterministic", cfg.mass_model(nominal.prior_mean)),
+                       ("stage0_robust", cfg.mass_model(nominal.prior_mean,
+                                                        nominal.prior_sigma))):
         inp = solver.stage0_input(mass)
         cold, sol = timed(lambda inp=inp: solver.solve(inp), s.cold_repeat)
-        moved = solver.stage0_input(MassModel(mass.mean + 0.01, mass.sigma))
+        moved = solver.stage0_input(cfg.mass_model(mass.mean + 0.01, mass.sigma))
         warm, w = timed(lambda m=moved, sol=sol: solver.solve(m, warm=sol), s.warm_repeat)
         ipopt, wi = timed(lambda m=moved, sol=sol: solver.solve(m, warm=sol, newton=False),
                           s.warm_repeat)
@@ -123,12 +126,13 @@ def bench_solve(ctx: dict[str, Any], s: Settings) -> dict[str, Any]:
                      "warm_ipopt_plus_10g": {**ipopt, "iterations": wi.iterations}}
         ctx[name] = sol
     robust = ctx["stage0_robust"]
-    inp1 = solver.stage1_input(robust.trajectory, 0.2, MassModel(7.0, 0.04))
+    inp1 = solver.stage1_input(robust.trajectory, nominal.t_1, cfg.mass_model(7.0, 0.04))
     cold, s1 = timed(lambda: solver.solve(inp1, x0=robust.x), s.cold_repeat)
-    inp1b = solver.stage1_input(robust.trajectory, 0.2, MassModel(7.01, 0.04))
+    inp1b = solver.stage1_input(robust.trajectory, nominal.t_1, cfg.mass_model(7.01, 0.04))
     warm, w1 = timed(lambda: solver.solve(inp1b, warm=s1), s.warm_repeat)
     out["stage1"] = {"cold": {**cold, "iterations": s1.iterations, "t_f": s1.t_f,
-                              "verified": s1.verified, "start": "from theta_0R at t_1 = 0.2 s"},
+                              "verified": s1.verified,
+                              "start": f"from theta_0R at t_1 = {nominal.t_1:g} s"},
                      "warm_plus_10g": {**warm, "method": w1.status}}
     return out
 
@@ -197,9 +201,10 @@ def bench_lookup(ctx: dict[str, Any], s: Settings) -> dict[str, Any]:
 
 
 # -- service --------------------------------------------------------------------------------------
-#: Planner timing of the estimate-to-reference bench [s] (the node's defaults, passed explicitly).
-PICKUP_DWELL_S = 1.25
-T_1 = 0.2
+#: Planner timing of the estimate-to-reference bench [s] (the shared constants of
+#: cell_constants.yaml, passed to the planner explicitly).
+PICKUP_DWELL_S = cell_constants().pickup_dwell_s
+T_1 = cell_constants().t_1_s
 #: After the planner reported the stage-0 reference, this long [s] for it to take PICKED (queued
 #: behind AT_PICKUP) before the estimate is published; the estimator publishes at t_1 - delta.
 PICKED_SETTLE_S = 0.02
@@ -388,9 +393,9 @@ def _estimate_to_reference(s: Settings, domain: int) -> dict[str, Any]:
     from diagnostic_msgs.msg import DiagnosticArray
 
     from aostp_common import topics
+    from aostp_common.stamps import s_to_stamp, stamp_to_s
     from aostp_msgs.msg import BagEvent, MassEstimate, PlannerVerdict, SplineTrajectory
     from aostp_planner.database.spec import default_grids
-    from aostp_planner.planner_node import seconds_to_time, time_to_seconds
 
     scenario = 5
     axes = {a.name: a for a in default_grids()[scenario].axes}
@@ -442,8 +447,8 @@ def _estimate_to_reference(s: Settings, domain: int) -> dict[str, Any]:
 
         def event(tag: str, kind: int, stamp_s: float) -> None:
             msg = BagEvent()
-            msg.header.stamp = seconds_to_time(time.time())
-            msg.tag_number, msg.event, msg.stamp = tag, kind, seconds_to_time(stamp_s)
+            msg.header.stamp = s_to_stamp(time.time())
+            msg.tag_number, msg.event, msg.stamp = tag, kind, s_to_stamp(stamp_s)
             pub_event.publish(msg)
 
         def gone() -> str:
@@ -463,11 +468,11 @@ def _estimate_to_reference(s: Settings, domain: int) -> dict[str, Any]:
                 settle = time.monotonic() + PICKED_SETTLE_S
                 _wait(executor, lambda: time.monotonic() > settle, 1.0)
                 est = MassEstimate()
-                est.header.stamp = seconds_to_time(time.time())
+                est.header.stamp = s_to_stamp(time.time())
                 est.tag_number = tag
                 est.mean_kg = float(rng.uniform(*mean_range))
                 est.standard_error_kg = float(rng.uniform(*se_range))
-                est.estimate_time = seconds_to_time(t_0 + T_1)
+                est.estimate_time = s_to_stamp(t_0 + T_1)
                 est.elapsed_since_t0_s = T_1
                 est.sample_count = 50
                 est.valid = True
@@ -482,7 +487,7 @@ def _estimate_to_reference(s: Settings, domain: int) -> dict[str, Any]:
                             "detail": f"tag {tag}: {no_correction[tag][:200]}"
                             + "".join(f"; {w}" for w in warnings.get(tag, []))}
                 when, msg = arrived[(tag, 1)]
-                start = time_to_seconds(msg.start_time)
+                start = stamp_to_s(msg.start_time)
                 _wait(executor, lambda: tag in decided_s, VERDICT_WAIT_S, proc)
                 return {"latency_s": when - t, "verified": bool(msg.verified),
                         "method": method_name(msg.method),
@@ -590,7 +595,11 @@ def _cell_cmd(scenario: int, bags: int, json_out: Path, sim_time: bool, have_db:
 
 
 def bench_cell(ctx: dict[str, Any], s: Settings) -> dict[str, Any]:
-    import psutil
+    try:
+        import psutil
+    except ImportError as exc:
+        raise ModuleNotFoundError("the cell benchmark needs psutil, which is not installed: "
+                                  "pip install 'aostp_bench[monitor]'", name="psutil") from exc
 
     from aostp_planner.database.storage import default_path
 
@@ -661,20 +670,21 @@ def _role(proc: Any) -> str | None:
 
 # -- peers ----------------------------------------------------------------------------------------
 def bench_peers(ctx: dict[str, Any], s: Settings) -> list[dict[str, Any]]:
-    from aostp_planner.problem import MassModel
     from aostp_planner.solve import AostpSolver
 
     solver = ctx["solver"]
     config = solver.config
+    m0, s0 = config.problem.nominal.prior_mean, config.problem.nominal.prior_sigma
     if "stage0_deterministic" not in ctx:
-        ctx["stage0_deterministic"] = solver.solve(solver.stage0_input(MassModel(7.5)))
-        ctx["stage0_robust"] = solver.solve(solver.stage0_input(MassModel(7.5, 2.5)))
+        ctx["stage0_deterministic"] = solver.solve(solver.stage0_input(config.mass_model(m0)))
+        ctx["stage0_robust"] = solver.solve(solver.stage0_input(config.mass_model(m0, s0)))
     det, rob = ctx["stage0_deterministic"], ctx["stage0_robust"]
     t_rob, t_det = rob.duration, det.duration
     rows = []
-    rows.append({**P.peer_row("AOSTP deterministic 7.5 kg", det.trajectory, config, s.masses,
-                              t_rob), "kind": "aostp", "aostp_over_peer": t_rob / t_det})
-    rows.append({**P.peer_row("AOSTP robust 7.5/2.5 kg (alpha 0.9973)", rob.trajectory, config,
+    rows.append({**P.peer_row(f"AOSTP deterministic {m0:g} kg", det.trajectory, config,
+                              s.masses, t_rob), "kind": "aostp", "aostp_over_peer": t_rob / t_det})
+    rows.append({**P.peer_row(f"AOSTP robust {m0:g}/{s0:g} kg (alpha "
+                              f"{config.problem.alpha_tau:g})", rob.trajectory, config,
                               s.masses, t_rob), "kind": "aostp", "aostp_over_peer": 1.0})
     repeat = 3 if s.quick else 7
     pt, straight = timed(lambda: P.toppra_reference("TOPP-RA straight", P.straight_path(config),
@@ -697,7 +707,7 @@ def bench_peers(ctx: dict[str, Any], s: Settings) -> list[dict[str, Any]]:
         r["aostp_det_over_peer"] = t_det / r["t_motion_s"]
     # k_t = 1 cross-check: AOSTP time-optimal vs TOPP-RA's optimum on the same path
     s1 = AostpSolver(config.with_problem(k_t=1.0, k_e=0.0))
-    kt1 = s1.solve(s1.stage0_input(MassModel(7.5)), x0=det.x)
+    kt1 = s1.solve(s1.stage0_input(s1.config.mass_model(m0)), x0=det.x)
     same = P.toppra_reference("TOPP-RA on AOSTP k_t=1 path", P.TrajectoryPath(kt1.trajectory),
                               config, gridpoints=1000)
     fig = P.plan_figures(same, config)

@@ -121,7 +121,7 @@ def run_node(name: str, factory: Callable[[], Any], done: Callable[[Any], bool] 
     from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
     from rclpy.signals import SignalHandlerOptions
 
-    from aostp_planner.config import ConfigError
+    from aostp_common.config_schema import ConfigError
 
     stop = StopRequest()       # before rclpy.init: a signal during start-up is a clean stop
     rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)

@@ -2,9 +2,9 @@
 
 Plain constants plus functions returning fresh ``rclpy.qos.QoSProfile`` objects (rclpy is
 imported lazily inside the functions, so this module imports without ROS). It lives in
-``aostp_planner`` because ``aostp_planner`` must not import ``baggage_cell_sim``; the
-check-in, vision, controller, estimator and planner nodes, the recorder and the launcher all
-take their names and QoS from here.
+``aostp_common``, below every node package (docs/architecture.md); the check-in, vision,
+controller, estimator and planner nodes, the recorder and the launcher all take their names
+and QoS from here.
 
 QoS: R = reliable, TL = transient local, V = volatile; depth = keep last N.
 
@@ -14,7 +14,7 @@ QoS: R = reliable, TL = transient local, V = volatile; depth = keep last N.
     /cell/bag_event             BagEvent (controller -> planner, estimator, vision)      R V 100
     /cell/flight_stats          MassDistribution (estimator -> planner)                  R TL 1
     /vision/end_position        EndPositionCorrection (vision -> planner)                R V 10
-    /r3/joint_states            sensor_msgs/JointState (controller -> estimator)         R V 50
+    /r3/joint_states            sensor_msgs/JointState (controller -> estimator)         R V 1000
     /estimator/mass             MassEstimate (estimator -> planner)                      R V 10
     /planner/reference          SplineTrajectory (planner -> controller)                 R TL 10
     /planner/joint_trajectory   trajectory_msgs/JointTrajectory (planner -> tools)       R TL 1

@@ -2,7 +2,7 @@
 
 Plain ``IntEnum`` classes without ROS imports, equal value for value to the constants of the
 ``aostp_msgs`` messages (``SplineTrajectory`` methods, ``PlannerVerdict``, ``NodeReady``,
-``CycleReport``; tests/aostp_planner/test_verdicts.py checks every one). Nodes fill and read
+``CycleReport``; tests/aostp_common/test_verdicts.py checks every one). Nodes fill and read
 the typed message fields with these; prose (``reason``, ``PlannerStatus.message``) is for
 people and is never parsed. The lockstep protocol that uses them is described in
 docs/lockstep.md.

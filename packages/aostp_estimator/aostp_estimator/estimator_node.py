@@ -33,13 +33,15 @@ import dataclasses
 from collections import deque
 
 import numpy as np
-from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from diagnostic_msgs.msg import DiagnosticStatus
 from rclpy.node import Node
 from sensor_msgs.msg import JointState
 
 from aostp_common import topics
+from aostp_common.diagnostics import DiagnosticsPublisher
 from aostp_common.node_params import ParameterError, declare, declare_faults, run_node
 from aostp_common.readiness import ReadinessAnnouncer, unmatched_inputs
+from aostp_common.stamps import s_to_stamp, stamp_to_s
 from aostp_estimator.config import default_estimator_config
 from aostp_estimator.flight_statistics import FlightStatistics
 from aostp_estimator.mass_estimator import PayloadMassEstimator
@@ -50,17 +52,6 @@ LATE_BY_S = 0.05
 """A ``late`` estimate is stamped this long after t_0 + t_1, s."""
 
 
-def _seconds(stamp) -> float:
-    return stamp.sec + 1e-9 * stamp.nanosec
-
-
-def _to_time(t: float):
-    from builtin_interfaces.msg import Time
-
-    ns = int(round(t * 1e9))
-    return Time(sec=ns // 1_000_000_000, nanosec=ns % 1_000_000_000)
-
-
 class EstimatorNode(Node):
     """Mass estimate at t_1 - delta and running flight statistics."""
 
@@ -68,13 +59,12 @@ class EstimatorNode(Node):
         super().__init__("aostp_estimator", **kwargs)
         cfg = default_estimator_config()
         me = cfg.mass_estimator
+        # defaults from estimator.yaml (node:) and cell_constants.yaml (t_1)
         self.t_1 = declare(self, "t_1", me.t_1, "estimate for t_0 + t_1, s",
                            float_range=(0.01, 10.0))
-        # 50 ms lead: the stage-1 lookup, its verification and the DDS hops must fit between
-        # the estimate and t_1 (20 ms was too short on a loaded 2-core machine)
-        self.delta = declare(self, "delta", 0.05, "publish at t_0 + t_1 - delta, s",
+        self.delta = declare(self, "delta", cfg.node.delta_s, "publish at t_0 + t_1 - delta, s",
                              float_range=(0.0, 1.0))
-        window = declare(self, "window_samples", 11,
+        window = declare(self, "window_samples", cfg.node.window_samples,
                          "Savitzky-Golay window (odd; 11 at 250 Hz = 40 ms)",
                          int_range=(3, 1001))
         if window % 2 == 0 or window <= me.poly_order:
@@ -103,8 +93,7 @@ class EstimatorNode(Node):
                                               topics.mass_estimate_qos())
         self.pub_stats = self.create_publisher(MassDistribution, topics.FLIGHT_STATS,
                                                topics.flight_stats_qos())
-        self.pub_diag = self.create_publisher(DiagnosticArray, topics.DIAGNOSTICS,
-                                              topics.diagnostics_qos())
+        self.diagnostics = DiagnosticsPublisher(self, "aostp_estimator", "estimator")
         inputs = {
             topics.JOINT_STATES: self.create_subscription(
                 JointState, topics.JOINT_STATES, self._on_joint_state, topics.joint_states_qos()),
@@ -131,7 +120,7 @@ class EstimatorNode(Node):
             return
         if msg.tag_number == self.tag and self.t0 is not None:
             return                                     # re-sent while estimating: no reset
-        self.tag, self.t0, self.published = msg.tag_number, _seconds(msg.stamp), False
+        self.tag, self.t0, self.published = msg.tag_number, stamp_to_s(msg.stamp), False
         self.fault = self.fault_of.pop(msg.tag_number, "")
         self.estimator.reset()
         for sample in [s for s in self.recent if s[0] >= self.t0 - 1e-9]:
@@ -139,7 +128,7 @@ class EstimatorNode(Node):
 
     def _on_joint_state(self, msg: JointState) -> None:
         try:
-            sample = (_seconds(msg.header.stamp), np.asarray(msg.position[:3], dtype=float),
+            sample = (stamp_to_s(msg.header.stamp), np.asarray(msg.position[:3], dtype=float),
                       np.asarray(msg.velocity[:3], dtype=float),
                       np.asarray(msg.effort[:3], dtype=float))
         except (TypeError, ValueError):
@@ -174,11 +163,11 @@ class EstimatorNode(Node):
         est = self.estimator.estimate()
         msg = MassEstimate(tag_number=self.tag, mean_kg=float(est.mean),
                            standard_error_kg=float(est.standard_error),
-                           estimate_time=_to_time(self.t0 + self.t_1),
+                           estimate_time=s_to_stamp(self.t0 + self.t_1),
                            elapsed_since_t0_s=self.t_1, sample_count=est.samples,
                            valid=est.valid)
         sim = self.get_parameter("use_sim_time").value
-        msg.header.stamp = _to_time(t_sample) if sim else self.get_clock().now().to_msg()
+        msg.header.stamp = s_to_stamp(t_sample) if sim else self.get_clock().now().to_msg()
         if self.fault:
             self._inject(msg)
         self.pub_mass.publish(msg)
@@ -203,7 +192,7 @@ class EstimatorNode(Node):
         elif f == "wrong_tag":
             msg.tag_number = "0000000000"
         elif f == "late":
-            msg.header.stamp = _to_time(self.t0 + self.t_1 + LATE_BY_S)
+            msg.header.stamp = s_to_stamp(self.t0 + self.t_1 + LATE_BY_S)
         self._diagnose(DiagnosticStatus.WARN, f"fault injected: {f} estimate for {self.tag}")
 
     # -- (b) flight statistics ---------------------------------------------------------------------
@@ -224,12 +213,7 @@ class EstimatorNode(Node):
         self.pub_stats.publish(msg)
 
     def _diagnose(self, level: bytes, message: str) -> None:
-        status = DiagnosticStatus(level=level, name="aostp_estimator", message=message,
-                                  hardware_id="estimator",
-                                  values=[KeyValue(key="tag_number", value=self.tag)])
-        array = DiagnosticArray(status=[status])
-        array.header.stamp = self.get_clock().now().to_msg()
-        self.pub_diag.publish(array)
+        self.diagnostics.publish(level, message, {"tag_number": self.tag})
 
     def destroy_node(self) -> None:
         """Say STOPPING (once, while the context is up), then destroy the node."""

@@ -71,12 +71,26 @@ def chance_interval(
 
 @dataclass(frozen=True)
 class MassModel:
-    """What is known about the payload mass at planning time."""
+    """What is known about the payload mass at planning time: mean and sigma [kg], the
+    distribution ("normal" | "uniform") and the chance-constraint probability alpha.
+
+    No field has a default: build it from the configuration (:meth:`from_config`,
+    :meth:`AostpConfig.mass_model <aostp_planner.config.AostpConfig.mass_model>`), which
+    takes alpha (and the distribution) from it, or give all four explicitly.
+    """
 
     mean: float
-    sigma: float = 0.0
-    distribution: str = "normal"
-    alpha: float = 0.9973
+    sigma: float
+    distribution: str
+    alpha: float
+
+    @classmethod
+    def from_config(cls, config: AostpConfig, mean: float, sigma: float = 0.0,
+                    distribution: str | None = None) -> MassModel:
+        """mean / sigma [kg] with ``config``'s alpha (``problem.alpha_tau``, the shared
+        ``alpha`` of cell_constants.yaml) and its distribution unless ``distribution``."""
+        prob = config.problem
+        return cls(mean, sigma, distribution or prob.distribution, prob.alpha_tau)
 
     @property
     def interval(self) -> tuple[float, float]:
@@ -152,12 +166,6 @@ def coefficients(basis: BSplineBasis, x: ca.SX | np.ndarray, p: ca.SX | np.ndarr
         gamma_theta[i, 2:K - 1] = x[n_beta + i * n_path: n_beta + (i + 1) * n_path]
         gamma_theta[i, K - 1] = p[P_INDEX[f"theta_f{i + 1}"]]
     return gamma_beta, gamma_theta
-
-
-def free_variables(basis: BSplineBasis, gamma_beta: np.ndarray, gamma_theta: np.ndarray):
-    """Inverse of :func:`coefficients` for the free part: x from full coefficients."""
-    K = basis.size
-    return np.concatenate([gamma_beta[1:K - 1], *(gamma_theta[i, 2:K - 1] for i in range(3))])
 
 
 class AostpProblem:

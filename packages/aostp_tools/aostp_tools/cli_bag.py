@@ -7,7 +7,7 @@
   republishes the recorded CDR bytes (no deserialization) with the original inter-message
   timing (log times) divided by ``R``, on publishers created with the recorded offered QoS
   (reliable/transient-local only if every recorded publisher was; see
-  :func:`aostp_tools.mcap_format.playback_qos`).
+  :func:`aostp_tools.recording.qos.playback_qos`).
 
 Exit codes: 0 ok; 1 runtime failure (e.g. ``--wait-subscribers`` timed out); 2 bad input
 (missing path, not an MCAP file, bad option) with one line on stderr; 130 on Ctrl-C.
@@ -20,13 +20,12 @@ import sys
 import time
 from typing import Any, TextIO
 
-from aostp_tools.mcap_format import (
+from aostp_tools.recording.qos import parse_qos_profiles, playback_qos
+from aostp_tools.recording.reader import (
     BagError,
     BagInfo,
     format_time_ns,
     iter_bag_messages,
-    parse_qos_profiles,
-    playback_qos,
     read_bag_info,
 )
 

@@ -79,6 +79,8 @@ from importlib.metadata import entry_points
 from pathlib import Path
 from typing import Any
 
+from aostp_common.scenarios import SCENARIOS
+from aostp_common.stamps import stamp_to_s
 from aostp_common.verdicts import (
     LATE_MANUAL_CAUSES,
     LATE_STAGE1_OUTCOMES,
@@ -92,11 +94,6 @@ from aostp_common.verdicts import (
 from aostp_tools.processes import child_env
 
 FAULT_ROLES = ("checkin", "estimator", "vision")
-#: Scenarios whose bag data are known long before loading (Table 2.1: "known early"), and
-#: scenario 4, whose running flight statistics come from the same check-in data: the planner
-#: has read (scenario 1: planned) every BSM of the flight before the first bag, so what it
-#: knows at a pick-up does not depend on how fast the nodes started (docs/lockstep.md).
-EARLY_KNOWLEDGE = (1, 3, 4)
 KILLABLE = ("planner", "estimator", "vision")
 RESPAWNABLE = ("planner", "estimator", "vision", "recorder")
 #: ``SplineTrajectory.STAGE_0`` / ``STAGE_1`` (packages/aostp_msgs_py/msg/SplineTrajectory.msg).
@@ -330,7 +327,7 @@ class Monitor:
         """One BagEvent; True if it finished its bag (MANUAL_HANDLING before any report)."""
         b = self.bag(msg.tag_number)
         if msg.event == AT_PICKUP and self.first_pickup_s is None:
-            self.first_pickup_s = _stamp(msg.stamp)
+            self.first_pickup_s = stamp_to_s(msg.stamp)
         if msg.event == PICKED:
             self.picked += 1
         if msg.event != MANUAL_HANDLING:
@@ -339,7 +336,7 @@ class Monitor:
         if b.report is not None or b.manual_reason:
             return False
         b.manual_reason = msg.reason or "manual handling"
-        self.last_end_s = _stamp(msg.stamp)
+        self.last_end_s = stamp_to_s(msg.stamp)
         return True
 
     def take_report(self, msg: Any) -> bool:
@@ -348,7 +345,7 @@ class Monitor:
         first = b.report is None and not b.manual_reason
         b.report = msg
         b.reports += 1
-        self.last_end_s = _stamp(msg.header.stamp)
+        self.last_end_s = stamp_to_s(msg.header.stamp)
         return first
 
     def take_status(self, msg: Any) -> None:
@@ -495,15 +492,11 @@ def latency_table(latencies: dict[str, list[float]]) -> dict[str, dict[str, Any]
                 "max": max(v), "samples": list(v)} for k, v in sorted(latencies.items()) if v}
 
 
-def _stamp(t: Any) -> float:
-    return float(t.sec) + 1e-9 * float(t.nanosec)
-
-
 class CellLauncher:
     """Run one cell; :meth:`run` returns the exit code, :attr:`summary` the figures."""
 
     def __init__(self, options: Options) -> None:
-        if options.scenario not in range(1, 8):
+        if options.scenario not in tuple(SCENARIOS):
             raise LaunchError(f"--scenario must be 1..7, got {options.scenario}")
         if options.seed is not None and not 0 <= options.seed < 2**31:
             raise LaunchError(f"--seed must lie in [0, 2^31), got {options.seed}")
@@ -737,7 +730,8 @@ class CellLauncher:
         roles = ["planner", "estimator"]
         if o.record is not None:
             roles.insert(0, "recorder")
-        if o.scenario in (6, 7):
+        spec = SCENARIOS[o.scenario]
+        if spec.needs_vision:
             roles.append("vision")
         roles += ["checkin", "controller"]
         self.roles = roles
@@ -771,9 +765,11 @@ class CellLauncher:
                 child = self._start(specs[role])
                 if role == "recorder":
                     self._spin(executor, 1.5, lambda: False)
-                if role == "checkin" and o.scenario in EARLY_KNOWLEDGE:
+                if role == "checkin" and spec.wait_for_all_bsms:
                     # the planner gets the BSMs planned (read) before the first bag
-                    # reaches the pickup; a solve takes a few seconds on a busy machine
+                    # reaches the pickup, so what it knows at a pick-up does not depend on
+                    # how fast the nodes started (docs/lockstep.md); a solve takes a few
+                    # seconds on a busy machine
                     if not self._spin(executor, 60.0 + 30.0 * o.bags,
                                       lambda: self.monitor.bsms_planned >= o.bags):
                         print(f"cell: warning: the planner planned {self.monitor.bsms_planned} "

@@ -3,8 +3,6 @@
 from __future__ import annotations
 
 import os
-import signal
-import subprocess
 
 BOOTSTRAP_GUARD = "_ROS_WHEELS_BOOTSTRAP_COMPLETE"
 """Set by the ROS wheels' .pth hook after it re-exec'd Python with LD_LIBRARY_PATH."""
@@ -22,15 +20,3 @@ def child_env(extra: dict[str, str] | None = None) -> dict[str, str]:
     if extra:
         env.update(extra)
     return env
-
-
-def stop_process(proc: subprocess.Popen[str], grace_s: float = 5.0) -> int:
-    """Stop ``proc``: SIGINT (rclpy shuts down cleanly), then SIGKILL after ``grace_s``, s."""
-    if proc.poll() is None:
-        proc.send_signal(signal.SIGINT)
-        try:
-            proc.wait(timeout=grace_s)
-        except subprocess.TimeoutExpired:
-            proc.kill()
-            proc.wait()
-    return proc.returncode

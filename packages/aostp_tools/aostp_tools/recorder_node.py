@@ -8,7 +8,7 @@ and writes every message to ``DIR/<basename of DIR>_0.mcap`` with ``log_time`` =
 time and ``publish_time`` = the publisher's source timestamp. ``DIR/metadata.yaml`` (rosbag2
 version 9) is rewritten after each chunk flush and at the end, so it always matches the data
 that is on disk. SIGINT/SIGTERM finish the file (summary and footer); after SIGKILL the file is
-readable up to its last flushed chunk (see :mod:`aostp_tools.mcap_format`).
+readable up to its last flushed chunk (see :mod:`aostp_tools.recording.writer`).
 
 Shutdown (:func:`main`): rclpy's own signal handlers are not installed. Theirs wake the executor
 and shut the context down from a C++ thread of rclpy, which races with the main thread: the
@@ -62,15 +62,10 @@ from rclpy.signals import SignalHandlerOptions
 from aostp_common import topics
 from aostp_common.node_params import STOP_POLL_S, StopRequest
 from aostp_common.readiness import ReadinessAnnouncer
-from aostp_tools.mcap_format import (
-    DEFAULT_CHUNK_SIZE,
-    DEFAULT_FLUSH_PERIOD_S,
-    INFINITE_NS,
-    BagWriter,
-    QosSpec,
-    message_definition,
-    write_metadata_yaml,
-)
+from aostp_tools.recording.metadata import write_metadata_yaml
+from aostp_tools.recording.qos import INFINITE_NS, QosSpec
+from aostp_tools.recording.schemas import message_definition
+from aostp_tools.recording.writer import DEFAULT_CHUNK_SIZE, DEFAULT_FLUSH_PERIOD_S, BagWriter
 
 NODE_NAME = "aostp_recorder"
 """Default node name of the recorder."""

@@ -49,6 +49,7 @@ from typing import Any
 
 import numpy as np
 
+from aostp_common.scenarios import SCENARIOS
 from aostp_common.verdicts import Cause, ManualCause, Stage1Outcome, Verdict
 from aostp_planner.config import AostpConfig
 from aostp_planner.trajectory import Trajectory
@@ -67,8 +68,6 @@ _EPS = 1e-9
 AT_PICKUP, PICKED, DROPPED, MANUAL_HANDLING, PROTECTIVE_STOP = range(5)
 """Event codes, equal to the BagEvent constants."""
 
-STAGE1_SCENARIOS = (5, 6)
-"""Scenarios whose bags expect a stage-1 reference at t_1."""
 STAGE1_WINDOW_AFTER_S = 0.15
 """The stage-1 window lasts this long past t_1 [s]: late estimates and the planner's
 watchdog (grace 0.1 s) are decided in it (free-running sim time runs at real time there)."""
@@ -120,10 +119,6 @@ class BagReport:
     t_end: float = 0.0
 
 
-KNOWLEDGE = {1: "bsm weight (early)", 2: "bsm weight (late)", 3: "flight statistics",
-             4: "running flight statistics", 5: "prior (robust theta_0R)",
-             6: "nominal end position", 7: "vision correction before t_0"}
-KNOWLEDGE_STAGE1 = {5: "estimate at t_1", 6: "vision correction at t_1"}
 
 
 @dataclass
@@ -179,6 +174,11 @@ class CellRuntime:
         self.cell = cell
         self.config = config
         self.scenario = scenario
+        spec = SCENARIOS.get(scenario)
+        # whether a bag expects a stage-1 reference at t_1; CycleReport.knowledge per stage
+        self.has_stage1 = spec is not None and spec.has_stage1
+        self.knowledge = spec.report_knowledge if spec is not None else ""
+        self.knowledge_stage1 = spec.report_knowledge_stage1 if spec is not None else ""
         self.dt = 1.0 / cell.controller.rate_hz
         self.grace_s = grace_s
         self.lockstep = lockstep
@@ -343,7 +343,7 @@ class CellRuntime:
     def in_stage1_window(self) -> bool:
         """True from t_0 to t_0 + t_1 + STAGE1_WINDOW_AFTER_S in a stage-1 scenario (5, 6)."""
         bag = self.bag
-        return (bag is not None and bag.phase == "motion" and self.scenario in STAGE1_SCENARIOS
+        return (bag is not None and bag.phase == "motion" and self.has_stage1
                 and bag.t0 - _EPS <= self.now < bag.t1 + STAGE1_WINDOW_AFTER_S)
 
     # -- lockstep --------------------------------------------------------------------------------
@@ -379,7 +379,7 @@ class CellRuntime:
         # pause once the joint-state sample stamped t_1 - delta is out (one sample period
         # after it), so the estimator can deliver at t_1 - delta
         pause_at = min(bag.t1 - self.delta_s + self.joint_state_every * self.dt, bag.t1)
-        if (bag.phase == "motion" and self.scenario in STAGE1_SCENARIOS and not bag.switched
+        if (bag.phase == "motion" and self.has_stage1 and not bag.switched
                 and self.now >= pause_at - _EPS and self.now < bag.t1 + _EPS):
             if not bag.stage1_decided:
                 return "stage-1 decision"
@@ -534,7 +534,7 @@ class CellRuntime:
         elif bag.phase == "motion":
             assert bag.schedule is not None
             at_t1 = abs(self.now - bag.t1) < _EPS
-            if not bag.switched and at_t1 and self.scenario in STAGE1_SCENARIOS:
+            if not bag.switched and at_t1 and self.has_stage1:
                 bag.switched = True       # decision taken at t_1, whatever it is
                 report = self._report(bag)
                 if bag.stage1 is not None and self.enforce_wall_deadlines and \
@@ -586,12 +586,12 @@ class CellRuntime:
         report.known_mass_mean_kg = ref.planned_mass_kg
         report.known_mass_stddev_kg = ref.planned_stddev_kg
         report.method = ref.method
-        report.knowledge = KNOWLEDGE.get(self.scenario, "")
+        report.knowledge = self.knowledge
         self.plant.set_payload(bag.true_mass)
         bag.schedule = ReferenceSchedule(ref.trajectory, ref.planned_mass_kg)
         self.ctrl.reset_accounting()
         self._start_phase(bag.schedule, ref.trajectory.t_end)
-        if self.scenario not in STAGE1_SCENARIOS:
+        if not self.has_stage1:
             bag.switched = True
         events.append(Event(PICKED, bag.tag, self.now))
 
@@ -615,7 +615,7 @@ class CellRuntime:
             report.known_mass_mean_kg = bag.stage1.planned_mass_kg
             report.known_mass_stddev_kg = bag.stage1.planned_stddev_kg
             report.method = bag.stage1.method
-            report.knowledge = KNOWLEDGE_STAGE1.get(self.scenario, report.knowledge)
+            report.knowledge = self.knowledge_stage1 or report.knowledge
         worst = int(np.argmax(np.abs(err)))
         tol = self.cell.cycle.position_tolerance_rad
         if abs(err[worst]) > tol:

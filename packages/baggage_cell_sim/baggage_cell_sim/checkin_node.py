@@ -29,15 +29,17 @@ import re
 from pathlib import Path
 
 import numpy as np
-from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from diagnostic_msgs.msg import DiagnosticStatus
 from rclpy.node import Node
 
 from aostp_common import topics
 from aostp_common.bsm import encode_bsm, parse_bsm_stream
+from aostp_common.diagnostics import DiagnosticsPublisher
 from aostp_common.node_params import ParameterError, declare, declare_faults, run_node
 from aostp_common.readiness import ReadinessAnnouncer
 from aostp_msgs.msg import BaggageSourceMessage, BagTruth
 from baggage_cell_sim.flights import (
+    FLIGHT_PATTERN,
     bsm_for_bag,
     default_checkin_config,
     generate_flight,
@@ -58,11 +60,14 @@ class CheckinNode(Node):
     def __init__(self, **kwargs) -> None:
         super().__init__("aostp_checkin", **kwargs)
         cfg = default_checkin_config()
+        home = cfg.default_flight       # defaults of flight and category: checkin.yaml
         self.scenario = declare(self, "scenario", 5, "scenario 1..7", int_range=(1, 7))
         n_bags = declare(self, "bags", 20, "bags of the generated flight", int_range=(0, 999_999))
         seed = declare(self, "seed", 0, "seed of the mass draws", int_range=(0, 2**31 - 1))
-        flight = declare(self, "flight", "", "flight designator, '' = checkin.yaml default")
-        category = declare(self, "category", 0, "bag category 1..3, 0 = the flight's",
+        flight = declare(self, "flight", home.flight,
+                         "flight designator ('' = checkin.yaml's default_flight)")
+        category = declare(self, "category", home.category,
+                           "bag category 1..3 (0 = checkin.yaml's default_flight category)",
                            int_range=(0, 3))
         interval = declare(self, "interval_s", 0.0, "time between BSMs, s (0 = all at once)",
                            float_range=(0.0, 3600.0))
@@ -71,7 +76,7 @@ class CheckinNode(Node):
         if faults and bsm_file:
             raise ParameterError("parameter 'faults' applies to generated flights, not to "
                                  "'bsm_file'")
-        if flight and not re.fullmatch(r"[A-Z0-9]{2,3}[0-9]{1,4}[A-Z]?", flight):
+        if flight and not re.fullmatch(FLIGHT_PATTERN, flight):
             raise ParameterError(f"parameter 'flight' must be a flight designator such as "
                                  f"'LH400', got {flight!r}")
         self.rng = np.random.default_rng(seed)
@@ -79,8 +84,7 @@ class CheckinNode(Node):
         self.pub_bsm = self.create_publisher(BaggageSourceMessage, topics.BSM, topics.bsm_qos())
         self.pub_truth = self.create_publisher(BagTruth, topics.BAG_TRUTH,
                                                topics.bag_truth_qos())
-        self.pub_diag = self.create_publisher(DiagnosticArray, topics.DIAGNOSTICS,
-                                              topics.diagnostics_qos())
+        self.diagnostics = DiagnosticsPublisher(self, "aostp_checkin: bsm", "checkin")
         if bsm_file:
             try:
                 text = Path(bsm_file).read_text(encoding="utf-8", errors="replace")
@@ -222,16 +226,11 @@ class CheckinNode(Node):
         self.sent += 1
 
     def _diagnose(self, msg: BaggageSourceMessage, index: int) -> None:
-        status = DiagnosticStatus(
-            level=DiagnosticStatus.WARN, name="aostp_checkin: bsm",
-            message=f"malformed BSM #{index}: {msg.reject_reason}; handled as weight unknown",
-            hardware_id="checkin",
-            values=[KeyValue(key="index", value=str(index)),
-                    KeyValue(key="tag_number", value=msg.tag_number),
-                    KeyValue(key="reason", value=msg.reject_reason)])
-        array = DiagnosticArray(status=[status])
-        array.header.stamp = msg.header.stamp
-        self.pub_diag.publish(array)
+        self.diagnostics.publish(
+            DiagnosticStatus.WARN,
+            f"malformed BSM #{index}: {msg.reject_reason}; handled as weight unknown",
+            {"index": index, "tag_number": msg.tag_number, "reason": msg.reject_reason},
+            stamp=msg.header.stamp)
 
     def destroy_node(self) -> None:
         """Say STOPPING (once, while the context is up), then destroy the node."""

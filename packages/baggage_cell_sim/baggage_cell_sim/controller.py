@@ -16,7 +16,7 @@ Control law (spec section 4, dissertation (5.6), (5.7), (5.24)-(5.27)):
   e'' + K_d e' + K_p e = 0 per joint. The gradients are exact (CasADi AD of the closed form),
   not finite differences; the tests check them against finite differences.
 * total voltage u = u_ff + Delta u with Delta u_i = Delta tau_i / (rho_i V_i) (5.7),
-  saturated at +-u_max = 7.5 V.
+  saturated at +-u_max (u_max_v of cell_constants.yaml, 7.5 V).
 
 Gains. The printed K_p = 34.08 1/s^2 (= the K_i of the original speed loop (13.15)) and
 K_d = (0.89, 1.12, 1.34) 1/s give omega_n = 5.84 rad/s and damping ratios
@@ -57,6 +57,7 @@ from dataclasses import dataclass, field
 import casadi as ca
 import numpy as np
 
+from aostp_common.config_schema import NONNEGATIVE, POSITIVE, cell_constants, setting
 from aostp_planner.config import AostpConfig, default_config
 from aostp_planner.model.dynamics import inverse_dynamics
 from aostp_planner.trajectory import Trajectory
@@ -70,13 +71,13 @@ CELL_KD = (40.0, 40.0, 40.0)
 _TIME_TOL = 1e-9
 
 
-# -- settings ----------------------------------------------------------------------------------
+# -- settings (the schema of cell.yaml's controller section: aostp_common.config_schema) -------
 @dataclass(frozen=True)
 class Gains:
     """Diagonal PD gains: K_p [1/s^2], K_d [1/s]."""
 
-    kp: tuple[float, float, float] = DISSERTATION_KP
-    kd: tuple[float, float, float] = DISSERTATION_KD
+    kp: tuple[float, float, float] = setting("1/s^2", POSITIVE, default=DISSERTATION_KP)
+    kd: tuple[float, float, float] = setting("1/s", POSITIVE, default=DISSERTATION_KD)
 
     def damping_ratio(self) -> np.ndarray:
         """zeta_i = K_d,i / (2 sqrt(K_p,i)) of the linearised error dynamics."""
@@ -87,23 +88,26 @@ class Gains:
 class StopSettings:
     """Protective-stop thresholds and braking law."""
 
-    enabled: bool = True
-    saturation_time_s: float = 0.05
-    tracking_error_rad: float = 0.15
-    brake_gain: float = 15.0  # K_b [1/s]
-    rest_velocity: float = 0.02  # rad/s
-    max_brake_time_s: float = 1.5
+    enabled: bool = setting(default=True)
+    saturation_time_s: float = setting("s", NONNEGATIVE, default=0.05)
+    tracking_error_rad: float = setting("rad", POSITIVE, default=0.15)
+    brake_gain: float = setting("1/s", POSITIVE, key="brake_gain_per_s", default=15.0)  # K_b
+    rest_velocity: float = setting("rad/s", POSITIVE, key="rest_velocity_rad_s", default=0.02)
+    max_brake_time_s: float = setting("s", POSITIVE, default=1.5)
 
 
 @dataclass(frozen=True)
 class ControllerSettings:
-    """Controller rate [Hz], gains, voltage limit [V], gradient terms on/off, stop settings."""
+    """Controller rate [Hz], gains, voltage limit [V], gradient terms on/off, stop settings.
 
-    rate_hz: float = 500.0
-    gains: Gains = field(default_factory=lambda: Gains(CELL_KP, CELL_KD))
-    u_max: float = 7.5
-    gradient_terms: bool = True
-    stop: StopSettings = field(default_factory=StopSettings)
+    u_max is the shared u_max_v of cell_constants.yaml (also the default in code).
+    """
+
+    rate_hz: float = setting("Hz", POSITIVE, default=500.0)
+    gains: Gains = setting(key="", default_factory=lambda: Gains(CELL_KP, CELL_KD))
+    u_max: float = setting("V", shared="u_max_v", default_factory=lambda: cell_constants().u_max_v)
+    gradient_terms: bool = setting(default=True)
+    stop: StopSettings = setting(key="protective_stop", default_factory=StopSettings)
 
 
 # -- reference -----------------------------------------------------------------------------------

@@ -33,8 +33,7 @@ import os
 import time
 
 import numpy as np
-from builtin_interfaces.msg import Time
-from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from diagnostic_msgs.msg import DiagnosticStatus
 from rclpy.clock import Clock, ClockType
 from rclpy.duration import Duration
 from rclpy.node import Node
@@ -42,8 +41,12 @@ from rosgraph_msgs.msg import Clock as ClockMsg
 from sensor_msgs.msg import JointState
 
 from aostp_common import topics
+from aostp_common.config_schema import ConfigError
+from aostp_common.diagnostics import DiagnosticsPublisher
 from aostp_common.node_params import ParameterError, declare, run_node
 from aostp_common.readiness import ReadinessTracker
+from aostp_common.scenarios import SCENARIOS
+from aostp_common.stamps import s_to_stamp
 from aostp_common.verdicts import Stage1Outcome
 from aostp_msgs.msg import (
     BagEvent,
@@ -62,19 +65,15 @@ from baggage_cell_sim.cell_runtime import (
     Event,
     JointSample,
 )
-from baggage_cell_sim.cycle import CellConfigError, load_cell_config
+from baggage_cell_sim.cycle import load_cell_config
 
 _RETURN_CACHE: dict[int, object] = {}
 PLANNER = "aostp_planner"
 RECORDER = "aostp_recorder"
-#: Nodes whose restart during a motion means no stage-1 correction can come, per scenario.
-STAGE1_NODES = {5: ("aostp_planner", "aostp_estimator"), 6: ("aostp_planner", "aostp_vision")}
-
-
-def to_time(t: float) -> Time:
-    """Seconds -> builtin_interfaces/Time (nanoseconds rounded)."""
-    ns = int(round(t * 1e9))
-    return Time(sec=ns // 1_000_000_000, nanosec=ns % 1_000_000_000)
+#: Nodes whose restart during a motion means no stage-1 correction can come, per scenario:
+#: the planner and the node whose input triggers stage 1 (the scenario table).
+STAGE1_NODES = {s.number: (PLANNER, f"aostp_{s.stage1_input_role}")
+                for s in SCENARIOS.values() if s.has_stage1}
 
 
 def return_trajectory(config):
@@ -88,7 +87,7 @@ def return_trajectory(config):
         return _RETURN_CACHE[key]
     from aostp_planner.codegen.cache import cache_dir
     from aostp_planner.codegen.solver import cache_key
-    from aostp_planner.problem import AostpProblem, MassModel
+    from aostp_planner.problem import AostpProblem
     from aostp_planner.trajectory import Trajectory
 
     path = cache_dir() / cache_key(AostpProblem(config)) / "return_trajectory.json"
@@ -106,7 +105,7 @@ def return_trajectory(config):
 
         solver = AostpSolver(config)
         nominal = config.problem.nominal
-        sol = solver.solve(solver.stage0_input(MassModel(0.0, 0.0), theta_f=nominal.theta_0,
+        sol = solver.solve(solver.stage0_input(config.mass_model(0.0), theta_f=nominal.theta_0,
                                                theta_0=nominal.theta_f))
         if not sol.verified:
             raise RuntimeError(f"return trajectory solve failed: {sol.status}")
@@ -184,8 +183,8 @@ class ControllerNode(Node):
         self.pub_event = self.create_publisher(BagEvent, topics.BAG_EVENT, topics.bag_event_qos())
         self.pub_report = self.create_publisher(CycleReport, topics.CYCLE_REPORT,
                                                 topics.cycle_report_qos())
-        self.pub_diag = self.create_publisher(DiagnosticArray, topics.DIAGNOSTICS,
-                                              topics.diagnostics_qos())
+        self.diagnostics = DiagnosticsPublisher(  # stamped with the sim time of the cell
+            self, "aostp_controller", "manutec_r3", stamp=lambda: s_to_stamp(self.runtime.now))
         self.create_subscription(BagTruth, topics.BAG_TRUTH, self._on_truth,
                                  topics.bag_truth_qos())
         self.create_subscription(BaggageSourceMessage, topics.BSM, self._on_bsm, topics.bsm_qos())
@@ -250,9 +249,9 @@ class ControllerNode(Node):
         d("cell_config", "", "path of a cell.yaml ('' = the packaged one)")
         try:
             cell = load_cell_config(p["cell_config"] or None)
-        except CellConfigError as exc:
+        except ConfigError as exc:
             raise ParameterError(f"parameter 'cell_config': {exc}") from exc
-        c = cell.cycle
+        c = cell.cycle  # defaults: cell.yaml, cell_constants.yaml (pickup dwell, t_1)
         d("pickup_dwell_s", c.pickup_dwell_s, "pick-up dwell (strapping), s",
           float_range=(0.0, 60.0))
         d("drop_dwell_s", c.drop_dwell_s, "drop dwell (cutting the straps), s",
@@ -467,7 +466,7 @@ class ControllerNode(Node):
             return
         now = self.runtime.now
         if force or now - self._last_clock >= self.clock_period_s - 1e-12:
-            self.pub_clock.publish(ClockMsg(clock=to_time(now)))
+            self.pub_clock.publish(ClockMsg(clock=s_to_stamp(now)))
             self._last_clock = now
 
     def _publish(self, events: list[Event], samples: list[JointSample],
@@ -476,7 +475,7 @@ class ControllerNode(Node):
         for s in samples:
             js = JointState(name=list(topics.JOINT_NAMES), position=s.q.tolist(),
                             velocity=s.qd.tolist(), effort=s.tau.tolist())
-            js.header.stamp = to_time(s.t)
+            js.header.stamp = s_to_stamp(s.t)
             self.pub_js.publish(js)
         for e in events:
             self._publish_event(e)
@@ -497,8 +496,8 @@ class ControllerNode(Node):
             self.pub_report.wait_for_all_acked(Duration(seconds=2.0))
 
     def _publish_event(self, e: Event) -> None:
-        msg = BagEvent(tag_number=e.tag, event=e.code, reason=e.reason, stamp=to_time(e.t))
-        msg.header.stamp = to_time(e.t)
+        msg = BagEvent(tag_number=e.tag, event=e.code, reason=e.reason, stamp=s_to_stamp(e.t))
+        msg.header.stamp = s_to_stamp(e.t)
         self.pub_event.publish(msg)
 
     def _report_msg(self, r: BagReport) -> CycleReport:
@@ -513,16 +512,11 @@ class ControllerNode(Node):
             protective_stop=r.protective_stop, manual_handling=r.manual_handling,
             manual_cause=int(r.manual_cause), stage1_outcome=int(r.stage1_outcome),
             anomalies=list(r.anomalies))
-        msg.header.stamp = to_time(r.t_end)
+        msg.header.stamp = s_to_stamp(r.t_end)
         return msg
 
     def _diagnose(self, level: bytes, message: str, tag: str) -> None:
-        status = DiagnosticStatus(level=level, name="aostp_controller", message=message,
-                                  hardware_id="manutec_r3",
-                                  values=[KeyValue(key="tag_number", value=tag)])
-        array = DiagnosticArray(status=[status])
-        array.header.stamp = to_time(self.runtime.now)
-        self.pub_diag.publish(array)
+        self.diagnostics.publish(level, message, {"tag_number": tag})
 
 
 def _parse_fault_barriers(text: str) -> dict[tuple[int, str], str]:

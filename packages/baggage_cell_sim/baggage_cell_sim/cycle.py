@@ -2,8 +2,8 @@
 
 Phases (global time from 0 at the start of the pick-up dwell):
 
-1. pick-up dwell (strapping, default 1.25 s): the arm holds theta_0; the bag still rests on
-   the lift, so plant and controller carry no payload;
+1. pick-up dwell (strapping, pickup_dwell_s of cell_constants.yaml): the arm holds theta_0;
+   the bag still rests on the lift, so plant and controller carry no payload;
 2. motion: the bag (TRUE mass in the plant, PLANNED mass in the controller) along the stage-0
    reference; at t_1 (motion time) ``on_t1(state, t_1)`` may return a stage-1 reference
    (a :class:`Trajectory`, or ``(trajectory, planned_mass)``) that takes over at exactly t_1;
@@ -26,19 +26,25 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-import yaml
 
+from aostp_common.config_schema import (
+    NONNEGATIVE,
+    POSITIVE,
+    CellConstants,
+    Invalid,
+    build,
+    load,
+    setting,
+)
 from aostp_planner.config import AostpConfig, default_config
 from aostp_planner.model.kinematics import tcp_position
 from aostp_planner.trajectory import Trajectory
 from baggage_cell_sim.controller import (
     ControllerSettings,
     EffortIntegrator,
-    Gains,
     JointController,
     ReferenceSchedule,
     StopReport,
-    StopSettings,
     TrackingStats,
 )
 from baggage_cell_sim.plant import Plant, PlantState, resolve_torque_limit
@@ -47,138 +53,55 @@ CONFIG_FILE = Path(__file__).resolve().parent / "config" / "cell.yaml"
 _EPS = 1e-9
 
 
-class CellConfigError(ValueError):
-    """A cell configuration value is missing, of the wrong type or out of range."""
-
-
-# -- configuration ------------------------------------------------------------------------------
+# -- configuration (schema: aostp_common.config_schema) --------------------------------------
 @dataclass(frozen=True)
 class CycleSettings:
-    """Dwell times [s], correction time t_1 [s], final-position tolerance [rad]."""
+    """Dwell times [s], correction time t_1 [s], final-position tolerance [rad].
 
-    pickup_dwell_s: float = 1.25
-    drop_dwell_s: float = 0.45
-    t_1_s: float = 0.2
-    position_tolerance_rad: float = 0.01
+    pickup_dwell_s and t_1_s are the shared constants of cell_constants.yaml.
+    """
+
+    pickup_dwell_s: float = setting("s", shared="pickup_dwell_s")
+    drop_dwell_s: float = setting("s", NONNEGATIVE)
+    t_1_s: float = setting("s", shared="t_1_s")
+    position_tolerance_rad: float = setting("rad", POSITIVE)
 
 
 @dataclass(frozen=True)
 class PlantSettings:
     """RK4 rate [Hz] and actuator torque limit ("motor", "planning" or 3 numbers [N m])."""
 
-    rate_hz: float = 1000.0
-    torque_limit: str | tuple[float, float, float] = "motor"
+    rate_hz: float = setting("Hz", POSITIVE)
+    torque_limit: str | tuple[float, float, float] = setting("N m", POSITIVE,
+                                                             choices=("motor", "planning"))
 
 
 @dataclass(frozen=True)
 class CellConfig:
     """Everything :func:`run_cycle` needs besides the trajectories and masses."""
 
-    cycle: CycleSettings = field(default_factory=CycleSettings)
-    plant: PlantSettings = field(default_factory=PlantSettings)
-    controller: ControllerSettings = field(default_factory=ControllerSettings)
+    cycle: CycleSettings = setting()
+    plant: PlantSettings = setting()
+    controller: ControllerSettings = setting()
+
+    def check_config(self) -> None:
+        ratio = self.plant.rate_hz / self.controller.rate_hz
+        if abs(ratio - round(ratio)) > 1e-9 or round(ratio) < 1:
+            raise Invalid("plant.rate_hz", "must be an integer multiple of controller.rate_hz, "
+                          f"got {self.plant.rate_hz} / {self.controller.rate_hz}")
 
 
-def _get(data: dict[str, Any], key: str, prefix: str) -> Any:
-    if not isinstance(data, dict):
-        raise CellConfigError(f"cell config section '{prefix.rstrip('.')}' must be a mapping")
-    if key not in data:
-        raise CellConfigError(f"cell config parameter '{prefix}{key}' is missing")
-    return data[key]
-
-
-def _num(data: dict[str, Any], key: str, prefix: str, *, positive: bool = False,
-         nonneg: bool = False) -> float:
-    value = _get(data, key, prefix)
-    name = f"{prefix}{key}"
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or not np.isfinite(value):
-        raise CellConfigError(f"cell config parameter '{name}' must be a finite number, "
-                              f"got {value!r}")
-    if positive and value <= 0:
-        raise CellConfigError(f"cell config parameter '{name}' must be > 0, got {value!r}")
-    if nonneg and value < 0:
-        raise CellConfigError(f"cell config parameter '{name}' must be >= 0, got {value!r}")
-    return float(value)
-
-
-def _vec3(data: dict[str, Any], key: str, prefix: str) -> tuple[float, float, float]:
-    value = _get(data, key, prefix)
-    name = f"{prefix}{key}"
-    if not isinstance(value, (list, tuple)) or len(value) != 3:
-        raise CellConfigError(f"cell config parameter '{name}' must be a list of 3 numbers, "
-                              f"got {value!r}")
-    out = []
-    for i, v in enumerate(value):
-        if isinstance(v, bool) or not isinstance(v, (int, float)) or not np.isfinite(v) or v <= 0:
-            raise CellConfigError(f"cell config parameter '{name}[{i}]' must be a number > 0, "
-                                  f"got {v!r}")
-        out.append(float(v))
-    return (out[0], out[1], out[2])
-
-
-def _bool(data: dict[str, Any], key: str, prefix: str) -> bool:
-    value = _get(data, key, prefix)
-    if not isinstance(value, bool):
-        raise CellConfigError(f"cell config parameter '{prefix}{key}' must be true or false, "
-                              f"got {value!r}")
-    return value
-
-
-def parse_cell_config(data: Any) -> CellConfig:
+def parse_cell_config(data: Any, *, source: str | Path | None = None,
+                      constants: CellConstants | None = None) -> CellConfig:
     """Validate a mapping shaped like ``config/cell.yaml`` into a :class:`CellConfig`."""
-    if not isinstance(data, dict):
-        raise CellConfigError("cell config must be a mapping")
-    c = _get(data, "cycle", "")
-    cycle = CycleSettings(
-        pickup_dwell_s=_num(c, "pickup_dwell_s", "cycle.", nonneg=True),
-        drop_dwell_s=_num(c, "drop_dwell_s", "cycle.", nonneg=True),
-        t_1_s=_num(c, "t_1_s", "cycle.", positive=True),
-        position_tolerance_rad=_num(c, "position_tolerance_rad", "cycle.", positive=True),
-    )
-    p = _get(data, "plant", "")
-    limit = _get(p, "torque_limit", "plant.")
-    if isinstance(limit, str):
-        if limit not in ("motor", "planning"):
-            raise CellConfigError("cell config parameter 'plant.torque_limit' must be motor, "
-                                  f"planning or 3 numbers, got {limit!r}")
-        torque_limit: str | tuple[float, float, float] = limit
-    else:
-        torque_limit = _vec3(p, "torque_limit", "plant.")
-    plant = PlantSettings(_num(p, "rate_hz", "plant.", positive=True), torque_limit)
-    k = _get(data, "controller", "")
-    s = _get(data, "protective_stop", "")
-    stop = StopSettings(
-        enabled=_bool(s, "enabled", "protective_stop."),
-        saturation_time_s=_num(s, "saturation_time_s", "protective_stop.", nonneg=True),
-        tracking_error_rad=_num(s, "tracking_error_rad", "protective_stop.", positive=True),
-        brake_gain=_num(s, "brake_gain_per_s", "protective_stop.", positive=True),
-        rest_velocity=_num(s, "rest_velocity_rad_s", "protective_stop.", positive=True),
-        max_brake_time_s=_num(s, "max_brake_time_s", "protective_stop.", positive=True),
-    )
-    controller = ControllerSettings(
-        rate_hz=_num(k, "rate_hz", "controller.", positive=True),
-        gains=Gains(_vec3(k, "kp", "controller."), _vec3(k, "kd", "controller.")),
-        u_max=_num(k, "u_max_v", "controller.", positive=True),
-        gradient_terms=_bool(k, "gradient_terms", "controller."),
-        stop=stop,
-    )
-    ratio = plant.rate_hz / controller.rate_hz
-    if abs(ratio - round(ratio)) > 1e-9 or round(ratio) < 1:
-        raise CellConfigError("cell config parameter 'plant.rate_hz' must be an integer multiple "
-                              f"of controller.rate_hz, got {plant.rate_hz} / {controller.rate_hz}")
-    return CellConfig(cycle, plant, controller)
+    return build(CellConfig, data, root="cell", source=source, constants=constants)
 
 
-def load_cell_config(path: str | Path | None = None) -> CellConfig:
+def load_cell_config(path: str | Path | None = None,
+                     constants: CellConstants | None = None) -> CellConfig:
     """Load ``config/cell.yaml`` (or ``path``) into a typed :class:`CellConfig`."""
-    path = Path(path) if path is not None else CONFIG_FILE
-    try:
-        data = yaml.safe_load(path.read_text())
-    except OSError as exc:
-        raise CellConfigError(f"cannot read cell config {path}: {exc}") from exc
-    except yaml.YAMLError as exc:
-        raise CellConfigError(f"cell config {path} is not valid YAML: {exc}") from exc
-    return parse_cell_config(data)
+    return load(CellConfig, Path(path) if path is not None else CONFIG_FILE, root="cell",
+                constants=constants)
 
 
 # -- results ----------------------------------------------------------------------------------

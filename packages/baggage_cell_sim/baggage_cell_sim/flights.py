@@ -7,19 +7,16 @@ airline prefix and the default flight come from ``config/checkin.yaml``.
 from __future__ import annotations
 
 import math
-import re
 from collections.abc import Mapping
 from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
 from types import MappingProxyType
-from typing import Any
 
 import numpy as np
-import yaml
 
 from aostp_common.bsm import encode_bsm
-from aostp_planner.config import ConfigError
+from aostp_common.config_schema import POSITIVE, CellConstants, load, setting
 
 CHECKIN_CONFIG = Path(__file__).resolve().parent / "config" / "checkin.yaml"
 """The version-controlled check-in configuration."""
@@ -31,37 +28,47 @@ MIN_REPORTED_WEIGHT_KG = 0.1
 """Smallest weight a BSM reports, kg: a BSM weight of 0 is rejected as absurd."""
 
 
+CATEGORIES = (1, 2, 3)
+"""Bag categories (spec section 1.2): 1 charter, 2 scheduled shuttle route, 3 other."""
+FLIGHT_PATTERN = r"[A-Z0-9]{2,3}[0-9]{1,4}[A-Z]?"
+"""A flight designator such as LH400."""
+
+
 @dataclass(frozen=True)
 class CategoryParams:
-    """Mass distribution of a bag category before truncation, kg."""
+    """Mass distribution of a bag category before truncation, kg (mean and sigma default
+    to the category prior of cell_constants.yaml)."""
 
-    name: str
-    mean_kg: float
-    sigma_kg: float
+    name: str = setting()
+    mean_kg: float = setting("kg", default_from="prior_mean_kg")
+    sigma_kg: float = setting("kg", POSITIVE, default_from="prior_sigma_kg")
 
 
 @dataclass(frozen=True)
 class FlightInfo:
     """An outbound flight as the BSM's .F/ element names it."""
 
-    flight: str  # e.g. "LH400"
-    date: str  # DDMMM
-    destination: str  # IATA airport code
-    travel_class: str  # one letter
-    category: int  # 1..3
+    flight: str = setting(pattern=FLIGHT_PATTERN, what="a flight designator such as 'LH400'")
+    date: str = setting(pattern=r"[0-9]{2}[A-Z]{3}", what="a DDMMM date")
+    destination: str = setting(pattern=r"[A-Z]{3}", what="a 3-letter airport code")
+    travel_class: str = setting(pattern=r"[A-Z]", what="one capital letter")
+    category: int = setting(choices=CATEGORIES)
 
 
 @dataclass(frozen=True)
 class CheckinConfig:
-    """The check-in simulation's configuration (``checkin.yaml``)."""
+    """The check-in simulation's configuration (``checkin.yaml``; the payload limit
+    ``max_mass_kg`` is the shared constant of cell_constants.yaml)."""
 
-    max_mass_kg: float
-    categories: Mapping[int, CategoryParams]
-    weight_in_bsm: Mapping[int, bool]
-    airline_prefix: str
-    station: str
-    default_flight: FlightInfo
-    flight_categories: Mapping[str, int]
+    max_mass_kg: float = setting("kg", shared="max_mass_kg")
+    categories: Mapping[int, CategoryParams] = setting(keys=CATEGORIES)
+    weight_in_bsm: Mapping[int, bool] = setting(keys=SCENARIOS)
+    airline_prefix: str = setting(pattern=r"[0-9]{3}", what="a 3-digit IATA airline code in "
+                                  "quotes (e.g. \"220\")")
+    station: str = setting(pattern=r"[A-Z]{3}", what="a 3-letter airport code")
+    default_flight: FlightInfo = setting()
+    flight_categories: Mapping[str, int] = setting(choices=CATEGORIES, optional=True,
+                                                   default_factory=lambda: MappingProxyType({}))
 
     def weight_included(self, scenario: int) -> bool:
         """True if the BSMs of ``scenario`` carry the bag's weight."""
@@ -71,108 +78,14 @@ class CheckinConfig:
         return self.weight_in_bsm[scenario]
 
 
-def _param(name: str) -> str:
-    return f"config parameter 'checkin.{name}'"
-
-
-def _number(value: Any, name: str, *, positive: bool = False) -> float:
-    if isinstance(value, bool) or not isinstance(value, (int, float)):
-        raise ConfigError(f"{_param(name)} must be a number, got {value!r}")
-    number = float(value)
-    if not math.isfinite(number) or (positive and number <= 0.0):
-        raise ConfigError(f"{_param(name)} must be finite{' and > 0' if positive else ''}, "
-                          f"got {value!r}")
-    return number
-
-
-def _mapping(data: Any, name: str) -> dict[Any, Any]:
-    if not isinstance(data, dict):
-        raise ConfigError(f"{_param(name)} must be a mapping, got {data!r}")
-    return data
-
-
-def _get(data: dict[str, Any], key: str, prefix: str = "") -> Any:
-    if key not in data:
-        raise ConfigError(f"{_param(prefix + key)} is missing")
-    return data[key]
-
-
-def _category_number(value: Any, name: str) -> int:
-    if isinstance(value, bool) or value not in (1, 2, 3):
-        raise ConfigError(f"{_param(name)} must be a bag category 1, 2 or 3, got {value!r}")
-    return int(value)
-
-
-def _text(value: Any, name: str, pattern: str, what: str) -> str:
-    if not isinstance(value, str) or not re.fullmatch(pattern, value):
-        raise ConfigError(f"{_param(name)} must be {what}, got {value!r}")
-    return value
-
-
-def load_checkin_config(path: Path | str | None = None) -> CheckinConfig:
-    """Load and validate ``checkin.yaml``; :class:`ConfigError` names the bad parameter."""
-    file = Path(path) if path is not None else CHECKIN_CONFIG
-    try:
-        data = _mapping(yaml.safe_load(file.read_text(encoding="utf-8")), "")
-    except FileNotFoundError as exc:
-        raise ConfigError(f"config file {file} is missing") from exc
-    except yaml.YAMLError as exc:
-        raise ConfigError(f"config file {file} is not valid YAML: {exc}") from exc
-
-    categories: dict[int, CategoryParams] = {}
-    for key, value in _mapping(_get(data, "categories"), "categories").items():
-        number = _category_number(key, f"categories.{key}")
-        entry = _mapping(value, f"categories.{key}")
-        p = f"categories.{key}."
-        categories[number] = CategoryParams(
-            name=str(_get(entry, "name", p)),
-            mean_kg=_number(_get(entry, "mean_kg", p), p + "mean_kg"),
-            sigma_kg=_number(_get(entry, "sigma_kg", p), p + "sigma_kg", positive=True),
-        )
-    if sorted(categories) != [1, 2, 3]:
-        raise ConfigError(f"{_param('categories')} must define categories 1, 2 and 3, "
-                          f"got {sorted(categories)}")
-
-    weight_in_bsm: dict[int, bool] = {}
-    for key, value in _mapping(_get(data, "weight_in_bsm"), "weight_in_bsm").items():
-        if isinstance(key, bool) or key not in SCENARIOS:
-            raise ConfigError(f"{_param('weight_in_bsm')} keys must be scenarios 1..7, "
-                              f"got {key!r}")
-        if not isinstance(value, bool):
-            raise ConfigError(f"{_param(f'weight_in_bsm.{key}')} must be true or false, "
-                              f"got {value!r}")
-        weight_in_bsm[int(key)] = value
-    if sorted(weight_in_bsm) != list(SCENARIOS):
-        raise ConfigError(f"{_param('weight_in_bsm')} must list every scenario 1..7, "
-                          f"got {sorted(weight_in_bsm)}")
-
-    flight = _mapping(_get(data, "default_flight"), "default_flight")
-    p = "default_flight."
-    default_flight = FlightInfo(
-        flight=_text(_get(flight, "flight", p), p + "flight", r"[A-Z0-9]{2,3}[0-9]{1,4}[A-Z]?",
-                     "a flight designator such as 'LH400'"),
-        date=_text(_get(flight, "date", p), p + "date", r"[0-9]{2}[A-Z]{3}", "a DDMMM date"),
-        destination=_text(_get(flight, "destination", p), p + "destination", r"[A-Z]{3}",
-                          "a 3-letter airport code"),
-        travel_class=_text(_get(flight, "travel_class", p), p + "travel_class", r"[A-Z]",
-                           "one capital letter"),
-        category=_category_number(_get(flight, "category", p), p + "category"),
-    )
-    flight_categories = {
-        str(k): _category_number(v, f"flight_categories.{k}")
-        for k, v in _mapping(data.get("flight_categories", {}), "flight_categories").items()
-    }
-    max_mass = _number(_get(data, "max_mass_kg"), "max_mass_kg", positive=True)
-    return CheckinConfig(
-        max_mass_kg=max_mass,
-        categories=MappingProxyType(categories),
-        weight_in_bsm=MappingProxyType(weight_in_bsm),
-        airline_prefix=_text(_get(data, "airline_prefix"), "airline_prefix", r"[0-9]{3}",
-                             "a 3-digit IATA airline code in quotes (e.g. \"220\")"),
-        station=_text(_get(data, "station"), "station", r"[A-Z]{3}", "a 3-letter airport code"),
-        default_flight=default_flight,
-        flight_categories=MappingProxyType(flight_categories),
-    )
+def load_checkin_config(path: Path | str | None = None,
+                        constants: CellConstants | None = None) -> CheckinConfig:
+    """Load and validate ``checkin.yaml``; ``aostp_common.config_schema.ConfigError`` names
+    the file and the bad
+    parameter (``checkin.<key path>``). The payload limit and category 3's default mean and
+    sigma come from cell_constants.yaml."""
+    return load(CheckinConfig, Path(path) if path is not None else CHECKIN_CONFIG,
+                root="checkin", constants=constants)
 
 
 @lru_cache(maxsize=1)

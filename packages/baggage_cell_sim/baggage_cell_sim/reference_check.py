@@ -3,7 +3,7 @@
 A reference reaches the controller as a SplineTrajectory message (aostp_msgs); this module
 reads it by attribute (duck typing, so tests can pass any object with the same fields) and
 either returns a :class:`CheckedReference` or a :class:`ReferenceRejected` with a one-line
-reason. The controller executes nothing that did not pass every check (issue 7, item 4):
+reason. The controller executes nothing that did not pass every check (docs/reliability.md):
 
 1. the planner's own figures: ``verified`` is true, ``check_points`` > 0 (the figures are
    present: a default-constructed message carries none), ``max_violation`` is finite and
@@ -31,6 +31,7 @@ from typing import Any
 
 import numpy as np
 
+from aostp_common.stamps import stamp_to_s
 from aostp_planner.config import AostpConfig
 from aostp_planner.problem import chance_interval
 from aostp_planner.trajectory import Trajectory
@@ -66,11 +67,6 @@ class CheckedReference:
     max_violation: float     # of the controller's re-check, relative
 
 
-def time_to_seconds(stamp: Any) -> float:
-    """builtin_interfaces/Time (sec, nanosec) -> float seconds."""
-    return float(stamp.sec) + 1e-9 * float(stamp.nanosec)
-
-
 def _array(msg: Any, name: str, size: int) -> np.ndarray:
     values = np.asarray(list(getattr(msg, name)), dtype=float)
     if values.shape != (size,):
@@ -83,12 +79,14 @@ def _array(msg: Any, name: str, size: int) -> np.ndarray:
 def check_reference(msg: Any, *, config: AostpConfig, tag_number: str, stage: int,
                     theta_start: np.ndarray, thetadot_start: np.ndarray | None = None,
                     start_time_s: float | None = None, time_tolerance_s: float = 1e-6,
-                    alpha: float = 0.9973, not_before_s: float | None = None
+                    alpha: float | None = None, not_before_s: float | None = None
                     ) -> CheckedReference:
     """Check a SplineTrajectory-like ``msg``; raise :class:`ReferenceRejected` with the reason.
 
     theta_start [rad] / thetadot_start [rad/s]: where the arm or the active reference is at
-    the reference's start; start_time_s [s]: the required t_j (stage 1: t_0 + t_1), None = any.
+    the reference's start; start_time_s [s]: the required t_j (stage 1: t_0 + t_1), None = any;
+    alpha: the chance-constraint probability of the mass interval (None: ``config``'s
+    alpha_tau, the alpha of cell_constants.yaml).
     """
     if msg.tag_number != tag_number:
         raise ReferenceRejected(f"tag {msg.tag_number!r} is not the bag in hand {tag_number!r}")
@@ -104,7 +102,7 @@ def check_reference(msg: Any, *, config: AostpConfig, tag_number: str, stage: in
     peak = float(msg.peak_torque_ratio)
     if not (math.isfinite(peak) and 0.0 <= peak <= 1.0 + MAX_VIOLATION):
         raise ReferenceRejected(f"peak_torque_ratio {peak:.3g} not in [0, 1]")
-    t_j = time_to_seconds(msg.start_time)
+    t_j = stamp_to_s(msg.start_time)
     if not math.isfinite(t_j):
         raise ReferenceRejected("start_time is not finite")
     if not_before_s is not None and t_j < not_before_s - time_tolerance_s:
@@ -136,7 +134,8 @@ def check_reference(msg: Any, *, config: AostpConfig, tag_number: str, stage: in
     duration = traj.duration
     if not (math.isfinite(duration) and duration > 0.0):
         raise ReferenceRejected(f"duration {duration!r} s is not a positive number")
-    lo, hi = chance_interval(mean, std, dist, alpha)
+    lo, hi = chance_interval(mean, std, dist,
+                             config.problem.alpha_tau if alpha is None else alpha)
     check = traj.verify((max(lo, 0.0), hi))
     if not check.ok:
         worst = max(check.by_kind, key=lambda kind: check.by_kind[kind])

@@ -28,13 +28,16 @@ import dataclasses
 import math
 
 import numpy as np
-from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from diagnostic_msgs.msg import DiagnosticStatus
 from geometry_msgs.msg import Point
 from rclpy.node import Node
 
 from aostp_common import topics
+from aostp_common.diagnostics import DiagnosticsPublisher
 from aostp_common.node_params import ParameterError, declare, declare_faults, run_node
 from aostp_common.readiness import ReadinessAnnouncer, unmatched_inputs
+from aostp_common.scenarios import SCENARIOS, VisionCorrection
+from aostp_common.stamps import s_to_stamp, stamp_to_s
 from aostp_msgs.msg import BagEvent, EndPositionCorrection
 from baggage_cell_sim.vision import FAULTS, VisionModel, load_perturbations
 
@@ -68,8 +71,11 @@ class VisionNode(Node):
         if len(box) != 3 or not all(math.isfinite(v) and 0.0 <= v <= 0.5 for v in box):
             raise ParameterError(f"parameter 'box_rad' must be 3 numbers in [0, 0.5] rad, "
                                  f"got {box!r}")
+        # when this scenario's vision system measures: before t_0 (at AT_PICKUP), mid motion
+        # (at PICKED + offset_s) or never (the scenario table)
+        self.measures = SCENARIOS[self.scenario].vision
         t_1 = config.problem.nominal.t_1
-        if self.scenario == 6 and self.offset_s >= t_1:
+        if self.measures is VisionCorrection.MID_MOTION and self.offset_s >= t_1:
             raise ParameterError(f"parameter 'offset_s' must be < t_1 = {t_1} s, "
                                  f"got {self.offset_s}")
         try:
@@ -82,8 +88,7 @@ class VisionNode(Node):
         self.answers: dict[str, EndPositionCorrection] = {}
         self.pub = self.create_publisher(EndPositionCorrection, topics.END_POSITION,
                                          topics.end_position_qos())
-        self.pub_diag = self.create_publisher(DiagnosticArray, topics.DIAGNOSTICS,
-                                              topics.diagnostics_qos())
+        self.diagnostics = DiagnosticsPublisher(self, "aostp_vision", "vision")
         inputs = {topics.BAG_EVENT: self.create_subscription(
             BagEvent, topics.BAG_EVENT, self._on_event, topics.bag_event_qos())}
         self.create_timer(TIMER_PERIOD_S, self._on_timer)
@@ -96,16 +101,18 @@ class VisionNode(Node):
             self.at_pickup += 1
             if self.at_pickup in self.faults:
                 self.fault_of[tag] = self.faults[self.at_pickup]
-        triggers = ((self.scenario == 7 and msg.event == BagEvent.AT_PICKUP)
-                    or (self.scenario == 6 and msg.event == BagEvent.PICKED))
+        before_t0 = self.measures is VisionCorrection.BEFORE_T0
+        triggers = ((before_t0 and msg.event == BagEvent.AT_PICKUP)
+                    or (self.measures is VisionCorrection.MID_MOTION
+                        and msg.event == BagEvent.PICKED))
         if not triggers:
             return
         if tag in self.answers:                        # re-sent: the earlier answer again
             self.pub.publish(self.answers[tag])
-        elif self.scenario == 7:
+        elif before_t0:
             self._publish(tag, EndPositionCorrection.BEFORE_START)
         elif all(p[1] != tag for p in self.pending):   # one still pending is ignored
-            t0 = msg.stamp.sec + 1e-9 * msg.stamp.nanosec
+            t0 = stamp_to_s(msg.stamp)
             self.pending.append((t0 + self.offset_s, tag))
 
     def _on_timer(self) -> None:
@@ -137,21 +144,16 @@ class VisionNode(Node):
             target_point=Point(x=float(c.point[0]), y=float(c.point[1]), z=float(c.point[2])),
             joint_target=[float(v) for v in c.joint_target])
         if due_s is not None and self.get_parameter("use_sim_time").value:
-            ns = int(round(due_s * 1e9))
-            msg.header.stamp.sec, msg.header.stamp.nanosec = divmod(ns, 1_000_000_000)
+            msg.header.stamp = s_to_stamp(due_s)
         else:
             msg.header.stamp = self.get_clock().now().to_msg()
         msg.header.frame_id = "r3_base"
         self.pub.publish(msg)
         self.answers[tag] = msg
         if not c.reachable:
-            status = DiagnosticStatus(level=DiagnosticStatus.WARN, name="aostp_vision",
-                                      message=f"end position of {tag} not reachable: {c.reason}",
-                                      hardware_id="vision",
-                                      values=[KeyValue(key="tag_number", value=tag)])
-            array = DiagnosticArray(status=[status])
-            array.header.stamp = msg.header.stamp
-            self.pub_diag.publish(array)
+            self.diagnostics.publish(DiagnosticStatus.WARN,
+                                     f"end position of {tag} not reachable: {c.reason}",
+                                     {"tag_number": tag}, stamp=msg.header.stamp)
 
     def destroy_node(self) -> None:
         """Say STOPPING (once, while the context is up), then destroy the node."""

@@ -8,7 +8,6 @@ import pytest
 from aostp_planner.config import default_config
 from aostp_planner.database.lookup import TrajectoryDatabase
 from aostp_planner.database.storage import load_database
-from aostp_planner.problem import MassModel
 from aostp_planner.solve import AostpSolver
 
 
@@ -35,7 +34,8 @@ def test_first_order_beats_zeroth_order_off_grid(database) -> None:
     for mass in (7.013, 7.027, 7.036):
         result = database.lookup({"mass": mass})
         assert result.verified and not result.singular
-        truth = solver.solve(solver.stage0_input(MassModel(mass)), warm=result.solution)
+        truth = solver.solve(solver.stage0_input(solver.config.mass_model(mass)),
+                             warm=result.solution)
         node = int(round((mass - 7.0) / 0.01))
         zeroth = database.contents.x[node]
         err0 = np.linalg.norm(zeroth - truth.x)

@@ -7,7 +7,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from aostp_planner.config import ConfigError
+from aostp_common.config_schema import ConfigError
 from aostp_planner.database.spec import default_grids, load_grids
 
 

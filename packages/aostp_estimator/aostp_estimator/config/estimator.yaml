@@ -1,5 +1,9 @@
 # Payload-mass estimator, flight statistics and the sensor model of the simulated MANUTEC r3.
+# Loaded by aostp_estimator.config.load_estimator_config (schema: the dataclasses there, with
+# unit and range of every key; every key is required, errors name it).
 # Units: s, rad, rad/s, N m, kg. Joint vectors are [joint 1, joint 2, joint 3].
+# t_1 and the category prior (mean, sigma) are shared constants: t_1_s, prior_mean_kg and
+# prior_sigma_kg of aostp_common/config/cell_constants.yaml.
 #
 # Sensor figures (not given in the dissertation; chosen to be plausible for the r3):
 #  - encoder: 4096 lines x 4 (quadrature) on the motor shaft, seen through the gear ratios
@@ -14,16 +18,14 @@ sensors:                                      # used by baggage_cell_sim.measure
   velocity_noise_std: [9.5e-4, 4.8e-4, 1.7e-3]          # rad/s, tachometer white noise
   torque_noise_std: [0.63, 1.26, 0.36]                  # N m, actuator noise on tau_applied
 
-mass_estimator:
-  t_1: 0.2                  # s after motion start t_0 at which the estimate is delivered
-  prior:
-    mean: 7.5               # kg, category prior (1:2 scale, section 2.3)
-    sigma: 2.5              # kg
+mass_estimator:             # the estimate is delivered at t_0 + t_1 (cell_constants.yaml)
+  prior:                    # the category prior (cell_constants.yaml)
     use_in_estimate: false  # true: Bayesian RLS with the prior as initial information;
                             # false: the prior is only reported while the estimate is invalid
   filter:
     window_samples: 41      # odd; sliding window for the Savitzky-Golay fit of q and qdot:
-                            # 41 at 1 kHz = 40 ms, delay 20 ms; at 250 Hz use 11 (delay 20 ms)
+                            # 41 at 1 kHz = 40 ms, delay 20 ms (the offline default; the node
+                            # sees 250 Hz joint states and uses node.window_samples)
     poly_order: 3           # polynomial order of the fit (1..4, < window_samples)
     torque_hold: zoh        # zoh: tau_k is held on [t_k, t_k+1); the centred fit at t_c is
                             # paired with (tau_c-1 + tau_c)/2; sample: paired with tau_c
@@ -49,10 +51,16 @@ mass_estimator:
     mass_range: [0.0, 30.0]  # kg; a data mean more than 3 standard errors outside is implausible
     max_abs_input: 10000.0   # |q|, |qdot|, |tau| above this are rejected as corrupt
 
-flight_statistics:
-  prior_mean: 7.5           # kg, category prior used until min_samples weights are in
-  prior_sigma: 2.5          # kg
-  min_samples: 5            # weights needed before the running statistics replace the prior
+flight_statistics:          # the category prior (cell_constants.yaml) holds until ...
+  min_samples: 5            # ... this many weights are in; then the running statistics do
   change_threshold: 0.1     # kg; publish when mean or std moved more than this
   max_weight: 50.0          # kg; larger weights are absurd for the cell (bag limit 15 kg at 1:2,
                             # 32 kg IATA heavy-bag limit) and are ignored
+
+node:                       # defaults of the ROS parameters of aostp_estimator.estimator_node
+  delta_s: 0.05             # s; publish at t_0 + t_1 - delta: the stage-1 lookup, its
+                            # verification and the DDS hops must fit in (20 ms was too short
+                            # on a loaded 2-core machine)
+  window_samples: 11        # the Savitzky-Golay window at the node's input, the controller's
+                            # 250 Hz /r3/joint_states: 11 = 40 ms, delay 20 ms, as 41 at 1 kHz
+                            # (41 at 250 Hz would be 164 ms: no fit before t_1 - delta)

@@ -74,7 +74,11 @@ def run_build(args: argparse.Namespace) -> int:
             f.unlink()
     checkpoint = Checkpoint(folder)
     progress = Progress(spec.size, quiet=args.quiet)
-    from dask.distributed import Client
+    try:
+        from dask.distributed import Client
+    except ImportError as exc:
+        raise InputError("aostp db build needs dask.distributed, which is not installed: "
+                         "pip install 'aostp_planner[distributed]'") from exc
 
     from aostp_planner.database.distributed import local_client
 

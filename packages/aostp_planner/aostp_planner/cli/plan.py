@@ -31,7 +31,8 @@ def register(subparsers: Any) -> None:
     mass.add_argument("--sigma", type=_finite, help="standard deviation of the mass [kg]")
     mass.add_argument("--distribution", choices=("normal", "uniform"), default=None)
     mass.add_argument("--alpha", type=_finite, default=None,
-                      help="probability of keeping the torque limits (default 0.9973)")
+                      help="probability of keeping the torque limits (default: alpha of "
+                      "cell_constants.yaml)")
     p.add_argument("--scenario", type=int, choices=sorted(SCENARIO_DEFAULTS),
                    help="use the scenario's stage and prior (section 8.1)")
     p.add_argument("--start", type=_finite, nargs=3, metavar=("Q1", "Q2", "Q3"),
@@ -80,7 +81,8 @@ def _mass_model(args: argparse.Namespace, config: Any):
 
 
 def _config(args: argparse.Namespace):
-    from aostp_planner.config import ConfigError, default_config
+    from aostp_common.config_schema import ConfigError
+    from aostp_planner.config import default_config
 
     config = default_config()
     changes: dict[str, Any] = {}
@@ -90,13 +92,13 @@ def _config(args: argparse.Namespace):
         changes.update(k_t=k_t, k_e=k_e)
     if args.n_points is not None:
         changes["collocation_points"] = args.n_points
+    if args.n_points is not None and args.n_points < 10:
+        raise InputError(f"--np must be >= 10, got {args.n_points}")
     if changes:
         try:
             config = config.with_problem(**changes)
         except ConfigError as exc:
             raise InputError(str(exc)) from exc
-        if args.n_points is not None and args.n_points < 10:
-            raise InputError(f"--np must be >= 10, got {args.n_points}")
     return config
 
 

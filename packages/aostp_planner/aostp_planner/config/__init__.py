@@ -1,104 +1,82 @@
 """One source of truth for the robot, its limits and the AOSTP problem definition.
 
-The YAML files beside this module are loaded once into frozen dataclasses. Every number
-the numerics use comes from here; a hash of the problem-relevant part identifies cached
-solver builds and trajectory databases.
+The YAML files beside this module are loaded once into frozen dataclasses through the
+project's one schema (:mod:`aostp_common.config_schema`: unit and range of every field in its
+metadata, one :class:`ConfigError` naming file, key path and the expected unit/range). The
+constants the cell shares (t_1, the category prior, u_max, alpha) come from
+``aostp_common/config/cell_constants.yaml``. Every number the numerics use comes from here; a
+hash of the problem-relevant part identifies cached solver builds and trajectory databases
+(computed over the loaded values, so where a value is written does not change it).
 """
 
 from __future__ import annotations
 
 import hashlib
 import json
-import math
-from dataclasses import asdict, dataclass, field, fields, replace
+from dataclasses import asdict, dataclass, fields, replace
 from functools import lru_cache
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-import yaml
+from aostp_common.config_schema import (
+    NONNEGATIVE,
+    POSITIVE,
+    CellConstants,
+    ConfigError,
+    Invalid,
+    Range,
+    at_least,
+    check_instance,
+    load,
+    setting,
+)
+
+if TYPE_CHECKING:
+    from aostp_planner.problem import MassModel
+
+__all__ = ["CONFIG_DIR", "AostpConfig", "ConfigError", "InertiaTensor", "Limits", "Nominal",
+           "ProblemSettings", "RobotParameters", "SolverSettings", "default_config",
+           "load_config"]
 
 CONFIG_DIR = Path(__file__).resolve().parent
 
 Vec3 = tuple[float, float, float]
 
 
-class ConfigError(ValueError):
-    """A configuration value is missing, of the wrong type or out of range."""
-
-
-def _number(value: Any, name: str, *, positive: bool = False, nonneg: bool = False) -> float:
-    if isinstance(value, bool) or not isinstance(value, (int, float)):
-        raise ConfigError(f"config parameter '{name}' must be a number, got {value!r}")
-    number = float(value)
-    if not math.isfinite(number):
-        raise ConfigError(f"config parameter '{name}' must be finite, got {value!r}")
-    if positive and number <= 0.0:
-        raise ConfigError(f"config parameter '{name}' must be > 0, got {value!r}")
-    if nonneg and number < 0.0:
-        raise ConfigError(f"config parameter '{name}' must be >= 0, got {value!r}")
-    return number
-
-
-def _integer(value: Any, name: str, *, minimum: int) -> int:
-    if isinstance(value, bool) or not isinstance(value, int):
-        raise ConfigError(f"config parameter '{name}' must be an integer, got {value!r}")
-    if value < minimum:
-        raise ConfigError(f"config parameter '{name}' must be >= {minimum}, got {value!r}")
-    return value
-
-
-def _vec3(value: Any, name: str, *, positive: bool = False, nonneg: bool = False) -> Vec3:
-    if not isinstance(value, (list, tuple)) or len(value) != 3:
-        raise ConfigError(f"config parameter '{name}' must be a list of 3 numbers, got {value!r}")
-    a, b, c = (
-        _number(v, f"{name}[{i}]", positive=positive, nonneg=nonneg) for i, v in enumerate(value)
-    )
-    return (a, b, c)
-
-
-def _section(data: Any, name: str) -> dict[str, Any]:
-    if not isinstance(data, dict):
-        raise ConfigError(f"config section '{name}' must be a mapping, got {data!r}")
-    return data
-
-
-def _get(data: dict[str, Any], key: str, prefix: str) -> Any:
-    if key not in data:
-        raise ConfigError(f"config parameter '{prefix}{key}' is missing")
-    return data[key]
+KGM2 = "kg m^2"
 
 
 @dataclass(frozen=True)
 class InertiaTensor:
     """Inertia tensor about the centre of mass [kg m^2]."""
 
-    xx: float
-    xy: float
-    xz: float
-    yy: float
-    yz: float
-    zz: float
+    xx: float = setting(KGM2)
+    xy: float = setting(KGM2)
+    xz: float = setting(KGM2)
+    yy: float = setting(KGM2)
+    yz: float = setting(KGM2)
+    zz: float = setting(KGM2)
 
 
 @dataclass(frozen=True)
 class RobotParameters:
-    """MANUTEC r3 parameters of Table 4.1 (SI units)."""
+    """MANUTEC r3 parameters of Table 4.1 (SI units), from ``robot.yaml``."""
 
-    a1: float
-    a3: float
-    a4: float
-    I_A1: float
-    I_A2: InertiaTensor
-    I_A3: InertiaTensor
-    m_G2: float
-    m_G3: float
-    s2: Vec3
-    s3: Vec3
-    I_R: Vec3
-    rho: Vec3
-    V: Vec3
-    u_max: float
-    g: float
+    a1: float = setting("m", key="kinematics.a1")
+    a3: float = setting("m", POSITIVE, key="kinematics.a3")
+    a4: float = setting("m", POSITIVE, key="kinematics.a4")
+    I_A1: float = setting(KGM2, NONNEGATIVE, key="links.I_A1")
+    I_A2: InertiaTensor = setting(KGM2, key="links.I_A2")
+    I_A3: InertiaTensor = setting(KGM2, key="links.I_A3")
+    m_G2: float = setting("kg", POSITIVE, key="links.m_G2")
+    m_G3: float = setting("kg", POSITIVE, key="links.m_G3")
+    s2: Vec3 = setting("m", key="links.s2")
+    s3: Vec3 = setting("m", key="links.s3")
+    I_R: Vec3 = setting(KGM2, NONNEGATIVE, key="motors.I_R")
+    rho: Vec3 = setting("1", key="motors.rho")
+    V: Vec3 = setting("N m/V", key="motors.V")
+    u_max: float = setting("V", key="motors.u_max", shared="u_max_v")
+    g: float = setting("m/s^2", NONNEGATIVE, key="gravity")
 
     @property
     def tau_per_volt(self) -> Vec3:
@@ -112,61 +90,68 @@ class RobotParameters:
 
 @dataclass(frozen=True)
 class Limits:
-    """Symmetric joint, velocity and torque limits (6.2)-(6.15)."""
+    """Symmetric joint, velocity and torque limits (6.2)-(6.15), from ``limits.yaml``."""
 
-    theta_max: Vec3
-    thetadot_max: Vec3
-    tau_max: Vec3
+    theta_max: Vec3 = setting("rad", POSITIVE)
+    thetadot_max: Vec3 = setting("rad/s", POSITIVE)
+    tau_max: Vec3 = setting("N m", POSITIVE)
 
 
 @dataclass(frozen=True)
 class Nominal:
-    """The fixed motion data of section 8.1."""
+    """The fixed motion data of section 8.1 (t_1 and the prior: cell_constants.yaml)."""
 
-    theta_0: Vec3
-    theta_f: Vec3
-    t_1: float
-    prior_mean: float
-    prior_sigma: float
+    theta_0: Vec3 = setting("rad")
+    theta_f: Vec3 = setting("rad")
+    t_1: float = setting("s", key="t_1", shared="t_1_s")
+    prior_mean: float = setting("kg", key="prior_mean", shared="prior_mean_kg")
+    prior_sigma: float = setting("kg", key="prior_sigma", shared="prior_sigma_kg")
 
 
 @dataclass(frozen=True)
 class SolverSettings:
     """IPOPT settings."""
 
-    tol: float
-    acceptable_tol: float
-    compl_inf_tol: float
-    max_iter: int
-    print_level: int
-    linear_solver: str
+    tol: float = setting("1", POSITIVE)
+    acceptable_tol: float = setting("1", POSITIVE)
+    compl_inf_tol: float = setting("1", POSITIVE)
+    max_iter: int = setting("", at_least(1))
+    print_level: int = setting("", Range(0, 12))
+    linear_solver: str = setting()
 
 
 @dataclass(frozen=True)
 class ProblemSettings:
-    """Discretisation and weights of the AOSTP NLP (chapter 7)."""
+    """Discretisation and weights of the AOSTP NLP (chapter 7), from ``problem.yaml``."""
 
-    intervals: int
-    order: int
-    k_t: float
-    k_e: float
-    alpha_tau: float
-    distribution: str
-    collocation_points: int
-    check_points: int
-    torque_margin: float
-    beta_start: float
-    beta_upper_bound: float
-    quadrature_points: int
-    screening_stride: int
-    screening_band: float
-    nominal: Nominal
-    solver: SolverSettings = field(compare=False)
+    intervals: int = setting("", at_least(2), key="spline.intervals")
+    order: int = setting("", at_least(2), key="spline.order")
+    k_t: float = setting("1", Range(0.0, 1.0), key="weights.k_t")
+    k_e: float = setting("1/V^2", Range(0.0, 1.0), key="weights.k_e")
+    alpha_tau: float = setting("1", key="chance.alpha_tau", shared="alpha")
+    distribution: str = setting(key="chance.distribution", choices=("normal", "uniform"))
+    collocation_points: int = setting("", at_least(10))
+    check_points: int = setting("", at_least(100))
+    torque_margin: float = setting("1", Range(0.0, 0.5, hi_open=True))
+    beta_start: float = setting("1/s^2", POSITIVE)
+    beta_upper_bound: float = setting("1/s^2", POSITIVE)
+    quadrature_points: int = setting("", at_least(4))
+    screening_stride: int = setting("", at_least(1))
+    screening_band: float = setting("1", NONNEGATIVE)
+    nominal: Nominal = setting()
+    solver: SolverSettings = setting(compare=False)
 
     @property
     def n_coefficients(self) -> int:
         """K = L + M - 1 coefficients per spline function."""
         return self.intervals + self.order - 1
+
+    def check_config(self) -> None:
+        if abs(self.k_t + self.k_e - 1.0) > 1e-12:
+            raise Invalid("k_t", f"and 'k_e' must sum to 1, got k_t={self.k_t}, k_e={self.k_e}")
+        if self.order != 5:
+            raise Invalid("order", "must be 5 (the fixed-coefficient scheme (7.3)-(7.13) needs "
+                          f"it), got {self.order}")
 
 
 _SPEED_ONLY = ("solver", "screening_stride", "screening_band")
@@ -219,161 +204,37 @@ class AostpConfig:
     def with_problem(self, **changes: Any) -> AostpConfig:
         """A copy with some problem settings replaced (e.g. ``k_t=0.99, k_e=0.01``)."""
         problem = replace(self.problem, **changes)
-        _validate_problem(problem)
+        check_instance(problem, root="problem")
         return replace(self, problem=problem)
 
     def with_limits(self, **changes: Any) -> AostpConfig:
         """A copy with some limits replaced (e.g. ``tau_max=(500.0, 900.0, 300.0)``)."""
         limits = Limits(**{**asdict(self.limits), **changes})
-        _vec3(limits.tau_max, "limits.tau_max", positive=True)
+        check_instance(limits, root="limits")
         return replace(self, limits=limits)
 
+    def mass_model(self, mean: float, sigma: float = 0.0,
+                   distribution: str | None = None) -> MassModel:
+        """The :class:`~aostp_planner.problem.MassModel` of mean / sigma [kg] with this
+        configuration's chance-constraint probability alpha (and distribution, unless given)."""
+        from aostp_planner.problem import MassModel
 
-def _inertia(data: Any, name: str) -> InertiaTensor:
-    data = _section(data, name)
-    keys = ("xx", "xy", "xz", "yy", "yz", "zz")
-    return InertiaTensor(*(_number(_get(data, k, f"{name}."), f"{name}.{k}") for k in keys))
-
-
-def _load_robot(data: dict[str, Any]) -> RobotParameters:
-    kin = _section(_get(data, "kinematics", "robot."), "robot.kinematics")
-    links = _section(_get(data, "links", "robot."), "robot.links")
-    motors = _section(_get(data, "motors", "robot."), "robot.motors")
-    p = "robot.links."
-    return RobotParameters(
-        a1=_number(_get(kin, "a1", "robot.kinematics."), "robot.kinematics.a1"),
-        a3=_number(_get(kin, "a3", "robot.kinematics."), "robot.kinematics.a3", positive=True),
-        a4=_number(_get(kin, "a4", "robot.kinematics."), "robot.kinematics.a4", positive=True),
-        I_A1=_number(_get(links, "I_A1", p), p + "I_A1", nonneg=True),
-        I_A2=_inertia(_get(links, "I_A2", p), p + "I_A2"),
-        I_A3=_inertia(_get(links, "I_A3", p), p + "I_A3"),
-        m_G2=_number(_get(links, "m_G2", p), p + "m_G2", positive=True),
-        m_G3=_number(_get(links, "m_G3", p), p + "m_G3", positive=True),
-        s2=_vec3(_get(links, "s2", p), p + "s2"),
-        s3=_vec3(_get(links, "s3", p), p + "s3"),
-        I_R=_vec3(_get(motors, "I_R", "robot.motors."), "robot.motors.I_R", nonneg=True),
-        rho=_vec3(_get(motors, "rho", "robot.motors."), "robot.motors.rho"),
-        V=_vec3(_get(motors, "V", "robot.motors."), "robot.motors.V"),
-        u_max=_number(
-            _get(motors, "u_max", "robot.motors."), "robot.motors.u_max", positive=True
-        ),
-        g=_number(_get(data, "gravity", "robot."), "robot.gravity", nonneg=True),
-    )
+        return MassModel.from_config(self, mean, sigma, distribution)
 
 
-def _load_limits(data: dict[str, Any]) -> Limits:
-    return Limits(
-        theta_max=_vec3(_get(data, "theta_max", "limits."), "limits.theta_max", positive=True),
-        thetadot_max=_vec3(
-            _get(data, "thetadot_max", "limits."), "limits.thetadot_max", positive=True
-        ),
-        tau_max=_vec3(_get(data, "tau_max", "limits."), "limits.tau_max", positive=True),
-    )
-
-
-def _validate_problem(p: ProblemSettings) -> None:
-    if abs(p.k_t + p.k_e - 1.0) > 1e-12 or not (0.0 <= p.k_t <= 1.0):
-        raise ConfigError(
-            f"config parameters 'problem.weights.k_t' and 'k_e' must lie in [0, 1] and sum "
-            f"to 1, got k_t={p.k_t}, k_e={p.k_e}"
-        )
-    if not (0.0 < p.alpha_tau < 1.0):
-        raise ConfigError(
-            f"config parameter 'problem.chance.alpha_tau' must lie in (0, 1), got {p.alpha_tau}"
-        )
-    if p.distribution not in ("normal", "uniform"):
-        raise ConfigError(
-            "config parameter 'problem.chance.distribution' must be 'normal' or 'uniform', "
-            f"got {p.distribution!r}"
-        )
-    if p.order != 5 or p.intervals < 2:
-        raise ConfigError(
-            "config parameters 'problem.spline.order' must be 5 and 'intervals' >= 2 "
-            f"(the fixed-coefficient scheme (7.3)-(7.13) needs them), got {p.order}, {p.intervals}"
-        )
-    if not (0.0 <= p.torque_margin < 0.5):
-        raise ConfigError(
-            f"config parameter 'problem.torque_margin' must lie in [0, 0.5), got {p.torque_margin}"
-        )
-
-
-def _load_problem(data: dict[str, Any]) -> ProblemSettings:
-    spline = _section(_get(data, "spline", "problem."), "problem.spline")
-    weights = _section(_get(data, "weights", "problem."), "problem.weights")
-    chance = _section(_get(data, "chance", "problem."), "problem.chance")
-    nominal = _section(_get(data, "nominal", "problem."), "problem.nominal")
-    solver = _section(_get(data, "solver", "problem."), "problem.solver")
-    n = "problem.nominal."
-    s = "problem.solver."
-    problem = ProblemSettings(
-        intervals=_integer(_get(spline, "intervals", "problem.spline."), "problem.spline.intervals",
-                           minimum=1),
-        order=_integer(_get(spline, "order", "problem.spline."), "problem.spline.order",
-                       minimum=2),
-        k_t=_number(_get(weights, "k_t", "problem.weights."), "problem.weights.k_t", nonneg=True),
-        k_e=_number(_get(weights, "k_e", "problem.weights."), "problem.weights.k_e", nonneg=True),
-        alpha_tau=_number(_get(chance, "alpha_tau", "problem.chance."),
-                          "problem.chance.alpha_tau"),
-        distribution=str(_get(chance, "distribution", "problem.chance.")),
-        collocation_points=_integer(_get(data, "collocation_points", "problem."),
-                                    "problem.collocation_points", minimum=10),
-        check_points=_integer(_get(data, "check_points", "problem."), "problem.check_points",
-                              minimum=100),
-        torque_margin=_number(_get(data, "torque_margin", "problem."), "problem.torque_margin",
-                              nonneg=True),
-        beta_start=_number(_get(data, "beta_start", "problem."), "problem.beta_start",
-                           positive=True),
-        beta_upper_bound=_number(_get(data, "beta_upper_bound", "problem."),
-                                 "problem.beta_upper_bound", positive=True),
-        quadrature_points=_integer(_get(data, "quadrature_points", "problem."),
-                                   "problem.quadrature_points", minimum=4),
-        screening_stride=_integer(_get(data, "screening_stride", "problem."),
-                                  "problem.screening_stride", minimum=1),
-        screening_band=_number(_get(data, "screening_band", "problem."),
-                               "problem.screening_band", nonneg=True),
-        nominal=Nominal(
-            theta_0=_vec3(_get(nominal, "theta_0", n), n + "theta_0"),
-            theta_f=_vec3(_get(nominal, "theta_f", n), n + "theta_f"),
-            t_1=_number(_get(nominal, "t_1", n), n + "t_1", positive=True),
-            prior_mean=_number(_get(nominal, "prior_mean", n), n + "prior_mean", nonneg=True),
-            prior_sigma=_number(_get(nominal, "prior_sigma", n), n + "prior_sigma", nonneg=True),
-        ),
-        solver=SolverSettings(
-            tol=_number(_get(solver, "tol", s), s + "tol", positive=True),
-            acceptable_tol=_number(_get(solver, "acceptable_tol", s), s + "acceptable_tol",
-                                   positive=True),
-            compl_inf_tol=_number(_get(solver, "compl_inf_tol", s), s + "compl_inf_tol",
-                                  positive=True),
-            max_iter=_integer(_get(solver, "max_iter", s), s + "max_iter", minimum=1),
-            print_level=_integer(_get(solver, "print_level", s), s + "print_level", minimum=0),
-            linear_solver=str(_get(solver, "linear_solver", s)),
-        ),
-    )
-    _validate_problem(problem)
-    return problem
-
-
-def _read_yaml(path: Path) -> dict[str, Any]:
-    try:
-        with path.open(encoding="utf-8") as handle:
-            data = yaml.safe_load(handle)
-    except FileNotFoundError as exc:
-        raise ConfigError(f"config file {path} is missing") from exc
-    except yaml.YAMLError as exc:
-        raise ConfigError(f"config file {path} is not valid YAML: {exc}") from exc
-    return _section(data, path.name)
-
-
-def load_config(directory: Path | str | None = None) -> AostpConfig:
+def load_config(directory: Path | str | None = None,
+                constants: CellConstants | None = None) -> AostpConfig:
     """Load ``robot.yaml``, ``limits.yaml`` and ``problem.yaml`` from ``directory``.
 
-    Raises :class:`ConfigError` naming the offending parameter on bad input.
+    ``constants``: the shared constants (default: ``cell_constants.yaml`` of aostp_common).
+    Raises :class:`ConfigError` naming the file and the offending parameter on bad input.
     """
     folder = Path(directory) if directory is not None else CONFIG_DIR
     return AostpConfig(
-        robot=_load_robot(_read_yaml(folder / "robot.yaml")),
-        limits=_load_limits(_read_yaml(folder / "limits.yaml")),
-        problem=_load_problem(_read_yaml(folder / "problem.yaml")),
+        robot=load(RobotParameters, folder / "robot.yaml", root="robot", constants=constants),
+        limits=load(Limits, folder / "limits.yaml", root="limits", constants=constants),
+        problem=load(ProblemSettings, folder / "problem.yaml", root="problem",
+                     constants=constants),
     )
 
 

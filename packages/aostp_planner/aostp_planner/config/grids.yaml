@@ -1,14 +1,15 @@
 # Trajectory databases of section 8.1 (dissertation (8.37)-(8.41)): one grid per scenario.
 # axes: the varying input components, each from start to stop (inclusive) in steps of step.
-# fixed: the other input components. direction: the axis along which the singularity
+# fixed: the other input components; mass_mean and mass_sigma that are neither axes nor fixed
+# (and no mass axis) take the category prior of aostp_common/config/cell_constants.yaml.
+# direction: the axis along which the singularity
 # criterion (8.7) runs and along which the build continues (warm starts along grid lines).
 # sensitivities: the components of d gamma*/d p_E stored at every point.
 # fallback (section 8.3.6): solve (principle 1), keep_previous (principle 3),
 # reference (principle 2, keep theta_0R), approximate (scenario 6), none.
-reference:            # theta_0R: stage-0 robust trajectory the stage-1 databases start from
-  mass_mean: 7.5      # kg
-  mass_sigma: 2.5     # kg
-  t_1: 0.2            # s
+# Loaded by aostp_planner.database.spec.load_grids (schema: GridsFile, ScenarioGrid there).
+# reference (theta_0R, the stage-0 robust trajectory the stage-1 databases start from at t_1):
+# the category prior and t_1_s of cell_constants.yaml, not repeated here.
 build:               # defaults; a scenario may override any of them under its own build:
   chunk: 40           # grid points per work unit along a line (continuation inside a unit)
   anchor_spacing: 40  # a multistart anchor every this many points along a line ...
@@ -49,7 +50,7 @@ scenarios:
       - {name: theta_f1, start: 2.345, stop: 2.355, step: 0.001}
       - {name: theta_f2, start: 1.042, stop: 1.052, step: 0.001}
       - {name: theta_f3, start: 0.780, stop: 0.790, step: 0.001}
-    fixed: {mass_mean: 7.5, mass_sigma: 2.5}
+    fixed: {}                           # mass_mean, mass_sigma: the category prior
     direction: theta_f3
     sensitivities: [theta_f1, theta_f2, theta_f3]
     fallback: approximate
@@ -60,7 +61,7 @@ scenarios:
       - {name: theta_f1, start: 2.345, stop: 2.355, step: 0.001}
       - {name: theta_f2, start: 1.042, stop: 1.052, step: 0.001}
       - {name: theta_f3, start: 0.780, stop: 0.790, step: 0.001}
-    fixed: {mass_mean: 7.5, mass_sigma: 2.5}
+    fixed: {}                           # mass_mean, mass_sigma: the category prior
     direction: theta_f3
     sensitivities: [theta_f1, theta_f2, theta_f3]
     fallback: none

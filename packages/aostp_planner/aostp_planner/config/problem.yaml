@@ -6,8 +6,9 @@ weights:
   k_t: 0.9            # time weight [1]
   k_e: 0.1            # energy weight [1/V^2]; energy = integral of sum u_i^2 dt, u = tau/(rho V)
 chance:
-  alpha_tau: 0.9973   # probability that every torque stays within its limits
   distribution: normal
+  # alpha_tau (probability that every torque stays within its limits): alpha of
+  # aostp_common/config/cell_constants.yaml
 collocation_points: 200      # n_p, equidistant on [0, 1], both ends included
 check_points: 2000           # fine grid (in time) on which every returned trajectory is verified
 torque_margin: 0.0           # relative margin kept at the collocation points (0 = none)
@@ -21,9 +22,8 @@ screening_band: 0.02         # relative distance to a bound that puts a row into
 nominal:
   theta_0: [0.0, 0.785, 1.57]     # rad, pickup (section 8.1)
   theta_f: [2.35, 1.047, 0.785]   # rad, drop-off (section 8.1)
-  t_1: 0.2                         # s, correction time of stage 1
-  prior_mean: 7.5                  # kg, category prior (1:2 scale)
-  prior_sigma: 2.5                 # kg
+  # t_1 (correction time of stage 1) and prior_mean / prior_sigma (category prior):
+  # t_1_s, prior_mean_kg, prior_sigma_kg of aostp_common/config/cell_constants.yaml
 solver:
   tol: 1.0e-9
   acceptable_tol: 1.0e-6

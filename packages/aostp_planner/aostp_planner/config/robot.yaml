@@ -30,5 +30,5 @@ motors:
   I_R: [0.0013, 0.0013, 0.0013]   # kg m^2, rotor inertia about its axis
   rho: [-105.0, 210.0, 60.0]      # gear reduction ratios
   V: [-1.2, -1.2, -1.2]           # N m/V, motor torque per volt, (5.6) u = tau / (rho V)
-  u_max: 7.5                      # V, |u| <= u_max
+  # u_max (V, |u| <= u_max): u_max_v of aostp_common/config/cell_constants.yaml
 gravity: 9.81                     # m/s^2

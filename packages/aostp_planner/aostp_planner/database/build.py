@@ -23,7 +23,7 @@ import numpy as np
 
 from aostp_planner.config import AostpConfig, default_config
 from aostp_planner.database.spec import GridSpec
-from aostp_planner.problem import MassModel, PlanningInput, StartState
+from aostp_planner.problem import PlanningInput, StartState
 from aostp_planner.sensitivity import sensitivities
 from aostp_planner.solve import AostpSolver, Solution
 
@@ -91,8 +91,7 @@ class GridBuilder:
     def solve_reference(self) -> ReferenceTrajectory:
         """theta_0R by multistart, and its state at t_1 (the start of every stage-1 point)."""
         ref = self.spec.reference
-        prob = self.config.problem
-        mass = MassModel(ref.mass_mean, ref.mass_sigma, prob.distribution, prob.alpha_tau)
+        mass = self.config.mass_model(ref.mass_mean, ref.mass_sigma)
         sol = self.solver.solve(self.solver.stage0_input(mass), multistart=True)
         if not sol.verified:
             raise RuntimeError(f"theta_0R could not be solved: {sol.status}")

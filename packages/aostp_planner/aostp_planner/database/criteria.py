@@ -13,8 +13,6 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import numpy as np
 
 ABS_SLOPE = 10.0
@@ -50,19 +48,3 @@ def first_order_flags(x: np.ndarray, d: np.ndarray, p: np.ndarray) -> tuple[np.n
 def active_set_change(active: np.ndarray) -> np.ndarray:
     """(n-1,) fraction of rows whose active status changes across each interval."""
     return np.mean(active[1:] != active[:-1], axis=1)
-
-
-@dataclass(frozen=True)
-class LineCriteria:
-    """The criteria of one grid line."""
-
-    singular: np.ndarray          # (n-1,) bool
-    first_left: np.ndarray        # (n-1, K) bool
-    first_right: np.ndarray       # (n-1, K) bool
-    active_change: np.ndarray     # (n-1,) float
-
-
-def line_criteria(x: np.ndarray, d: np.ndarray, p: np.ndarray,
-                  active: np.ndarray) -> LineCriteria:
-    left, right = first_order_flags(x, d, p)
-    return LineCriteria(singular_intervals(x, p), left, right, active_set_change(active))

@@ -153,7 +153,12 @@ def build_with_dask(spec: GridSpec, config: AostpConfig, client: Any, checkpoint
 
 def local_client(workers: int | None = None):
     """An in-process LocalCluster: one single-threaded worker process per core."""
-    from dask.distributed import Client, LocalCluster
+    try:
+        from dask.distributed import Client, LocalCluster
+    except ImportError as exc:
+        raise ModuleNotFoundError("a local dask cluster needs dask.distributed, which is not "
+                                  "installed: pip install 'aostp_planner[distributed]'",
+                                  name="dask") from exc
 
     n = workers or os.cpu_count() or 1
     cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True,

@@ -217,9 +217,7 @@ class TrajectoryDatabase:
         if ref is None:
             raise DatabaseError(f"database of scenario {self.spec.scenario} has no reference")
         spec = self.spec.reference
-        from aostp_planner.problem import MassModel
-
-        mass = MassModel(spec.mass_mean, spec.mass_sigma, self._distribution, self._alpha)
+        mass = self.config.mass_model(spec.mass_mean, spec.mass_sigma, self._distribution)
         inp = self.solver.stage0_input(mass)
         traj = self.solver.trajectory(inp, ref.x)
         verification = traj.verify(inp.mass.interval)

@@ -9,16 +9,24 @@ from __future__ import annotations
 
 import hashlib
 import json
-import math
+from collections.abc import Mapping
 from dataclasses import asdict, dataclass
 from functools import cached_property, lru_cache
 from pathlib import Path
-from typing import Any
+from types import MappingProxyType
 
 import numpy as np
-import yaml
 
-from aostp_planner.config import CONFIG_DIR, ConfigError
+from aostp_common.config_schema import (
+    CellConstants,
+    Invalid,
+    at_least,
+    build,
+    cell_constants,
+    load,
+    setting,
+)
+from aostp_planner.config import CONFIG_DIR
 from aostp_planner.problem import MassModel, PlanningInput, StartState
 
 COMPONENT_NAMES = ("mass", "mass_mean", "mass_sigma", "theta_f1", "theta_f2", "theta_f3")
@@ -27,12 +35,17 @@ FALLBACKS = ("solve", "keep_previous", "reference", "approximate", "none")
 
 @dataclass(frozen=True)
 class Axis:
-    """One varying input component: start..stop (inclusive) in steps of step."""
+    """One varying input component: start..stop (inclusive) in steps of step (kg or rad)."""
 
-    name: str
-    start: float
-    stop: float
-    step: float
+    name: str = setting(choices=COMPONENT_NAMES)
+    start: float = setting()
+    stop: float = setting()
+    step: float = setting()
+
+    def check_config(self) -> None:
+        if self.step <= 0 or self.stop < self.start:
+            raise Invalid("", f"needs step > 0 and stop >= start, got start {self.start}, "
+                          f"stop {self.stop}, step {self.step}")
 
     @property
     def size(self) -> int:
@@ -45,19 +58,20 @@ class Axis:
 
 @dataclass(frozen=True)
 class ReferenceSpec:
-    """theta_0R: the robust stage-0 trajectory that stage-1 databases start from at t_1."""
+    """theta_0R: the robust stage-0 trajectory that stage-1 databases start from at t_1
+    (the category prior and t_1 of cell_constants.yaml)."""
 
-    mass_mean: float
-    mass_sigma: float
-    t_1: float
+    mass_mean: float = setting("kg", shared="prior_mean_kg")
+    mass_sigma: float = setting("kg", shared="prior_sigma_kg")
+    t_1: float = setting("s", shared="t_1_s")
 
 
 @dataclass(frozen=True)
 class BuildSettings:
-    chunk: int
-    anchor_spacing: int
-    anchor_lines: int
-    best_of_rounds: int
+    chunk: int = setting("", at_least(1))
+    anchor_spacing: int = setting("", at_least(1))
+    anchor_lines: int = setting("", at_least(1))
+    best_of_rounds: int = setting("", at_least(0))
 
 
 @dataclass(frozen=True)
@@ -126,78 +140,70 @@ class GridSpec:
         return hashlib.sha256(text.encode()).hexdigest()
 
 
-def _number(data: dict[str, Any], key: str, where: str) -> float:
-    value = data.get(key)
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
-        raise ConfigError(f"grid parameter '{where}.{key}' must be a finite number, got {value!r}")
-    return float(value)
+_BUILD_KEYS = ("chunk", "anchor_spacing", "anchor_lines", "best_of_rounds")
+_MASS_PRIOR = {"mass_mean": "prior_mean_kg", "mass_sigma": "prior_sigma_kg"}
 
 
-def _spec(scenario: int, data: dict[str, Any], reference: ReferenceSpec,
-          build: BuildSettings) -> GridSpec:
+@dataclass(frozen=True)
+class ScenarioGrid:
+    """One entry of ``grids.yaml``'s ``scenarios`` (schema; :func:`load_grids` makes the
+    :class:`GridSpec`). Mass components that are neither axes nor fixed (and no ``mass``
+    axis) take the category prior of cell_constants.yaml."""
+
+    stage: int = setting(choices=(0, 1))
+    axes: tuple[Axis, ...] = setting()
+    fixed: Mapping[str, float] = setting("kg or rad", keys=COMPONENT_NAMES, all_keys=False)
+    direction: str = setting(choices=COMPONENT_NAMES)
+    sensitivities: tuple[str, ...] = setting(choices=COMPONENT_NAMES)
+    fallback: str = setting(choices=FALLBACKS)
+    build: Mapping[str, int] = setting(keys=_BUILD_KEYS, all_keys=False, optional=True,
+                                       default_factory=lambda: MappingProxyType({}))
+
+    def check_config(self) -> None:
+        names = [a.name for a in self.axes]
+        if not names:
+            raise Invalid("axes", "must list at least one axis")
+        if self.direction not in names:
+            raise Invalid("direction", f"must name an axis ({', '.join(names)}), "
+                          f"got {self.direction!r}")
+        for s in self.sensitivities:
+            if s not in names:
+                raise Invalid("sensitivities", f"lists {s!r}, not an axis")
+
+
+@dataclass(frozen=True)
+class GridsFile:
+    """``grids.yaml``: the default build settings and one grid per scenario (theta_0R's
+    mass model and t_1 are the shared constants)."""
+
+    reference: ReferenceSpec = setting()
+    build: BuildSettings = setting()
+    scenarios: Mapping[int, ScenarioGrid] = setting()
+
+
+def _spec(scenario: int, entry: ScenarioGrid, grids: GridsFile, file: Path,
+          constants: CellConstants) -> GridSpec:
     where = f"grids.scenarios.{scenario}"
-    axes = []
-    for i, raw in enumerate(data.get("axes") or []):
-        a = Axis(str(raw.get("name")), _number(raw, "start", f"{where}.axes[{i}]"),
-                 _number(raw, "stop", f"{where}.axes[{i}]"),
-                 _number(raw, "step", f"{where}.axes[{i}]"))
-        if a.name not in COMPONENT_NAMES:
-            raise ConfigError(f"grid parameter '{where}.axes[{i}].name' must be one of "
-                              f"{COMPONENT_NAMES}, got {a.name!r}")
-        if a.step <= 0 or a.stop < a.start:
-            raise ConfigError(f"grid parameter '{where}.axes[{i}]' needs step > 0, stop >= start")
-        axes.append(a)
-    if not axes:
-        raise ConfigError(f"grid parameter '{where}.axes' must list at least one axis")
-    fixed = data.get("fixed") or {}
-    fixed_items = tuple(sorted((str(k), _number(fixed, k, f"{where}.fixed")) for k in fixed))
-    names = [a.name for a in axes] + [k for k, _ in fixed_items]
-    has_mass = "mass" in names or ("mass_mean" in names and "mass_sigma" in names)
-    if not has_mass:
-        raise ConfigError(f"grid parameters '{where}' must give mass, or mass_mean and "
-                          "mass_sigma, as axes or fixed values")
-    direction = str(data.get("direction"))
-    if direction not in [a.name for a in axes]:
-        raise ConfigError(f"grid parameter '{where}.direction' must name an axis, "
-                          f"got {direction!r}")
-    fallback = str(data.get("fallback"))
-    if fallback not in FALLBACKS:
-        raise ConfigError(f"grid parameter '{where}.fallback' must be one of {FALLBACKS}")
-    stage = data.get("stage")
-    if stage not in (0, 1):
-        raise ConfigError(f"grid parameter '{where}.stage' must be 0 or 1, got {stage!r}")
-    sens = tuple(str(s) for s in data.get("sensitivities") or ())
-    for s in sens:
-        if s not in [a.name for a in axes]:
-            raise ConfigError(f"grid parameter '{where}.sensitivities' lists {s!r}, not an axis")
-    return GridSpec(scenario, int(stage), tuple(axes), fixed_items, direction, sens, fallback,
-                    reference, build)
+    settings = build(BuildSettings, {**asdict(grids.build), **entry.build},
+                     root=f"{where}.build", source=file)
+    fixed = dict(entry.fixed)
+    names = [a.name for a in entry.axes] + list(fixed)
+    if "mass" not in names:
+        for name, constant in _MASS_PRIOR.items():
+            if name not in names:
+                fixed[name] = float(getattr(constants, constant))
+    return GridSpec(scenario, entry.stage, entry.axes, tuple(sorted(fixed.items())),
+                    entry.direction, entry.sensitivities, entry.fallback, grids.reference,
+                    settings)
 
 
-def load_grids(path: Path | str | None = None) -> dict[int, GridSpec]:
-    """All grid specs from ``grids.yaml`` (errors name the parameter)."""
+def load_grids(path: Path | str | None = None,
+               constants: CellConstants | None = None) -> dict[int, GridSpec]:
+    """All grid specs from ``grids.yaml`` (errors name the file and the parameter)."""
     file = Path(path) if path is not None else CONFIG_DIR / "grids.yaml"
-    try:
-        data = yaml.safe_load(file.read_text(encoding="utf-8"))
-    except (OSError, yaml.YAMLError) as exc:
-        raise ConfigError(f"cannot read grid config {file}: {exc}") from exc
-    ref = data.get("reference") or {}
-    reference = ReferenceSpec(_number(ref, "mass_mean", "grids.reference"),
-                              _number(ref, "mass_sigma", "grids.reference"),
-                              _number(ref, "t_1", "grids.reference"))
-    b = data.get("build") or {}
-    build = BuildSettings(int(_number(b, "chunk", "grids.build")),
-                          int(_number(b, "anchor_spacing", "grids.build")),
-                          int(_number(b, "anchor_lines", "grids.build")),
-                          int(_number(b, "best_of_rounds", "grids.build")))
-    scenarios = data.get("scenarios") or {}
-    out = {}
-    for k, v in scenarios.items():
-        own = {**asdict(build), **(v.get("build") or {})}
-        settings = BuildSettings(**{key: int(_number(own, key, f"grids.scenarios.{k}.build"))
-                                    for key in asdict(build)})
-        out[int(k)] = _spec(int(k), v, reference, settings)
-    return out
+    constants = constants or cell_constants()
+    grids = load(GridsFile, file, root="grids", constants=constants)
+    return {k: _spec(k, v, grids, file, constants) for k, v in grids.scenarios.items()}
 
 
 @lru_cache(maxsize=1)

@@ -41,6 +41,10 @@ class DatabaseError(InputError):
     """A database file is missing, corrupt or built for another problem definition."""
 
 
+class DatabaseMissing(DatabaseError):
+    """The database file does not exist (it has not been built)."""
+
+
 def database_hash(config: AostpConfig, spec: GridSpec) -> str:
     """The problem-definition hash a database is valid for."""
     text = "|".join([config.problem_hash(), spec.fingerprint(), FORMAT])
@@ -145,7 +149,7 @@ def read_manifest(path: Path | str) -> dict[str, Any]:
         with np.load(path, allow_pickle=False) as data:
             return json.loads(bytes(data["manifest"]).decode())
     except FileNotFoundError as exc:
-        raise DatabaseError(f"database {path} is missing (build it: aostp db build)") from exc
+        raise DatabaseMissing(f"database {path} is missing (build it: aostp db build)") from exc
     except _CORRUPT as exc:
         raise DatabaseError(f"database {path} is corrupt or truncated: {exc}") from exc
 

@@ -1,10 +1,12 @@
 # Simulated baggage cell: dwell times, rates, controller gains and protective-stop thresholds.
-# Loaded by baggage_cell_sim.cycle.load_cell_config (every key is required; errors name it).
+# Loaded by baggage_cell_sim.cycle.load_cell_config (schema: CellConfig there and the
+# controller settings in baggage_cell_sim/controller.py; every key is required; errors name it).
 # Units: s, Hz, 1/s^2, 1/s, V, rad, rad/s.
+# Shared constants (aostp_common/config/cell_constants.yaml): the pick-up dwell
+# (pickup_dwell_s, strapping, section 2.4.6), the stage-1 correction time t_1_s (on_t1
+# callback) and the controller's voltage limit u_max_v.
 cycle:
-  pickup_dwell_s: 1.25        # strapping at the pick-up point (section 2.4.6)
   drop_dwell_s: 0.45          # cutting the straps at the drop-off point
-  t_1_s: 0.2                  # stage-1 correction time (on_t1 callback)
   position_tolerance_rad: 0.01   # |q(t_f) - theta_f| per joint above this is an anomaly
 plant:
   rate_hz: 1000.0             # fixed-step RK4; must be an integer multiple of controller.rate_hz
@@ -17,12 +19,11 @@ controller:
   # omega_n = 20 rad/s, critically damped. See baggage_cell_sim/controller.py.
   kp: [400.0, 400.0, 400.0]   # 1/s^2
   kd: [40.0, 40.0, 40.0]      # 1/s
-  u_max_v: 7.5                # V, |u| <= u_max
   gradient_terms: true        # include grad_theta F and grad_thetadot h of (5.24)
-protective_stop:
-  enabled: true
-  saturation_time_s: 0.05     # a joint clipped longer than this stops the robot
-  tracking_error_rad: 0.15    # any |theta - theta_ref| beyond this stops the robot
-  brake_gain_per_s: 15.0      # braking law qdd = -K_b qd (computed torque, planned mass)
-  rest_velocity_rad_s: 0.02   # holding brakes engage once every |qd| is below this
-  max_brake_time_s: 1.5       # ... or after this braking time at the latest
+  protective_stop:            # the controller's watchdog (ControllerSettings.stop)
+    enabled: true
+    saturation_time_s: 0.05     # a joint clipped longer than this stops the robot
+    tracking_error_rad: 0.15    # any |theta - theta_ref| beyond this stops the robot
+    brake_gain_per_s: 15.0      # braking law qdd = -K_b qd (computed torque, planned mass)
+    rest_velocity_rad_s: 0.02   # holding brakes engage once every |qd| is below this
+    max_brake_time_s: 1.5       # ... or after this braking time at the latest

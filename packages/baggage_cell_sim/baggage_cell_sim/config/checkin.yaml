@@ -1,21 +1,21 @@
 # Check-in simulation: bag mass distributions per category, which scenarios announce the
-# weight in the BSM, and the default flight. Loaded by baggage_cell_sim.flights.load_checkin_config.
+# weight in the BSM, and the default flight. Loaded by baggage_cell_sim.flights.load_checkin_config
+# (schema: CheckinConfig there; errors name the key as checkin.<key>).
 #
-# All masses are in kg at the dissertation's 1:2 scale for the MANUTEC r3 (payload <= 15 kg;
-# spec section 1.2: mean 7.5 kg, sigma 2.5 kg, 3 sigma range 0-15 kg). Masses are drawn from a
-# normal distribution truncated to [0, max_mass_kg].
-
-max_mass_kg: 15.0            # the cell's payload limit; no drawn mass exceeds it
+# All masses are in kg at the dissertation's 1:2 scale for the MANUTEC r3 (spec section 1.2).
+# Masses are drawn from a normal distribution truncated to [0, max_mass_kg], the cell's payload
+# limit: max_mass_kg of aostp_common/config/cell_constants.yaml (shared, not repeated here).
 
 # Categories (spec section 1.2): 1 charter, 2 scheduled shuttle route, 3 other scheduled flight.
-# ASSUMPTION: the dissertation gives numbers only for category 3 (15/5 kg, i.e. 7.5/2.5 kg at
-# scale 1:2). The category 1 and 2 values below are plausible choices of this project, not
-# the dissertation's: charter passengers (holiday travel) carry heavier bags; shuttle routes
-# (business, short stays) lighter ones with a narrower spread.
+# ASSUMPTION: the dissertation gives numbers only for category 3 (15/5 kg at full scale): the
+# category prior of cell_constants.yaml (prior_mean_kg, prior_sigma_kg), which a category
+# without mean_kg / sigma_kg takes. The category 1 and 2 values below are plausible choices of
+# this project, not the dissertation's: charter passengers (holiday travel) carry heavier bags;
+# shuttle routes (business, short stays) lighter ones with a narrower spread.
 categories:
   1: {name: charter, mean_kg: 8.5, sigma_kg: 2.0}
   2: {name: scheduled shuttle, mean_kg: 6.5, sigma_kg: 1.8}
-  3: {name: other, mean_kg: 7.5, sigma_kg: 2.5}
+  3: {name: other}             # the category prior
 
 # Scenario -> does the bag's BSM carry its weight (.W/K/1/<kg>)?
 # 1: weight known early, 2: known at short notice (both from the BSM); 4: the check-in data

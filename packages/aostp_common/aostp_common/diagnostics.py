@@ -1,0 +1,78 @@
+"""The cell's ``/diagnostics`` messages, built in one place.
+
+Every node reports on ``/diagnostics`` (``diagnostic_msgs/DiagnosticArray``, QoS
+:func:`aostp_common.topics.diagnostics_qos`) one ``DiagnosticStatus`` per message: ``level``
+(``DiagnosticStatus.OK|WARN|ERROR|STALE``), ``name`` (the node, e.g. ``aostp_controller``),
+``message``, ``hardware_id`` and ``values`` (``KeyValue`` pairs, e.g. the bag's
+``tag_number``), and a header stamp on the node's clock.
+
+- :func:`diagnostic_array` builds such a message (no node needed).
+- :class:`DiagnosticsPublisher` is a node's publisher of them: name and hardware id once, the
+  stamp by default from the node's clock (or from a callable of the node, e.g. the
+  controller's sim time), or given per message (e.g. the stamp of the message it is about).
+
+The ROS message types are imported in the functions, so this module imports without ROS.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Mapping
+from typing import TYPE_CHECKING, Any
+
+if TYPE_CHECKING:
+    from builtin_interfaces.msg import Time
+    from diagnostic_msgs.msg import DiagnosticArray
+
+
+def _level(level: bytes | int) -> bytes:
+    """``DiagnosticStatus.level`` is a ``byte``: rclpy wants ``bytes`` of length 1."""
+    return bytes([level]) if isinstance(level, int) else level
+
+
+def diagnostic_array(level: bytes | int, name: str, message: str, *, hardware_id: str = "",
+                     values: Mapping[str, Any] | None = None,
+                     stamp: Time | None = None) -> DiagnosticArray:
+    """One ``DiagnosticArray`` with one ``DiagnosticStatus``; ``values`` become ``KeyValue``
+    pairs in their order (keys and values as ``str``); ``stamp`` the header stamp (zero if
+    None)."""
+    from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+
+    status = DiagnosticStatus(level=_level(level), name=name, message=message,
+                              hardware_id=hardware_id,
+                              values=[KeyValue(key=str(k), value=str(v))
+                                      for k, v in (values or {}).items()])
+    array = DiagnosticArray(status=[status])
+    if stamp is not None:
+        array.header.stamp = stamp
+    return array
+
+
+class DiagnosticsPublisher:
+    """A node's ``/diagnostics`` publisher (created here) for statuses named ``name``.
+
+    ``stamp``: the default header stamp of a message, called at publication (default: the
+    node's clock now).
+    """
+
+    def __init__(self, node: Any, name: str, hardware_id: str = "", *,
+                 stamp: Callable[[], Time] | None = None) -> None:
+        from diagnostic_msgs.msg import DiagnosticArray
+
+        from aostp_common import topics
+
+        self.node = node
+        self.name = name
+        self.hardware_id = hardware_id
+        self._stamp = stamp if stamp is not None else (lambda: node.get_clock().now().to_msg())
+        self.publisher = node.create_publisher(DiagnosticArray, topics.DIAGNOSTICS,
+                                               topics.diagnostics_qos())
+
+    def publish(self, level: bytes | int, message: str,
+                values: Mapping[str, Any] | None = None, *,
+                stamp: Time | None = None) -> DiagnosticArray:
+        """Publish one status (stamped ``stamp``, else the default stamp); the message sent."""
+        array = diagnostic_array(level, self.name, message, hardware_id=self.hardware_id,
+                                 values=values,
+                                 stamp=stamp if stamp is not None else self._stamp())
+        self.publisher.publish(array)
+        return array

@@ -1,0 +1,203 @@
+"""Message <-> value conversions of the planner (times, trajectories, outcomes, inputs).
+
+The planner node, the bench and the report use these; importing this module imports no ROS
+package (each function imports the message types it needs), so value-only callers need no
+ROS environment. Times are in seconds (ROS time), masses in kg, angles in rad.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import numpy as np
+
+from aostp_common import topics
+from aostp_planner.config import AostpConfig, default_config
+from aostp_planner.inputs import BsmInput, MassEstimateInput
+from aostp_planner.outcomes import PlanOutcome
+from aostp_planner.request_checks import PlanRequest
+from aostp_planner.trajectory import Trajectory
+
+
+# -- times ---------------------------------------------------------------------------------------
+def seconds_to_time(t: float):
+    """builtin_interfaces/Time of ``t`` seconds."""
+    from builtin_interfaces.msg import Time
+
+    sec = math.floor(t)
+    nanosec = int(round((t - sec) * 1e9))
+    if nanosec >= 1_000_000_000:
+        sec, nanosec = sec + 1, nanosec - 1_000_000_000
+    return Time(sec=int(sec), nanosec=nanosec)
+
+
+def time_to_seconds(stamp: Any) -> float:
+    """Seconds of a builtin_interfaces/Time."""
+    return float(stamp.sec) + 1e-9 * float(stamp.nanosec)
+
+
+# -- trajectories --------------------------------------------------------------------------------
+def trajectory_to_msg(traj: Trajectory, start_time_s: float, msg: Any | None = None):
+    """Fill a SplineTrajectory's spline fields from a Trajectory (start_time absolute, s)."""
+    from aostp_msgs.msg import SplineTrajectory
+
+    msg = msg if msg is not None else SplineTrajectory()
+    msg.start_time = seconds_to_time(start_time_s)
+    msg.start_path_parameter = float(traj.s_start)
+    msg.duration_s = float(traj.duration)
+    msg.knots = [float(v) for v in traj.basis.knots]
+    msg.spline_order = int(traj.basis.order)
+    msg.beta_coefficients = [float(v) for v in traj.gamma_beta]
+    msg.theta1_coefficients = [float(v) for v in traj.gamma_theta[0]]
+    msg.theta2_coefficients = [float(v) for v in traj.gamma_theta[1]]
+    msg.theta3_coefficients = [float(v) for v in traj.gamma_theta[2]]
+    return msg
+
+
+def msg_to_trajectory(msg: Any, config: AostpConfig | None = None,
+                      time_origin_s: float = 0.0) -> Trajectory:
+    """Trajectory of a SplineTrajectory; t_start = start_time - time_origin_s [s].
+
+    Raises ValueError if the knots or order do not match the configured basis.
+    """
+    config = config or default_config()
+    k = config.problem.n_coefficients
+    beta = np.asarray(list(msg.beta_coefficients), dtype=float)
+    theta = np.asarray([list(msg.theta1_coefficients), list(msg.theta2_coefficients),
+                        list(msg.theta3_coefficients)], dtype=float)
+    if beta.shape != (k,) or theta.shape != (3, k):
+        raise ValueError(f"coefficient arrays must have {k} entries each")
+    traj = Trajectory(beta, theta, time_to_seconds(msg.start_time) - time_origin_s,
+                      float(msg.start_path_parameter), config)
+    knots = np.asarray(list(msg.knots), dtype=float)
+    if int(msg.spline_order) != traj.basis.order or knots.shape != traj.basis.knots.shape or \
+            not np.allclose(knots, traj.basis.knots):
+        raise ValueError("knots/order differ from the configured B-spline basis")
+    return traj
+
+
+def outcome_to_msg(out: PlanOutcome, start_time_s: float, scenario: int, trajectory_id: int):
+    """The SplineTrajectory of a verified outcome."""
+    from aostp_msgs.msg import MassDistribution, SplineTrajectory
+
+    sol = out.solution
+    assert sol is not None
+    msg = trajectory_to_msg(sol.trajectory, start_time_s)
+    msg.tag_number = out.tag
+    msg.trajectory_id = trajectory_id
+    msg.stage = SplineTrajectory.STAGE_1 if out.stage == 1 else SplineTrajectory.STAGE_0
+    msg.scenario = scenario
+    mass = sol.input.mass
+    msg.mass_mean_kg = float(mass.mean)
+    msg.mass_stddev_kg = float(mass.sigma)
+    msg.distribution = (MassDistribution.UNIFORM if mass.distribution == "uniform"
+                        else MassDistribution.NORMAL)
+    msg.method = int(getattr(SplineTrajectory, out.method))
+    v = sol.verification
+    msg.verified = bool(sol.verified and out.verified)
+    msg.max_violation = float(v.max_violation)
+    msg.peak_torque_ratio = float(v.peak_torque_ratio)
+    msg.objective = float(sol.objective)
+    msg.energy = float(sol.energy)
+    msg.check_points = int(v.check_points)
+    return msg
+
+
+def joint_trajectory_msg(traj: Trajectory, start_time_s: float, mass_kg: float,
+                         points: int = 100):
+    """trajectory_msgs/JointTrajectory: ``points`` samples from t_j to t_f with efforts [N m]."""
+    from builtin_interfaces.msg import Duration
+    from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
+
+    msg = JointTrajectory()
+    msg.header.stamp = seconds_to_time(start_time_s)
+    msg.joint_names = list(topics.JOINT_NAMES)
+    rel = np.linspace(0.0, traj.duration, max(2, points))
+    s = traj.sample(traj.t_start + rel, mass_kg)
+    for i, dt in enumerate(rel):
+        p = JointTrajectoryPoint()
+        p.positions = [float(v) for v in s["theta"][:, i]]
+        p.velocities = [float(v) for v in s["thetadot"][:, i]]
+        p.accelerations = [float(v) for v in s["thetaddot"][:, i]]
+        p.effort = [float(v) for v in s["tau"][:, i]]
+        sec = math.floor(dt)
+        p.time_from_start = Duration(sec=int(sec), nanosec=int((dt - sec) * 1e9))
+        msg.points.append(p)
+    return msg
+
+
+# -- inputs --------------------------------------------------------------------------------------
+def bsm_input(msg: Any) -> BsmInput:
+    """The planner's view of a BaggageSourceMessage."""
+    return BsmInput(tag_number=str(msg.tag_number), valid=bool(msg.valid),
+                    weight_known=bool(msg.weight_known), weight_kg=msg.weight_kg,
+                    category=int(msg.category or 0), reject_reason=str(msg.reject_reason or ""))
+
+
+def estimate_input(msg: Any, late: bool) -> MassEstimateInput:
+    """A MassEstimate for the bag in hand; ``late``: stamped after t_0 + t_1."""
+    return MassEstimateInput(mean_kg=msg.mean_kg, standard_error_kg=msg.standard_error_kg,
+                             valid=bool(msg.valid), late=bool(late),
+                             tag_number=msg.tag_number)
+
+
+def plan_request(request: Any) -> PlanRequest:
+    """The fields of a PlanTrajectory request."""
+    return PlanRequest(
+        scenario=int(request.scenario), stage=int(request.stage),
+        mass_mean_kg=float(request.mass_mean_kg), mass_stddev_kg=float(request.mass_stddev_kg),
+        distribution=int(request.distribution),
+        target_joint_angles=list(request.target_joint_angles),
+        start_time_s=float(request.start_time_s),
+        start_state_theta=list(request.start_state_theta),
+        start_state_thetadot=list(request.start_state_thetadot),
+        start_path_parameter=float(request.start_path_parameter),
+        start_beta=float(request.start_beta))
+
+
+# -- reports -------------------------------------------------------------------------------------
+def verdict_msg(tag: str, stage: int, verdict: int, cause: int, method: int, ref: Any | None,
+                mass_mean_kg: float, mass_stddev_kg: float, budget_s: float, reason: str):
+    """A PlannerVerdict (without stamp and wall latency); ``ref``: its SplineTrajectory."""
+    from aostp_msgs.msg import PlannerVerdict, SplineTrajectory
+
+    msg = PlannerVerdict(
+        tag_number=tag, verdict=int(verdict), cause=int(cause), method=int(method),
+        stage=SplineTrajectory.STAGE_1 if stage == 1 else SplineTrajectory.STAGE_0,
+        mass_mean_kg=float(mass_mean_kg), mass_stddev_kg=float(mass_stddev_kg),
+        wall_budget_s=float(budget_s), reason=reason)
+    if ref is not None:
+        msg.trajectory_id, msg.start_time = ref.trajectory_id, ref.start_time
+    return msg
+
+
+def diagnostic_msg(level: bytes, message: str, **values: Any):
+    """A DiagnosticArray with one aostp_planner status (without stamp)."""
+    from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+
+    arr = DiagnosticArray()
+    st = DiagnosticStatus(level=level, name="aostp_planner", message=message[:500],
+                          hardware_id="aostp_planner")
+    st.values = [KeyValue(key=str(k), value=str(v)) for k, v in values.items()]
+    arr.status = [st]
+    return arr
+
+
+def status_msg(service: Any, scenario: int, message: str):
+    """A PlannerStatus of the service's counters (without stamp)."""
+    from aostp_msgs.msg import PlannerStatus, SplineTrajectory
+
+    c = service.counters
+    msg = PlannerStatus()
+    msg.scenario = scenario
+    msg.mode = service.mode
+    msg.database_loaded = service.database is not None
+    msg.lookups, msg.solves, msg.fallbacks = c.lookups, c.solves, c.fallbacks
+    msg.latency_p50_s = c.percentile(50)
+    msg.latency_p99_s = c.percentile(99)
+    if c.last_method:
+        msg.last_method = int(getattr(SplineTrajectory, c.last_method))
+    msg.bsms_planned = service.bsms_processed
+    msg.message = message
+    return msg

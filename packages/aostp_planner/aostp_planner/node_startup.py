@@ -1,0 +1,146 @@
+"""What the planner node needs before it runs: its parameter table and the scenario's database.
+
+Start-up refusals are :class:`StartupError` (exit code 2, one line naming the cause): a
+parameter of the wrong type or out of range, a corrupt or mismatching database, or a missing
+one while ``require_databases``. No ROS import at module level (``read_parameters`` imports
+the rclpy pieces it needs).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass, fields
+from typing import Any
+
+from aostp_common.scenarios import SCENARIOS
+from aostp_planner.config import AostpConfig
+from aostp_planner.inputs import ServiceLimits
+
+
+class StartupError(Exception):
+    """The node cannot start; ``str()`` is the one-line reason (exit code 2)."""
+
+
+@dataclass(frozen=True)
+class PlannerParameters:
+    """The planner node's parameters (declared and checked by :func:`read_parameters`)."""
+
+    scenario: int
+    pickup_dwell_s: float
+    t_1: float
+    require_databases: bool
+    database_dir: str
+    status_period_s: float
+    joint_trajectory_points: int
+    watchdog_grace_s: float
+    max_standard_error_kg: float
+    solve_time_limit_s: float
+    lockstep: bool
+    lockstep_input_timeout_s: float
+
+
+def _finite(v: Any) -> bool:
+    return isinstance(v, float) and math.isfinite(v)
+
+
+def _number_in(lo: float, hi: float) -> Callable[[Any], bool]:
+    return lambda v: _finite(v) and lo <= v <= hi
+
+
+@dataclass(frozen=True)
+class Parameter:
+    """One row of the parameter table: name, default, description, the check of its value
+    and how the check's failure is said (``must be <what>``)."""
+
+    name: str
+    default: Any
+    description: str
+    ok: Callable[[Any], bool] | None = None
+    what: str = ""
+
+
+PARAMETERS: tuple[Parameter, ...] = (
+    Parameter("scenario", 5, "scenario 1..7", lambda v: v in tuple(SCENARIOS), "an integer 1..7"),
+    Parameter("pickup_dwell_s", 1.25, "pick-up dwell (strapping) [s], as baggage_cell_sim "
+              "cell.yaml", _number_in(0.0, 60.0), "a number in [0, 60] s"),
+    Parameter("t_1", 0.2, "stage-1 correction time after t_0 [s]",
+              lambda v: _finite(v) and 0.0 < v < 1.0, "a number in (0, 1) s"),
+    Parameter("require_databases", True, "refuse to start if the scenario's database is missing"),
+    Parameter("database_dir", "", "folder of the databases (empty: the package's default)"),
+    Parameter("status_period_s", 1.0, "period of /planner/status [s] (steady clock)",
+              _number_in(0.01, 60.0), "a number in [0.01, 60] s"),
+    Parameter("joint_trajectory_points", 100, "samples per /planner/joint_trajectory message",
+              lambda v: 2 <= v <= 10000, "an integer in [2, 10000]"),
+    Parameter("watchdog_grace_s", 0.1, "ROS time after t_0 + t_1 before a missing estimate is "
+              "reported", _number_in(0.0, 10.0), "a number in [0, 10] s"),
+    Parameter("max_standard_error_kg", ServiceLimits.max_standard_error_kg,
+              "estimates with a larger standard error are refused [kg]",
+              lambda v: _finite(v) and 0.0 < v <= 10.0, "a number in (0, 10] kg"),
+    Parameter("solve_time_limit_s", ServiceLimits.solve_time_limit_s,
+              "wall-time limit of each online IPOPT run [s]; past it the bag's fallback applies "
+              "(a service request is refused); a solve holds the node",
+              _number_in(0.1, 600.0), "a number in [0.1, 600] s"),
+    Parameter("lockstep", False, "sim time: wait for inputs other nodes owe (vision correction, "
+              "estimate) by wall-clock timeouts instead of ROS-time deadlines",
+              lambda v: isinstance(v, bool), "a boolean"),
+    Parameter("lockstep_input_timeout_s", 10.0, "lockstep: wall time [s] from the triggering bag "
+              "event (AT_PICKUP in scenario 7, PICKED in 5 and 6) before an owed input is given "
+              "up (INPUT_MISSING, docs/lockstep.md)", _number_in(0.1, 600.0),
+              "a number in [0.1, 600] s"),
+)
+"""The parameter table, in declaration order (the fields of :class:`PlannerParameters`)."""
+
+assert [p.name for p in PARAMETERS] == [f.name for f in fields(PlannerParameters)]
+
+
+def read_parameters(node: Any) -> PlannerParameters:
+    """Declare and check the parameters of :data:`PARAMETERS`; StartupError names the
+    offending one."""
+    from rcl_interfaces.msg import ParameterDescriptor
+    from rclpy.exceptions import InvalidParameterTypeException, ParameterException
+
+    values: dict[str, Any] = {}
+    for p in PARAMETERS:
+        try:
+            node.declare_parameter(p.name, p.default,
+                                   ParameterDescriptor(description=p.description))
+        except InvalidParameterTypeException as exc:
+            raise StartupError(f"parameter '{p.name}' must be of type "
+                               f"{type(p.default).__name__} ({p.description})") from exc
+        except ParameterException as exc:
+            raise StartupError(f"parameter '{p.name}': {exc}") from exc
+        values[p.name] = node.get_parameter(p.name).value
+    for p in PARAMETERS:
+        if p.ok is not None and not p.ok(values[p.name]):
+            raise StartupError(f"parameter '{p.name}' must be {p.what}, got {values[p.name]!r}")
+    return PlannerParameters(**values)
+
+
+def load_database(scenario: int, config: AostpConfig, directory: str, require: bool
+                  ) -> tuple[Any | None, str]:
+    """(the scenario's TrajectoryDatabase or None, a note): None with the note when the
+    scenario has none, or (solve-only mode) when its file is missing and not required.
+
+    Raises StartupError for a corrupt/mismatching file, or a missing one while required.
+    """
+    db_id = SCENARIOS[scenario].database
+    if db_id is None:
+        return None, ""
+    try:
+        from aostp_planner.database.lookup import DatabaseError, TrajectoryDatabase
+        from aostp_planner.database.storage import DatabaseMissing, default_path
+    except ImportError as exc:
+        if require:
+            raise StartupError(f"database {db_id} required but the database module is not "
+                               f"available ({exc}); set require_databases:=false for "
+                               "solve-only mode") from exc
+        return None, "database module not available: solve-only mode"
+    kwargs: dict[str, Any] = {"path": default_path(db_id, directory)} if directory else {}
+    try:
+        return TrajectoryDatabase.load(db_id, config, **kwargs), ""
+    except DatabaseError as exc:
+        text = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
+        if isinstance(exc, DatabaseMissing) and not require:
+            return None, f"database {db_id} missing ({text}): solve-only mode"
+        raise StartupError(f"database {db_id}: {text}") from exc
