@@ -609,6 +609,17 @@ def test_package_xml_format_3_structure(package: str) -> None:
     assert not problems, "\n".join(problems)
 
 
+@pytest.mark.parametrize("package", [*ALL, "aostp_msgs"])
+def test_package_xml_validates_with_catkin_pkg(package: str) -> None:
+    """What rosdep and colcon read: catkin_pkg parses and validates each manifest."""
+    from catkin_pkg.package import parse_package
+
+    folder = own_packages().get(package) or PACKAGES_DIR / "aostp_msgs_py"
+    manifest = parse_package(folder / "package.xml")
+    manifest.validate()
+    assert manifest.name == package and manifest.package_format == 3
+
+
 def test_no_dependency_cycle() -> None:
     graph = declared_graph()
     cyclic = [n for n in graph for d in graph[n] if depends_on(graph, d, n)]

@@ -337,7 +337,7 @@ def test_default_hashes_and_fingerprints_do_not_depend_on_where_a_value_is_writt
 # -- MassModel -------------------------------------------------------------------------------------
 def test_mass_model_has_no_hidden_alpha() -> None:
     from aostp_planner.config import default_config
-    from aostp_planner.problem import MassModel
+    from aostp_planner.mass_model import MassModel
 
     assert all(f.default is dataclasses.MISSING and f.default_factory is dataclasses.MISSING
                for f in dataclasses.fields(MassModel))
@@ -346,7 +346,7 @@ def test_mass_model_has_no_hidden_alpha() -> None:
     config = default_config()
     mass = config.mass_model(7.5, 2.5)
     assert mass == MassModel(7.5, 2.5, "normal", 0.9973)
-    assert mass == MassModel.from_config(config, 7.5, 2.5)
+    assert mass == MassModel(7.5, 2.5, config.problem.distribution, config.problem.alpha_tau)
     assert mass.alpha == cell_constants().alpha == config.problem.alpha_tau
     assert config.mass_model(3.0) == MassModel(3.0, 0.0, "normal", 0.9973)
     assert config.mass_model(3.0, 1.0, "uniform").distribution == "uniform"

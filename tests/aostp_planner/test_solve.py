@@ -8,8 +8,9 @@ import pytest
 
 from aostp_planner.config import default_config
 from aostp_planner.errors import InputError
+from aostp_planner.mass_model import MassModel, chance_interval
 from aostp_planner.model.dynamics import torque_split
-from aostp_planner.problem import MassModel, PlanningInput, StartState, chance_interval
+from aostp_planner.problem import PlanningInput, StartState
 from aostp_planner.solve import AostpSolver, Solution
 
 # Table 11.1 of the dissertation: run time [s], energy [V^2 s], objective.

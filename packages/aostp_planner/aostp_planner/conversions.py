@@ -172,18 +172,6 @@ def verdict_msg(tag: str, stage: int, verdict: int, cause: int, method: int, ref
     return msg
 
 
-def diagnostic_msg(level: bytes, message: str, **values: Any):
-    """A DiagnosticArray with one aostp_planner status (without stamp)."""
-    from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
-
-    arr = DiagnosticArray()
-    st = DiagnosticStatus(level=level, name="aostp_planner", message=message[:500],
-                          hardware_id="aostp_planner")
-    st.values = [KeyValue(key=str(k), value=str(v)) for k, v in values.items()]
-    arr.status = [st]
-    return arr
-
-
 def status_msg(service: Any, scenario: int, message: str):
     """A PlannerStatus of the service's counters (without stamp)."""
     from aostp_msgs.msg import PlannerStatus, SplineTrajectory

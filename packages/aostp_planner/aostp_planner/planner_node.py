@@ -58,12 +58,13 @@ import time
 from dataclasses import dataclass
 from typing import Any
 
-from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
+from diagnostic_msgs.msg import DiagnosticStatus
 from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
 from trajectory_msgs.msg import JointTrajectory
 
 from aostp_common import topics
+from aostp_common.diagnostics import DiagnosticsPublisher
 from aostp_common.readiness import ReadinessAnnouncer, unmatched_inputs
 from aostp_common.scenarios import SCENARIOS, Stage1Trigger
 from aostp_common.verdicts import Cause, Method, Verdict
@@ -89,6 +90,8 @@ __all__ = ["PlannerNode", "StartupError", "main"]
 
 WATCHDOG_PERIOD_S = 0.01
 """Period of the watchdog that gives up owed inputs [s] (ROS clock; steady clock in lockstep)."""
+DIAGNOSTIC_MESSAGE_CHARS = 500
+"""A /diagnostics message is cut to this many characters."""
 _SAME_STAMP_S = 1e-9
 """Two AT_PICKUP stamps this close [s] are the same event (a re-sent request)."""
 _TERMINAL_EVENTS = (BagEvent.DROPPED, BagEvent.MANUAL_HANDLING, BagEvent.PROTECTIVE_STOP)
@@ -142,8 +145,7 @@ class PlannerNode(Node):
                                                topics.joint_trajectory_qos())
         self.pub_status = self.create_publisher(PlannerStatus, topics.PLANNER_STATUS,
                                                 topics.planner_status_qos())
-        self.pub_diag = self.create_publisher(DiagnosticArray, topics.DIAGNOSTICS,
-                                              topics.diagnostics_qos())
+        self.diagnostics = DiagnosticsPublisher(self, "aostp_planner", "aostp_planner")
         self.create_subscription(BaggageSourceMessage, topics.BSM, self._on_bsm,
                                  topics.bsm_qos())
         self.create_subscription(MassDistribution, topics.FLIGHT_STATS, self._on_flight,
@@ -203,9 +205,7 @@ class PlannerNode(Node):
         return unmatched_inputs(self._inputs)
 
     def _diagnose(self, level: bytes, message: str, **values: Any) -> None:
-        arr = conv.diagnostic_msg(level, message, **values)
-        arr.header.stamp = self._stamp()
-        self.pub_diag.publish(arr)
+        self.diagnostics.publish(level, message[:DIAGNOSTIC_MESSAGE_CHARS], values)
 
     def _publish_status(self, message: str | None = None) -> None:
         if message is None:  # periodic: a summary, never a stale per-tag verdict

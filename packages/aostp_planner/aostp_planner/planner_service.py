@@ -72,6 +72,7 @@ from aostp_planner.inputs import (
     finite,
     vec3,
 )
+from aostp_planner.mass_model import MassModel
 from aostp_planner.outcomes import (
     LOOKUP_METHODS,
     METHODS,
@@ -86,7 +87,7 @@ from aostp_planner.outcomes import (
     keep_text,
     status_text,
 )
-from aostp_planner.problem import MassModel, PlanningInput, StartState
+from aostp_planner.problem import PlanningInput, StartState
 from aostp_planner.request_checks import (
     CheckedRequest,
     PlanRequest,

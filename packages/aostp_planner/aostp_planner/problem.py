@@ -23,12 +23,12 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from functools import cached_property, lru_cache
-from statistics import NormalDist
 
 import casadi as ca
 import numpy as np
 
 from aostp_planner.config import AostpConfig, default_config
+from aostp_planner.mass_model import MassModel
 from aostp_planner.model.dynamics import mass_coefficient_terms, mass_free_terms
 from aostp_planner.spline import BSplineBasis, TimeQuadrature
 
@@ -47,54 +47,6 @@ P_INDEX = {name: i for i, name in enumerate(PARAMETERS)}
 N_FREE = 21
 #: Rows per collocation point: tau(m_lo) 3, tau(m_hi) 3, theta 3, thetadot^2 3, beta 1.
 ROW_KINDS: tuple[str, ...] = ("tau_lo", "tau_hi", "theta", "thetadot_sq", "beta")
-
-
-def chance_interval(
-    mean: float, sigma: float, distribution: str, alpha: float
-) -> tuple[float, float]:
-    """Mass interval [m_lo, m_hi] whose probability is alpha under the mass distribution [kg].
-
-    normal: mean -+ z sigma with z = Phi^-1((1 + alpha)/2) (6.36)-(6.41); z = 2.99998 for
-    alpha = 0.9973, the dissertation's 3 sigma. uniform on mean -+ sqrt(3) sigma: mean -+
-    sqrt(3) sigma alpha (6.34)-(6.39). sigma = 0 gives the deterministic problem.
-    """
-    if sigma == 0.0:
-        return mean, mean
-    if distribution == "normal":
-        half = NormalDist().inv_cdf(0.5 * (1.0 + alpha)) * sigma
-    elif distribution == "uniform":
-        half = np.sqrt(3.0) * sigma * alpha
-    else:
-        raise ValueError(f"distribution must be 'normal' or 'uniform', got {distribution!r}")
-    return mean - half, mean + half
-
-
-@dataclass(frozen=True)
-class MassModel:
-    """What is known about the payload mass at planning time: mean and sigma [kg], the
-    distribution ("normal" | "uniform") and the chance-constraint probability alpha.
-
-    No field has a default: build it from the configuration (:meth:`from_config`,
-    :meth:`AostpConfig.mass_model <aostp_planner.config.AostpConfig.mass_model>`), which
-    takes alpha (and the distribution) from it, or give all four explicitly.
-    """
-
-    mean: float
-    sigma: float
-    distribution: str
-    alpha: float
-
-    @classmethod
-    def from_config(cls, config: AostpConfig, mean: float, sigma: float = 0.0,
-                    distribution: str | None = None) -> MassModel:
-        """mean / sigma [kg] with ``config``'s alpha (``problem.alpha_tau``, the shared
-        ``alpha`` of cell_constants.yaml) and its distribution unless ``distribution``."""
-        prob = config.problem
-        return cls(mean, sigma, distribution or prob.distribution, prob.alpha_tau)
-
-    @property
-    def interval(self) -> tuple[float, float]:
-        return chance_interval(self.mean, self.sigma, self.distribution, self.alpha)
 
 
 @dataclass(frozen=True)

@@ -16,7 +16,7 @@ from aostp_common.scenarios import SCENARIOS
 from aostp_planner.config import AostpConfig
 from aostp_planner.errors import InputError
 from aostp_planner.inputs import LookupQuery, ServiceLimits, finite, vec3
-from aostp_planner.problem import MassModel
+from aostp_planner.mass_model import MassModel
 from aostp_planner.solve import validate_target
 
 Vec3 = tuple[float, float, float]

@@ -25,8 +25,9 @@ from aostp_planner.inputs import (
     ServiceLimits,
     finite,
 )
+from aostp_planner.mass_model import MassModel
 from aostp_planner.outcomes import BagRecord, PlanOutcome
-from aostp_planner.problem import MassModel, PlanningInput, StartState
+from aostp_planner.problem import PlanningInput, StartState
 from aostp_planner.solve import Solution
 
 

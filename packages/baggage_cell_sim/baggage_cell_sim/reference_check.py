@@ -33,7 +33,7 @@ import numpy as np
 
 from aostp_common.stamps import stamp_to_s
 from aostp_planner.config import AostpConfig
-from aostp_planner.problem import chance_interval
+from aostp_planner.mass_model import chance_interval
 from aostp_planner.trajectory import Trajectory
 
 MAX_VIOLATION = 1e-6

@@ -57,7 +57,7 @@ def register(subparsers: Any) -> None:
 
 
 def _mass_model(args: argparse.Namespace, config: Any):
-    from aostp_planner.problem import MassModel
+    from aostp_planner.mass_model import MassModel
 
     chance = config.problem
     distribution = args.distribution or chance.distribution
@@ -124,7 +124,7 @@ def run(args: argparse.Namespace) -> int:
 
         validate_target(target, config)
 
-    from aostp_planner.problem import MassModel
+    from aostp_planner.mass_model import MassModel
     from aostp_planner.solve import AostpSolver
 
     solver = AostpSolver(config)

@@ -32,7 +32,7 @@ from aostp_common.config_schema import (
 )
 
 if TYPE_CHECKING:
-    from aostp_planner.problem import MassModel
+    from aostp_planner.mass_model import MassModel
 
 __all__ = ["CONFIG_DIR", "AostpConfig", "ConfigError", "InertiaTensor", "Limits", "Nominal",
            "ProblemSettings", "RobotParameters", "SolverSettings", "default_config",
@@ -215,11 +215,12 @@ class AostpConfig:
 
     def mass_model(self, mean: float, sigma: float = 0.0,
                    distribution: str | None = None) -> MassModel:
-        """The :class:`~aostp_planner.problem.MassModel` of mean / sigma [kg] with this
+        """The :class:`~aostp_planner.mass_model.MassModel` of mean / sigma [kg] with this
         configuration's chance-constraint probability alpha (and distribution, unless given)."""
-        from aostp_planner.problem import MassModel
+        from aostp_planner.mass_model import MassModel
 
-        return MassModel.from_config(self, mean, sigma, distribution)
+        prob = self.problem
+        return MassModel(mean, sigma, distribution or prob.distribution, prob.alpha_tau)
 
 
 def load_config(directory: Path | str | None = None,

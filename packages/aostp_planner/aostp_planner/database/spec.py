@@ -27,7 +27,8 @@ from aostp_common.config_schema import (
     setting,
 )
 from aostp_planner.config import CONFIG_DIR
-from aostp_planner.problem import MassModel, PlanningInput, StartState
+from aostp_planner.mass_model import MassModel
+from aostp_planner.problem import PlanningInput, StartState
 
 COMPONENT_NAMES = ("mass", "mass_mean", "mass_sigma", "theta_f1", "theta_f2", "theta_f3")
 FALLBACKS = ("solve", "keep_previous", "reference", "approximate", "none")
