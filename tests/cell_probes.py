@@ -44,3 +44,12 @@ def reference_msg(sol, tag: str, start_time_s: float, **override):
     for key, value in override.items():
         setattr(msg, key, value)
     return msg
+
+
+def return_reference_msg():
+    """The planner's return motion as the planner node publishes it (aostp_planner)."""
+    from aostp_planner.config import default_config
+    from aostp_planner.conversions import return_reference_msg as to_msg
+    from aostp_planner.return_motion import plan_return
+
+    return to_msg(plan_return(default_config()), scenario=3, trajectory_id=1)

@@ -28,13 +28,13 @@ def _simulated_motion():
     from cell_probes import reference_msg
 
     from aostp_planner.config import default_config
+    from aostp_planner.return_motion import plan_return
     from baggage_cell_sim.cell_runtime import CellRuntime
-    from baggage_cell_sim.controller_node import return_trajectory
     from baggage_cell_sim.cycle import load_cell_config
 
     config = default_config()
     rt = CellRuntime(cell=load_cell_config(), config=config,
-                     return_trajectory=return_trajectory(config), scenario=5, t_start=50.0,
+                     return_trajectory=plan_return(config).trajectory, scenario=5, t_start=50.0,
                      seed=4)
     rt.enqueue(TAG, TRUE_MASS)
     t0 = None

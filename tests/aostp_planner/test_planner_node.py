@@ -100,17 +100,17 @@ class Probe:
         self.BagEvent, self.MassEstimate = BagEvent, MassEstimate
 
     def event(self, kind: int, t: float, tag: str = TAG) -> None:
-        from aostp_planner.conversions import seconds_to_time
+        from aostp_common.stamps import s_to_stamp
 
-        msg = self.BagEvent(tag_number=tag, event=kind, stamp=seconds_to_time(t))
-        msg.header.stamp = seconds_to_time(t)
+        msg = self.BagEvent(tag_number=tag, event=kind, stamp=s_to_stamp(t))
+        msg.header.stamp = s_to_stamp(t)
         self.events.publish(msg)
 
     def estimate(self, mean: float, se: float, stamp: float, tag: str = TAG) -> None:
-        from aostp_planner.conversions import seconds_to_time
+        from aostp_common.stamps import s_to_stamp
 
         msg = self.MassEstimate(tag_number=tag, mean_kg=mean, standard_error_kg=se, valid=True)
-        msg.header.stamp = seconds_to_time(stamp)
+        msg.header.stamp = s_to_stamp(stamp)
         self.estimates.publish(msg)
 
     def verdicts_of(self, tag: str = TAG, stage: int = 0) -> list:

@@ -6,7 +6,7 @@ from __future__ import annotations
 import math
 
 import pytest
-from cell_probes import reference_msg, solved_stage0
+from cell_probes import reference_msg, return_reference_msg, solved_stage0
 from ros_fixtures import spin_until
 
 pytest.importorskip("rclpy")
@@ -39,6 +39,9 @@ class Probe:
         truth.publish(BagTruth(tag_number=TAG, true_mass_kg=TRUE_MASS))
         self.ref_pub = node.create_publisher(SplineTrajectory, topics.REFERENCE,
                                              topics.reference_qos())
+        self.return_pub = node.create_publisher(SplineTrajectory, topics.RETURN_REFERENCE,
+                                                topics.return_reference_qos())
+        self.return_pub.publish(return_reference_msg())
         node.create_subscription(BagEvent, topics.BAG_EVENT, lambda m: self._on_event(m),
                                  topics.bag_event_qos())
         node.create_subscription(CycleReport, topics.CYCLE_REPORT, self.reports.append,

@@ -17,6 +17,7 @@ QoS: R = reliable, TL = transient local, V = volatile; depth = keep last N.
     /r3/joint_states            sensor_msgs/JointState (controller -> estimator)         R V 1000
     /estimator/mass             MassEstimate (estimator -> planner)                      R V 10
     /planner/reference          SplineTrajectory (planner -> controller)                 R TL 10
+    /planner/return_reference   SplineTrajectory, STAGE_RETURN (planner -> controller)   R TL 1
     /planner/joint_trajectory   trajectory_msgs/JointTrajectory (planner -> tools)       R TL 1
     /planner/status             PlannerStatus (planner -> controller, tools)             R V 10
     /planner/verdict            PlannerVerdict (planner -> controller, launcher)         R V 100
@@ -50,6 +51,7 @@ END_POSITION = "/vision/end_position"
 JOINT_STATES = "/r3/joint_states"
 MASS_ESTIMATE = "/estimator/mass"
 REFERENCE = "/planner/reference"
+RETURN_REFERENCE = "/planner/return_reference"
 JOINT_TRAJECTORY = "/planner/joint_trajectory"
 PLANNER_STATUS = "/planner/status"
 PLANNER_VERDICT = "/planner/verdict"
@@ -130,6 +132,12 @@ def mass_estimate_qos() -> QoSProfile:
 def reference_qos() -> QoSProfile:
     """/planner/reference: reliable, transient local, depth 10 (one message per tag, stage)."""
     return _profile(REFERENCE_DEPTH, latched=True)
+
+
+def return_reference_qos() -> QoSProfile:
+    """/planner/return_reference: reliable, transient local, depth 1 (the one return motion,
+    kept for a controller that starts or restarts later)."""
+    return _profile(1, latched=True)
 
 
 def joint_trajectory_qos() -> QoSProfile:

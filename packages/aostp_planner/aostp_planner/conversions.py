@@ -7,34 +7,18 @@ ROS environment. Times are in seconds (ROS time), masses in kg, angles in rad.
 
 from __future__ import annotations
 
-import math
 from typing import Any
 
 import numpy as np
 
 from aostp_common import topics
+from aostp_common.stamps import s_to_ns, s_to_stamp, stamp_to_s
 from aostp_planner.config import AostpConfig, default_config
 from aostp_planner.inputs import BsmInput, MassEstimateInput
 from aostp_planner.outcomes import PlanOutcome
 from aostp_planner.request_checks import PlanRequest
+from aostp_planner.return_motion import ReturnPlan
 from aostp_planner.trajectory import Trajectory
-
-
-# -- times ---------------------------------------------------------------------------------------
-def seconds_to_time(t: float):
-    """builtin_interfaces/Time of ``t`` seconds."""
-    from builtin_interfaces.msg import Time
-
-    sec = math.floor(t)
-    nanosec = int(round((t - sec) * 1e9))
-    if nanosec >= 1_000_000_000:
-        sec, nanosec = sec + 1, nanosec - 1_000_000_000
-    return Time(sec=int(sec), nanosec=nanosec)
-
-
-def time_to_seconds(stamp: Any) -> float:
-    """Seconds of a builtin_interfaces/Time."""
-    return float(stamp.sec) + 1e-9 * float(stamp.nanosec)
 
 
 # -- trajectories --------------------------------------------------------------------------------
@@ -43,7 +27,7 @@ def trajectory_to_msg(traj: Trajectory, start_time_s: float, msg: Any | None = N
     from aostp_msgs.msg import SplineTrajectory
 
     msg = msg if msg is not None else SplineTrajectory()
-    msg.start_time = seconds_to_time(start_time_s)
+    msg.start_time = s_to_stamp(start_time_s)
     msg.start_path_parameter = float(traj.s_start)
     msg.duration_s = float(traj.duration)
     msg.knots = [float(v) for v in traj.basis.knots]
@@ -68,7 +52,7 @@ def msg_to_trajectory(msg: Any, config: AostpConfig | None = None,
                         list(msg.theta3_coefficients)], dtype=float)
     if beta.shape != (k,) or theta.shape != (3, k):
         raise ValueError(f"coefficient arrays must have {k} entries each")
-    traj = Trajectory(beta, theta, time_to_seconds(msg.start_time) - time_origin_s,
+    traj = Trajectory(beta, theta, stamp_to_s(msg.start_time) - time_origin_s,
                       float(msg.start_path_parameter), config)
     knots = np.asarray(list(msg.knots), dtype=float)
     if int(msg.spline_order) != traj.basis.order or knots.shape != traj.basis.knots.shape or \
@@ -104,6 +88,30 @@ def outcome_to_msg(out: PlanOutcome, start_time_s: float, scenario: int, traject
     return msg
 
 
+def return_reference_msg(plan: ReturnPlan, scenario: int, trajectory_id: int):
+    """The SplineTrajectory of the empty return motion (stage STAGE_RETURN, no tag, 0 kg,
+    start_time 0: the controller starts it at the end of each drop dwell)."""
+    from aostp_msgs.msg import MassDistribution, SplineTrajectory
+
+    msg = trajectory_to_msg(plan.trajectory, 0.0)
+    msg.tag_number = ""
+    msg.trajectory_id = trajectory_id
+    msg.stage = SplineTrajectory.STAGE_RETURN
+    msg.scenario = scenario
+    msg.mass_mean_kg = 0.0
+    msg.mass_stddev_kg = 0.0
+    msg.distribution = MassDistribution.NORMAL
+    msg.method = SplineTrajectory.CACHED_SOLVE if plan.cached else SplineTrajectory.SOLVE
+    v = plan.verification
+    msg.verified = bool(v.ok)
+    msg.max_violation = float(v.max_violation)
+    msg.peak_torque_ratio = float(v.peak_torque_ratio)
+    msg.objective = float(plan.objective)
+    msg.energy = float(plan.energy)
+    msg.check_points = int(v.check_points)
+    return msg
+
+
 def joint_trajectory_msg(traj: Trajectory, start_time_s: float, mass_kg: float,
                          points: int = 100):
     """trajectory_msgs/JointTrajectory: ``points`` samples from t_j to t_f with efforts [N m]."""
@@ -111,7 +119,7 @@ def joint_trajectory_msg(traj: Trajectory, start_time_s: float, mass_kg: float,
     from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
 
     msg = JointTrajectory()
-    msg.header.stamp = seconds_to_time(start_time_s)
+    msg.header.stamp = s_to_stamp(start_time_s)
     msg.joint_names = list(topics.JOINT_NAMES)
     rel = np.linspace(0.0, traj.duration, max(2, points))
     s = traj.sample(traj.t_start + rel, mass_kg)
@@ -121,8 +129,8 @@ def joint_trajectory_msg(traj: Trajectory, start_time_s: float, mass_kg: float,
         p.velocities = [float(v) for v in s["thetadot"][:, i]]
         p.accelerations = [float(v) for v in s["thetaddot"][:, i]]
         p.effort = [float(v) for v in s["tau"][:, i]]
-        sec = math.floor(dt)
-        p.time_from_start = Duration(sec=int(sec), nanosec=int((dt - sec) * 1e9))
+        ns = s_to_ns(float(dt))
+        p.time_from_start = Duration(sec=ns // 1_000_000_000, nanosec=ns % 1_000_000_000)
         msg.points.append(p)
     return msg
 

@@ -2,6 +2,8 @@
 
 Subscribes /cell/bsm, /cell/bag_event, /cell/flight_stats, /estimator/mass and
 /vision/end_position; publishes /planner/reference (SplineTrajectory, one per tag and stage),
+/planner/return_reference (the empty return motion, STAGE_RETURN, once at start-up:
+:mod:`aostp_planner.return_motion`),
 /planner/joint_trajectory (samples with positions, velocities, accelerations and feed-forward
 efforts at the planned mean mass), /planner/verdict (PlannerVerdict: the typed decision for
 every tag and stage), /planner/status, /cell/node_ready (NodeReady; READY once its inputs are
@@ -67,6 +69,7 @@ from aostp_common import topics
 from aostp_common.diagnostics import DiagnosticsPublisher
 from aostp_common.readiness import ReadinessAnnouncer, unmatched_inputs
 from aostp_common.scenarios import SCENARIOS, Stage1Trigger
+from aostp_common.stamps import stamp_to_s
 from aostp_common.verdicts import Cause, Method, Verdict
 from aostp_msgs.msg import (
     BagEvent,
@@ -84,6 +87,7 @@ from aostp_planner.config import AostpConfig, ConfigError, default_config
 from aostp_planner.node_startup import StartupError, load_database, read_parameters
 from aostp_planner.outcomes import VERDICT_NO_CORRECTION, PlanOutcome, keep_text, status_text
 from aostp_planner.planner_service import PlannerService, ServiceLimits
+from aostp_planner.return_motion import ReturnPlanError, plan_return
 from aostp_planner.stage1_scheduler import Pending, Stage1Scheduler
 
 __all__ = ["PlannerNode", "StartupError", "main"]
@@ -139,6 +143,8 @@ class PlannerNode(Node):
 
         self.pub_reference = self.create_publisher(SplineTrajectory, topics.REFERENCE,
                                                    topics.reference_qos())
+        self.pub_return = self.create_publisher(SplineTrajectory, topics.RETURN_REFERENCE,
+                                                topics.return_reference_qos())
         self.pub_verdict = self.create_publisher(PlannerVerdict, topics.PLANNER_VERDICT,
                                                  topics.planner_verdict_qos())
         self.pub_joint = self.create_publisher(JointTrajectory, topics.JOINT_TRAJECTORY,
@@ -175,7 +181,9 @@ class PlannerNode(Node):
                if p.lockstep else "")
             + (f" ({self.db_note})" if self.db_note else ""))
         self._publish_status()
-        # the database and theta_0R are loaded by now: READY once the inputs are matched
+        self._publish_return()
+        # the database, theta_0R and the return are planned by now: READY once the inputs
+        # are matched
         self.announcer = ReadinessAnnouncer(self, self._readiness)
 
     def _make_service(self) -> tuple[PlannerService, str]:
@@ -192,6 +200,16 @@ class PlannerNode(Node):
             raise StartupError(f"planner service: {exc}") from exc
         service.warm_up()
         return service, note
+
+    def _publish_return(self) -> None:
+        """The empty return motion (return_motion.py), once: transient local, depth 1."""
+        try:
+            plan = plan_return(self.config)
+        except ReturnPlanError as exc:
+            raise StartupError(f"return motion: {exc}") from exc
+        self._trajectory_id += 1
+        self.pub_return.publish(conv.return_reference_msg(plan, self.params.scenario,
+                                                          self._trajectory_id))
 
     # -- helpers ----------------------------------------------------------------------------
     def _now(self) -> float:
@@ -312,7 +330,7 @@ class PlannerNode(Node):
 
     def _on_bag_event(self, msg: Any) -> None:
         received = time.monotonic()
-        stamp = conv.time_to_seconds(msg.stamp) or conv.time_to_seconds(msg.header.stamp) or \
+        stamp = stamp_to_s(msg.stamp) or stamp_to_s(msg.header.stamp) or \
             self._now()
         tag = msg.tag_number
         if msg.event == BagEvent.AT_PICKUP:
@@ -402,7 +420,7 @@ class PlannerNode(Node):
             self.get_logger().warning(text)
             self._diagnose(DiagnosticStatus.WARN, text, tag=tag, stage=1)
             return
-        stamp = conv.time_to_seconds(msg.header.stamp)
+        stamp = stamp_to_s(msg.header.stamp)
         self._stage1(tag, received, stamp,
                      conv.estimate_input(msg, late=self.timing.is_late(tag, stamp)))
 
@@ -417,7 +435,7 @@ class PlannerNode(Node):
             self._diagnose(DiagnosticStatus.WARN, f"tag {tag}: {note}", tag=tag)
         if self.spec.stage1_trigger is Stage1Trigger.VISION_CORRECTION and \
                 msg.applies == EndPositionCorrection.MID_MOTION:
-            self._stage1(tag, received, conv.time_to_seconds(msg.header.stamp))
+            self._stage1(tag, received, stamp_to_s(msg.header.stamp))
         self._plan_awaited(tag)
 
     def _watchdog(self) -> None:

@@ -166,8 +166,9 @@ class _HoldSchedule(ReferenceSchedule):
 class CellRuntime:
     """Steps the simulated cell; the caller publishes what :meth:`step` returns."""
 
-    def __init__(self, *, cell: CellConfig, config: AostpConfig, return_trajectory: Trajectory,
-                 scenario: int, t_start: float, seed: int | None = 0, noise: bool = True,
+    def __init__(self, *, cell: CellConfig, config: AostpConfig,
+                 return_trajectory: Trajectory | None, scenario: int, t_start: float,
+                 seed: int | None = 0, noise: bool = True,
                  joint_state_every: int = 2, grace_s: float = 0.5, lockstep: bool = False,
                  lockstep_delta_s: float = 0.02, expected_bags: int = 0,
                  enforce_wall_deadlines: bool = False) -> None:
@@ -188,7 +189,10 @@ class CellRuntime:
         self.seed = seed
         self.joint_state_every = joint_state_every
         self.theta_0 = np.asarray(config.problem.nominal.theta_0, dtype=float)
+        # the planner's empty return motion (t_start 0); None until it arrives: no bag is
+        # taken without it (lockstep: sim time waits for it)
         self.return_trajectory = return_trajectory
+        self.return_missing = False   # lockstep failure timeout: bags go to manual handling
         self.tau_limit = np.minimum(resolve_torque_limit(cell.plant.torque_limit, config),
                                     np.abs(np.asarray(config.robot.tau_per_volt))
                                     * cell.controller.u_max)
@@ -218,11 +222,20 @@ class CellRuntime:
                                     self.tau_limit)
 
     def _hold_schedule(self) -> ReferenceSchedule:
-        """A reference holding theta_0 at rest, empty (the return trajectory's end point)."""
-        ret = self.return_trajectory
-        held = Trajectory(ret.gamma_beta, ret.gamma_theta, self.now - ret.duration - 1.0,
-                          0.0, self.config)
+        """A reference holding theta_0 at rest, empty (where every return motion ends).
+
+        A constant B-spline path at theta_0 (beta = 1 1/s^2: 1 s long) that ended 1 s ago:
+        its end point is theta_0 with zero velocity and acceleration, the same point as the
+        end of the return motion.
+        """
+        k = self.config.problem.n_coefficients
+        held = Trajectory(np.ones(k), np.repeat(self.theta_0[:, None], k, axis=1),
+                          self.now - 2.0, 0.0, self.config)
         return _HoldSchedule(held, 0.0)
+
+    def set_return_trajectory(self, trajectory: Trajectory) -> None:
+        """The planner's return motion (checked by the caller; t_start is ignored)."""
+        self.return_trajectory = trajectory
 
     def _start_phase(self, schedule: ReferenceSchedule | None, t_until: float | None) -> None:
         self._flush_samples()
@@ -361,6 +374,9 @@ class CellRuntime:
             return self.freeze
         bag = self.bag
         if bag is None:
+            if self.return_trajectory is None and not self.return_missing \
+                    and (self.queue or self.expected_bags):
+                return "return reference"
             if self.hold_intake:
                 return "intake held: a node the bags need is not ready"
             if not self.queue and self.expected_bags and self.bags_taken < self.expected_bags:
@@ -400,6 +416,7 @@ class CellRuntime:
         bag = self.bag
         if bag is None:
             self.hold_intake = False
+            self.return_missing = self.return_trajectory is None
             return
         if bag.phase == "pickup" and bag.stage0 is None and not bag.stage0_rejection:
             bag.manual_reason = "no reference (lockstep failure timeout)"
@@ -485,11 +502,15 @@ class CellRuntime:
     # -- the sequence ------------------------------------------------------------------------------
     def _sequence(self, events: list[Event], reports: list[BagReport]) -> None:
         if self.bag is None:
-            if not self.queue or self.hold_intake:
+            if not self.queue or self.hold_intake or (self.return_trajectory is None
+                                                      and not self.return_missing):
                 return
             tag, mass = self.queue.popleft()
             self.bags_taken += 1
             self.bag = _Bag(tag, mass, self.now, number=self.bags_taken)
+            if self.return_trajectory is None:     # the arm could not come back empty
+                self.bag.manual_reason = "no return motion from the planner"
+                self.bag.manual_cause = ManualCause.NO_REFERENCE
             if self.sensors is not None and self.seed is not None:
                 self.sensors.rng = np.random.default_rng([int(self.seed), self.bags_taken])
             events.append(Event(AT_PICKUP, tag, self.now))

@@ -27,9 +27,7 @@ waits at the pick-up and gets a new dwell once it is back.
 from __future__ import annotations
 
 import dataclasses
-import json
 import math
-import os
 import time
 
 import numpy as np
@@ -57,6 +55,7 @@ from aostp_msgs.msg import (
     PlannerVerdict,
     SplineTrajectory,
 )
+from aostp_planner.trajectory import Trajectory
 from baggage_cell_sim.cell_runtime import (
     AT_PICKUP,
     PICKED,
@@ -66,60 +65,14 @@ from baggage_cell_sim.cell_runtime import (
     JointSample,
 )
 from baggage_cell_sim.cycle import load_cell_config
+from baggage_cell_sim.reference_check import ReferenceRejected, check_reference
 
-_RETURN_CACHE: dict[int, object] = {}
 PLANNER = "aostp_planner"
 RECORDER = "aostp_recorder"
 #: Nodes whose restart during a motion means no stage-1 correction can come, per scenario:
 #: the planner and the node whose input triggers stage 1 (the scenario table).
 STAGE1_NODES = {s.number: (PLANNER, f"aostp_{s.stage1_input_role}")
                 for s in SCENARIOS.values() if s.has_stage1}
-
-
-def return_trajectory(config):
-    """The empty return theta_f -> theta_0: deterministic optimum for 0 kg, solved once.
-
-    Cached in memory and on disk next to the compiled solver (``<cache>/<problem key>/
-    return_trajectory.json``); a cached file is used only if it passes verification again.
-    """
-    key = id(config)
-    if key in _RETURN_CACHE:
-        return _RETURN_CACHE[key]
-    from aostp_planner.codegen.cache import cache_dir
-    from aostp_planner.codegen.solver import cache_key
-    from aostp_planner.problem import AostpProblem
-    from aostp_planner.trajectory import Trajectory
-
-    path = cache_dir() / cache_key(AostpProblem(config)) / "return_trajectory.json"
-    traj = None
-    try:
-        data = json.loads(path.read_text())
-        traj = Trajectory(np.asarray(data["gamma_beta"]), np.asarray(data["gamma_theta"]),
-                          0.0, 0.0, config)
-        if not traj.verify((0.0, 0.0)).ok:
-            traj = None
-    except (OSError, ValueError, KeyError, TypeError):
-        traj = None
-    if traj is None:
-        from aostp_planner.solve import AostpSolver
-
-        solver = AostpSolver(config)
-        nominal = config.problem.nominal
-        sol = solver.solve(solver.stage0_input(config.mass_model(0.0), theta_f=nominal.theta_0,
-                                               theta_0=nominal.theta_f))
-        if not sol.verified:
-            raise RuntimeError(f"return trajectory solve failed: {sol.status}")
-        traj = sol.trajectory
-        try:
-            path.parent.mkdir(parents=True, exist_ok=True)
-            tmp = path.with_suffix(f".{os.getpid()}.tmp")
-            tmp.write_text(json.dumps({"gamma_beta": traj.gamma_beta.tolist(),
-                                       "gamma_theta": traj.gamma_theta.tolist()}))
-            tmp.replace(path)
-        except OSError:
-            pass
-    _RETURN_CACHE[key] = traj
-    return traj
 
 
 JOINT_STATE_LISTENERS = frozenset({"aostp_estimator", "aostp_recorder"})
@@ -158,7 +111,7 @@ class ControllerNode(Node):
                                  f"rate {rate:g} Hz, got {p['joint_state_rate_hz']!r}")
         t_start = p["sim_start_s"] if self.sim_time else time.time()
         self.runtime = CellRuntime(
-            cell=self.cell, config=self.config, return_trajectory=return_trajectory(self.config),
+            cell=self.cell, config=self.config, return_trajectory=None,
             scenario=self.scenario, t_start=t_start, seed=p["seed"], noise=p["noise"],
             joint_state_every=int(round(every)), grace_s=p["grace_s"], lockstep=self.lockstep,
             lockstep_delta_s=p["lockstep_delta_s"], expected_bags=self.bags,
@@ -190,6 +143,8 @@ class ControllerNode(Node):
         self.create_subscription(BaggageSourceMessage, topics.BSM, self._on_bsm, topics.bsm_qos())
         self.create_subscription(SplineTrajectory, topics.REFERENCE, self._on_reference,
                                  topics.reference_qos())
+        self.create_subscription(SplineTrajectory, topics.RETURN_REFERENCE,
+                                 self._on_return_reference, topics.return_reference_qos())
         self.create_subscription(PlannerVerdict, topics.PLANNER_VERDICT, self._on_verdict,
                                  topics.planner_verdict_qos())
         self.create_subscription(NodeReady, topics.NODE_READY, self._on_node_ready,
@@ -289,6 +244,23 @@ class ControllerNode(Node):
         if "rejected" in note or "late" in note:
             self._diagnose(DiagnosticStatus.WARN, note, msg.tag_number)
 
+    def _on_return_reference(self, msg: SplineTrajectory) -> None:
+        """The planner's empty return motion: checked like every reference (from the nominal
+        end point, 0 kg), then run after every drop; a rejected one is not used."""
+        nominal = self.config.problem.nominal
+        try:
+            checked = check_reference(msg, config=self.config, tag_number="",
+                                      stage=SplineTrajectory.STAGE_RETURN,
+                                      theta_start=np.asarray(nominal.theta_f, dtype=float))
+        except ReferenceRejected as exc:
+            text = f"return reference rejected: {exc}"
+            self.get_logger().error(text)
+            self._diagnose(DiagnosticStatus.ERROR, text, "")
+            return
+        traj = checked.trajectory
+        self.runtime.set_return_trajectory(
+            Trajectory(traj.gamma_beta, traj.gamma_theta, 0.0, 0.0, self.config))
+
     def _on_verdict(self, msg: PlannerVerdict) -> None:
         self.runtime.on_verdict(msg.tag_number, msg.stage, msg.verdict, msg.cause,
                                 msg.deadline_missed, msg.reason)
@@ -375,7 +347,7 @@ class ControllerNode(Node):
             self._publish_clock(force=True)     # every node sees the exact time of the wait
         rt = self.runtime
         since = self._wait[1]
-        if rt.awaits_planner:
+        if rt.awaits_planner or what == "return reference":
             ready = self.readiness.ready_since(PLANNER)
             since = max(since, ready) if ready is not None else since
             self._check_stage1_nodes()

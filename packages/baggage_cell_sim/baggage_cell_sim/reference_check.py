@@ -122,7 +122,7 @@ def check_reference(msg: Any, *, config: AostpConfig, tag_number: str, stage: in
     beta = _array(msg, "beta_coefficients", k)
     theta = np.stack([_array(msg, f"theta{i}_coefficients", k) for i in (1, 2, 3)])
     s_j = float(msg.start_path_parameter)
-    if not (math.isfinite(s_j) and 0.0 <= s_j < 1.0) or (stage == 0 and s_j != 0.0):
+    if not (math.isfinite(s_j) and 0.0 <= s_j < 1.0) or (stage != 1 and s_j != 0.0):
         raise ReferenceRejected(f"start_path_parameter {s_j!r} is not valid for stage {stage}")
     mean, std = float(msg.mass_mean_kg), float(msg.mass_stddev_kg)
     if not (math.isfinite(mean) and mean >= 0.0 and math.isfinite(std) and std >= 0.0):
