@@ -45,6 +45,8 @@ from collections import Counter
 from pathlib import Path
 from typing import Any
 
+from aostp_common.scenarios import SCENARIOS
+
 ROOT = Path(__file__).resolve().parent.parent
 BIN = Path(sys.executable).parent
 
@@ -62,17 +64,19 @@ def fault_schedule(rng: random.Random, scenario: int, bags: int, rate: float,
     for bag in range(1, bags + 1):
         if rng.random() >= rate:
             continue
+        spec = SCENARIOS[scenario]
         pool = [("checkin", k) for k in CHECKIN]
-        if scenario == 5:
+        if spec.needs_mass_estimate:
             pool += [("estimator", k) for k in ESTIMATOR]
-        if scenario in (6, 7):
+        if spec.needs_vision:
             pool += [("vision", k) for k in VISION]
         role, kind = rng.choice(pool)
         if kind == "duplicate" and bag == 1:
             kind = "malformed"
         items.append(f"{role}:{bag}:{kind}")
     # kills: not on the last bags (the restarted node must be seen working again)
-    for role in ("planner", "estimator") if scenario == 5 else ("planner",):
+    roles = ("planner", "estimator") if SCENARIOS[scenario].needs_mass_estimate else ("planner",)
+    for role in roles:
         if bags >= 6 and rng.random() < kill_rate:
             items.append(f"kill:{rng.randint(2, bags - 3)}:{role}")
     return ",".join(items)

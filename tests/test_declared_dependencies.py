@@ -166,6 +166,18 @@ class _ImportVisitor(ast.NodeVisitor):
         if node.level == 0 and node.module:
             self._add(node.module, node)
 
+    def visit_Call(self, node: ast.Call) -> None:
+        """``require("toppra", ...)`` (aostp_bench/optional.py) imports its first argument,
+        guarded: a missing library is one clear error."""
+        func = node.func
+        name = func.id if isinstance(func, ast.Name) else getattr(func, "attr", None)
+        if name == "require" and node.args and isinstance(node.args[0], ast.Constant) \
+                and isinstance(node.args[0].value, str):
+            self.guarded += 1
+            self._add(node.args[0].value, node)
+            self.guarded -= 1
+        self.generic_visit(node)
+
     def _in_function(self, node: ast.AST) -> None:
         self.lazy += 1
         self.generic_visit(node)

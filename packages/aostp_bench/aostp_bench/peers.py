@@ -28,6 +28,7 @@ from typing import Any
 
 import numpy as np
 
+from aostp_bench.optional import require
 from aostp_common.config_schema import cell_constants
 from aostp_planner.config import AostpConfig, default_config
 from aostp_planner.model.dynamics import inverse_dynamics, motor_voltage, torque_split
@@ -85,11 +86,7 @@ class SampledReference:
 
 # -- TOPP-RA ---------------------------------------------------------------------------------
 def _toppra():
-    try:
-        import toppra as ta
-    except ImportError as exc:
-        raise ModuleNotFoundError("the TOPP-RA peer needs toppra, which is not installed: "
-                                  "pip install 'aostp_bench[peers]'", name="toppra") from exc
+    ta = require("toppra", "the TOPP-RA peer", "peers")
 
     ta.setup_logging("WARNING")
     return ta
@@ -170,11 +167,7 @@ def toppra_reference(name: str, path: Any, config: AostpConfig, mass: float = NO
 def ruckig_reference(name: str, config: AostpConfig, a_max: Sequence[float],
                      j_max: Sequence[float], theta_0=None, theta_f=None) -> SampledReference:
     """Ruckig from rest to rest with the config's velocity limits and the given a/j limits."""
-    try:
-        import ruckig
-    except ImportError as exc:
-        raise ModuleNotFoundError("the Ruckig peer needs ruckig, which is not installed: "
-                                  "pip install 'aostp_bench[peers]'", name="ruckig") from exc
+    ruckig = require("ruckig", "the Ruckig peer", "peers")
 
     nominal = config.problem.nominal
     inp = ruckig.InputParameter(3)

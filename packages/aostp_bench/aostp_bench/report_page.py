@@ -9,14 +9,12 @@ import math
 from pathlib import Path
 from typing import Any
 
+from aostp_bench.optional import require
+
 
 def pyplot():
     """matplotlib.pyplot on the Agg backend with the report's font sizes."""
-    try:
-        import matplotlib
-    except ImportError as exc:
-        raise ModuleNotFoundError("the report's plots need matplotlib, which is not installed: "
-                                  "pip install 'aostp_bench[report]'", name="matplotlib") from exc
+    matplotlib = require("matplotlib", "the report's plots", "report")
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt

@@ -31,6 +31,7 @@ from typing import Any
 import numpy as np
 
 from aostp_bench import peers as P
+from aostp_bench.optional import require
 from aostp_bench.stats import fmt, summarize, timed
 from aostp_common.config_schema import cell_constants
 from aostp_common.scenarios import database_scenarios
@@ -595,11 +596,7 @@ def _cell_cmd(scenario: int, bags: int, json_out: Path, sim_time: bool, have_db:
 
 
 def bench_cell(ctx: dict[str, Any], s: Settings) -> dict[str, Any]:
-    try:
-        import psutil
-    except ImportError as exc:
-        raise ModuleNotFoundError("the cell benchmark needs psutil, which is not installed: "
-                                  "pip install 'aostp_bench[monitor]'", name="psutil") from exc
+    psutil = require("psutil", "the cell benchmark", "monitor")
 
     from aostp_planner.database.storage import default_path
 

@@ -189,14 +189,17 @@ _TABLE = (
 SCENARIOS: dict[int, Scenario] = {s.number: s for s in _TABLE}
 """Scenario number -> :class:`Scenario`, 1..7."""
 
+SCENARIO_RANGE: tuple[int, int] = (min(SCENARIOS), max(SCENARIOS))
+"""The first and last scenario number (node parameter ranges, CLI choices)."""
+SCENARIO_TEXT = f"{SCENARIO_RANGE[0]}..{SCENARIO_RANGE[1]}"
+
 
 def scenario(number: int) -> Scenario:
     """The :class:`Scenario` of a number; ValueError names the valid ones."""
     try:
         return SCENARIOS[number]
     except (KeyError, TypeError):
-        raise ValueError(f"scenario must be one of {min(SCENARIOS)}..{max(SCENARIOS)}, got "
-                         f"{number!r}") from None
+        raise ValueError(f"scenario must be one of {SCENARIO_TEXT}, got {number!r}") from None
 
 
 def database_scenarios() -> tuple[int, ...]:

@@ -15,10 +15,11 @@ from aostp_common import topics
 from aostp_common.stamps import s_to_ns, s_to_stamp, stamp_to_s
 from aostp_planner.config import AostpConfig, default_config
 from aostp_planner.inputs import BsmInput, MassEstimateInput
+from aostp_planner.mass_model import MassModel
 from aostp_planner.outcomes import PlanOutcome
 from aostp_planner.request_checks import PlanRequest
 from aostp_planner.return_motion import ReturnPlan
-from aostp_planner.trajectory import Trajectory
+from aostp_planner.trajectory import Trajectory, Verification
 
 
 # -- trajectories --------------------------------------------------------------------------------
@@ -61,55 +62,57 @@ def msg_to_trajectory(msg: Any, config: AostpConfig | None = None,
     return traj
 
 
-def outcome_to_msg(out: PlanOutcome, start_time_s: float, scenario: int, trajectory_id: int):
-    """The SplineTrajectory of a verified outcome."""
-    from aostp_msgs.msg import MassDistribution, SplineTrajectory
+def _reference_msg(traj: Trajectory, start_time_s: float, *, tag: str, trajectory_id: int,
+                   stage: int, scenario: int, mass: MassModel, method: int, verified: bool,
+                   verification: Verification, objective: float, energy: float):
+    """A SplineTrajectory with every field: spline, identity, planned mass and figures."""
+    from aostp_msgs.msg import MassDistribution
 
-    sol = out.solution
-    assert sol is not None
-    msg = trajectory_to_msg(sol.trajectory, start_time_s)
-    msg.tag_number = out.tag
+    msg = trajectory_to_msg(traj, start_time_s)
+    msg.tag_number = tag
     msg.trajectory_id = trajectory_id
-    msg.stage = SplineTrajectory.STAGE_1 if out.stage == 1 else SplineTrajectory.STAGE_0
+    msg.stage = stage
     msg.scenario = scenario
-    mass = sol.input.mass
     msg.mass_mean_kg = float(mass.mean)
     msg.mass_stddev_kg = float(mass.sigma)
     msg.distribution = (MassDistribution.UNIFORM if mass.distribution == "uniform"
                         else MassDistribution.NORMAL)
-    msg.method = int(getattr(SplineTrajectory, out.method))
-    v = sol.verification
-    msg.verified = bool(sol.verified and out.verified)
-    msg.max_violation = float(v.max_violation)
-    msg.peak_torque_ratio = float(v.peak_torque_ratio)
-    msg.objective = float(sol.objective)
-    msg.energy = float(sol.energy)
-    msg.check_points = int(v.check_points)
+    msg.method = method
+    msg.verified = verified
+    msg.max_violation = float(verification.max_violation)
+    msg.peak_torque_ratio = float(verification.peak_torque_ratio)
+    msg.objective = float(objective)
+    msg.energy = float(energy)
+    msg.check_points = int(verification.check_points)
     return msg
+
+
+def outcome_to_msg(out: PlanOutcome, start_time_s: float, scenario: int, trajectory_id: int):
+    """The SplineTrajectory of a verified outcome."""
+    from aostp_msgs.msg import SplineTrajectory
+
+    sol = out.solution
+    assert sol is not None
+    return _reference_msg(
+        sol.trajectory, start_time_s, tag=out.tag, trajectory_id=trajectory_id,
+        stage=SplineTrajectory.STAGE_1 if out.stage == 1 else SplineTrajectory.STAGE_0,
+        scenario=scenario, mass=sol.input.mass, method=int(getattr(SplineTrajectory, out.method)),
+        verified=bool(sol.verified and out.verified), verification=sol.verification,
+        objective=sol.objective, energy=sol.energy)
 
 
 def return_reference_msg(plan: ReturnPlan, scenario: int, trajectory_id: int):
     """The SplineTrajectory of the empty return motion (stage STAGE_RETURN, no tag, 0 kg,
     start_time 0: the controller starts it at the end of each drop dwell)."""
-    from aostp_msgs.msg import MassDistribution, SplineTrajectory
+    from aostp_msgs.msg import SplineTrajectory
 
-    msg = trajectory_to_msg(plan.trajectory, 0.0)
-    msg.tag_number = ""
-    msg.trajectory_id = trajectory_id
-    msg.stage = SplineTrajectory.STAGE_RETURN
-    msg.scenario = scenario
-    msg.mass_mean_kg = 0.0
-    msg.mass_stddev_kg = 0.0
-    msg.distribution = MassDistribution.NORMAL
-    msg.method = SplineTrajectory.CACHED_SOLVE if plan.cached else SplineTrajectory.SOLVE
-    v = plan.verification
-    msg.verified = bool(v.ok)
-    msg.max_violation = float(v.max_violation)
-    msg.peak_torque_ratio = float(v.peak_torque_ratio)
-    msg.objective = float(plan.objective)
-    msg.energy = float(plan.energy)
-    msg.check_points = int(v.check_points)
-    return msg
+    return _reference_msg(
+        plan.trajectory, 0.0, tag="", trajectory_id=trajectory_id,
+        stage=SplineTrajectory.STAGE_RETURN, scenario=scenario,
+        mass=MassModel(0.0, 0.0, "normal", 1.0),   # the empty arm; sigma 0: alpha is moot
+        method=SplineTrajectory.CACHED_SOLVE if plan.cached else SplineTrajectory.SOLVE,
+        verified=bool(plan.verification.ok), verification=plan.verification,
+        objective=plan.objective, energy=plan.energy)
 
 
 def joint_trajectory_msg(traj: Trajectory, start_time_s: float, mass_kg: float,

@@ -9,9 +9,10 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any, NamedTuple
 
+from aostp_common.config_schema import cell_constants
 from aostp_common.verdicts import Cause
 
 
@@ -19,7 +20,8 @@ from aostp_common.verdicts import Cause
 class ServiceLimits:
     """Input acceptance limits [kg]; outside them an input is refused with a reason."""
 
-    max_mass_kg: float = 15.0            # the cell's payload limit (heavier: manual handling)
+    # the cell's payload limit (heavier: manual handling), cell_constants.yaml max_mass_kg
+    max_mass_kg: float = field(default_factory=lambda: cell_constants().max_mass_kg)
     max_flight_sigma_kg: float = 5.0     # flight statistics / robust planning
     max_standard_error_kg: float = 0.5   # a mass estimate with a larger standard error is useless
     min_standard_error_kg: float = 0.02  # estimates are planned with at least this sigma

@@ -13,7 +13,8 @@ from collections.abc import Callable
 from dataclasses import dataclass, fields
 from typing import Any
 
-from aostp_common.scenarios import SCENARIOS
+from aostp_common.config_schema import cell_constants
+from aostp_common.scenarios import SCENARIO_TEXT, SCENARIOS
 from aostp_planner.config import AostpConfig
 from aostp_planner.inputs import ServiceLimits
 
@@ -61,10 +62,12 @@ class Parameter:
 
 
 PARAMETERS: tuple[Parameter, ...] = (
-    Parameter("scenario", 5, "scenario 1..7", lambda v: v in tuple(SCENARIOS), "an integer 1..7"),
-    Parameter("pickup_dwell_s", 1.25, "pick-up dwell (strapping) [s], as baggage_cell_sim "
-              "cell.yaml", _number_in(0.0, 60.0), "a number in [0, 60] s"),
-    Parameter("t_1", 0.2, "stage-1 correction time after t_0 [s]",
+    Parameter("scenario", 5, f"scenario {SCENARIO_TEXT}", lambda v: v in tuple(SCENARIOS),
+              f"an integer {SCENARIO_TEXT}"),
+    Parameter("pickup_dwell_s", cell_constants().pickup_dwell_s, "pick-up dwell (strapping) "
+              "[s], default cell_constants.yaml", _number_in(0.0, 60.0), "a number in [0, 60] s"),
+    Parameter("t_1", cell_constants().t_1_s, "stage-1 correction time after t_0 [s], default "
+              "cell_constants.yaml",
               lambda v: _finite(v) and 0.0 < v < 1.0, "a number in (0, 1) s"),
     Parameter("require_databases", True, "refuse to start if the scenario's database is missing"),
     Parameter("database_dir", "", "folder of the databases (empty: the package's default)"),

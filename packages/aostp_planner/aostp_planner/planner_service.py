@@ -58,7 +58,7 @@ from collections.abc import Mapping
 from dataclasses import replace
 from typing import Any
 
-from aostp_common.scenarios import SCENARIOS
+from aostp_common.scenarios import SCENARIO_TEXT, SCENARIOS
 from aostp_common.verdicts import Cause
 from aostp_planner.config import AostpConfig, default_config
 from aostp_planner.errors import AostpError, InputError
@@ -120,7 +120,7 @@ class PlannerService:
                  limits: ServiceLimits | None = None, solver: AostpSolver | None = None,
                  grids: dict[int, Any] | None = None) -> None:
         if scenario not in tuple(SCENARIOS):
-            raise InputError(f"scenario must be one of 1..7, got {scenario!r}")
+            raise InputError(f"scenario must be one of {SCENARIO_TEXT}, got {scenario!r}")
         self._bsms_processed = 0
         self.config = config or default_config()
         self.scenario = scenario

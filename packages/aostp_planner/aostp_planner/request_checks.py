@@ -12,7 +12,7 @@ from typing import Any
 
 import numpy as np
 
-from aostp_common.scenarios import SCENARIOS
+from aostp_common.scenarios import SCENARIO_TEXT, SCENARIOS
 from aostp_planner.config import AostpConfig
 from aostp_planner.errors import InputError
 from aostp_planner.inputs import LookupQuery, ServiceLimits, finite, vec3
@@ -66,7 +66,7 @@ class CheckedRequest:
 
 def check_scenario(req: PlanRequest) -> str:
     return "" if req.scenario in tuple(SCENARIOS) else \
-        f"scenario must be 1..7, got {req.scenario}"
+        f"scenario must be {SCENARIO_TEXT}, got {req.scenario}"
 
 
 def check_stage(req: PlanRequest) -> str:

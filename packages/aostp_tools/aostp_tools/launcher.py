@@ -79,7 +79,7 @@ from importlib.metadata import entry_points
 from pathlib import Path
 from typing import Any
 
-from aostp_common.scenarios import SCENARIOS
+from aostp_common.scenarios import SCENARIO_TEXT, SCENARIOS
 from aostp_common.stamps import stamp_to_s
 from aostp_common.verdicts import (
     LATE_MANUAL_CAUSES,
@@ -497,7 +497,7 @@ class CellLauncher:
 
     def __init__(self, options: Options) -> None:
         if options.scenario not in tuple(SCENARIOS):
-            raise LaunchError(f"--scenario must be 1..7, got {options.scenario}")
+            raise LaunchError(f"--scenario must be {SCENARIO_TEXT}, got {options.scenario}")
         if options.seed is not None and not 0 <= options.seed < 2**31:
             raise LaunchError(f"--seed must lie in [0, 2^31), got {options.seed}")
         if options.bags < 1:

@@ -37,6 +37,7 @@ from aostp_common.bsm import encode_bsm, parse_bsm_stream
 from aostp_common.diagnostics import DiagnosticsPublisher
 from aostp_common.node_params import ParameterError, declare, declare_faults, run_node
 from aostp_common.readiness import ReadinessAnnouncer
+from aostp_common.scenarios import SCENARIO_RANGE, SCENARIO_TEXT
 from aostp_msgs.msg import BaggageSourceMessage, BagTruth
 from baggage_cell_sim.flights import (
     FLIGHT_PATTERN,
@@ -61,7 +62,8 @@ class CheckinNode(Node):
         super().__init__("aostp_checkin", **kwargs)
         cfg = default_checkin_config()
         home = cfg.default_flight       # defaults of flight and category: checkin.yaml
-        self.scenario = declare(self, "scenario", 5, "scenario 1..7", int_range=(1, 7))
+        self.scenario = declare(self, "scenario", 5, f"scenario {SCENARIO_TEXT}",
+                                int_range=SCENARIO_RANGE)
         n_bags = declare(self, "bags", 20, "bags of the generated flight", int_range=(0, 999_999))
         seed = declare(self, "seed", 0, "seed of the mass draws", int_range=(0, 2**31 - 1))
         flight = declare(self, "flight", home.flight,

@@ -43,7 +43,7 @@ from aostp_common.config_schema import ConfigError
 from aostp_common.diagnostics import DiagnosticsPublisher
 from aostp_common.node_params import ParameterError, declare, run_node
 from aostp_common.readiness import ReadinessTracker
-from aostp_common.scenarios import SCENARIOS
+from aostp_common.scenarios import SCENARIO_RANGE, SCENARIO_TEXT, SCENARIOS
 from aostp_common.stamps import s_to_stamp
 from aostp_common.verdicts import Stage1Outcome
 from aostp_msgs.msg import (
@@ -161,7 +161,7 @@ class ControllerNode(Node):
         p: dict = {}
         d = lambda name, default, text, **kw: p.__setitem__(  # noqa: E731
             name, declare(self, name, default, text, **kw))
-        d("scenario", 5, "scenario 1..7", int_range=(1, 7))
+        d("scenario", 5, f"scenario {SCENARIO_TEXT}", int_range=SCENARIO_RANGE)
         d("bags", 0, "stop after this many bags (0 = run on)", int_range=(0, 1_000_000))
         d("seed", 0, "seed of the sensor noise", int_range=(0, 2**31 - 1))
         d("sim_time", True, "true: own /clock and step as fast as possible; false: wall clock")

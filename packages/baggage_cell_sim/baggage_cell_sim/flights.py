@@ -17,12 +17,13 @@ import numpy as np
 
 from aostp_common.bsm import encode_bsm
 from aostp_common.config_schema import POSITIVE, CellConstants, load, setting
+from aostp_common.scenarios import SCENARIOS as SCENARIO_TABLE
 
 CHECKIN_CONFIG = Path(__file__).resolve().parent / "config" / "checkin.yaml"
 """The version-controlled check-in configuration."""
 
-SCENARIOS = range(1, 8)
-"""The dissertation's scenarios 1..7."""
+SCENARIOS = tuple(SCENARIO_TABLE)
+"""The scenario numbers of the scenario table (aostp_common/scenarios.py)."""
 
 MIN_REPORTED_WEIGHT_KG = 0.1
 """Smallest weight a BSM reports, kg: a BSM weight of 0 is rejected as absurd."""

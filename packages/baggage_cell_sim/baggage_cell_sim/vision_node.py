@@ -36,7 +36,7 @@ from aostp_common import topics
 from aostp_common.diagnostics import DiagnosticsPublisher
 from aostp_common.node_params import ParameterError, declare, declare_faults, run_node
 from aostp_common.readiness import ReadinessAnnouncer, unmatched_inputs
-from aostp_common.scenarios import SCENARIOS, VisionCorrection
+from aostp_common.scenarios import SCENARIO_RANGE, SCENARIO_TEXT, SCENARIOS, VisionCorrection
 from aostp_common.stamps import s_to_stamp, stamp_to_s
 from aostp_msgs.msg import BagEvent, EndPositionCorrection
 from baggage_cell_sim.vision import FAULTS, VisionModel, load_perturbations
@@ -54,8 +54,9 @@ class VisionNode(Node):
         from aostp_planner.config import default_config
 
         config = default_config()
-        self.scenario = declare(self, "scenario", 7, "scenario 1..7 (corrections in 6, 7)",
-                                int_range=(1, 7))
+        self.scenario = declare(self, "scenario", 7, f"scenario {SCENARIO_TEXT} (corrections "
+                                "where the scenario table has vision)",
+                                int_range=SCENARIO_RANGE)
         box = declare(self, "box_rad", [0.005, 0.005, 0.005],
                       "half-widths of the perturbation box per joint, rad")
         seed = declare(self, "seed", 0, "seed of the perturbation draws", int_range=(0, 2**31 - 1))

@@ -9,6 +9,7 @@ import time
 from pathlib import Path
 from typing import Any
 
+from aostp_common.scenarios import database_scenarios
 from aostp_planner.errors import InputError
 
 
@@ -19,7 +20,7 @@ def register(subparsers: Any) -> None:
     sub = db.add_subparsers(title="db commands", metavar="DBCOMMAND")
 
     build = sub.add_parser("build", help="build a scenario database on Dask")
-    build.add_argument("--scenario", type=int, required=True, choices=(2, 4, 5, 6, 7))
+    build.add_argument("--scenario", type=int, required=True, choices=database_scenarios())
     build.add_argument("--workers", type=int, default=None,
                        help="LocalCluster worker processes (default: one per core)")
     build.add_argument("--scheduler", default=None,
@@ -34,7 +35,7 @@ def register(subparsers: Any) -> None:
     for name, helptext in (("info", "show a database's manifest and counts"),
                            ("check", "validate a database against the current problem")):
         p = sub.add_parser(name, help=helptext)
-        p.add_argument("--scenario", type=int, required=True, choices=(2, 4, 5, 6, 7))
+        p.add_argument("--scenario", type=int, required=True, choices=database_scenarios())
         p.add_argument("--path", type=Path, default=None)
         p.add_argument("--json", action="store_true")
         p.set_defaults(func=run_info if name == "info" else run_check)

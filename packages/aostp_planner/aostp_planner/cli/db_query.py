@@ -10,13 +10,14 @@ from typing import Any
 
 import numpy as np
 
+from aostp_common.scenarios import database_scenarios
 from aostp_planner.cli.args import finite_float as _finite
 from aostp_planner.errors import InputError
 
 
 def register_query(sub: Any) -> None:
     look = sub.add_parser("lookup", help="answer one query from a database (JSON)")
-    look.add_argument("--scenario", type=int, required=True, choices=(2, 4, 5, 6, 7))
+    look.add_argument("--scenario", type=int, required=True, choices=database_scenarios())
     look.add_argument("--mass", type=_finite)
     look.add_argument("--mean", type=_finite)
     look.add_argument("--sigma", type=_finite)
@@ -32,7 +33,7 @@ def register_query(sub: Any) -> None:
     look.set_defaults(func=run_lookup)
 
     jumps = sub.add_parser("jumps", help="jump heights (Tables 9.1-9.5) and off-grid error")
-    jumps.add_argument("--scenario", type=int, required=True, choices=(2, 4, 5, 6, 7))
+    jumps.add_argument("--scenario", type=int, required=True, choices=database_scenarios())
     jumps.add_argument("--offgrid", type=int, default=20, help="random off-grid points")
     jumps.add_argument("--seed", type=int, default=0)
     jumps.add_argument("--inside-limit", type=int, default=None,
