@@ -75,6 +75,9 @@ STAGE1_NODES = {s.number: (PLANNER, f"aostp_{s.stage1_input_role}")
                 for s in SCENARIOS.values() if s.has_stage1}
 
 
+CLOCK_REPEAT_S = 0.2
+"""Lockstep: while sim time stands still, /clock is re-sent every this much wall time, s."""
+
 JOINT_STATE_LISTENERS = frozenset({"aostp_estimator", "aostp_recorder"})
 """Awaited nodes that also need /r3/joint_states from the first bag on (the estimator)."""
 
@@ -96,6 +99,7 @@ class ControllerNode(Node):
         self.clock_period_s = p["clock_period_s"]
         self.real_time_stage1 = p["real_time_stage1"] and not self.lockstep
         self._last_clock = -math.inf
+        self._last_clock_wall = -math.inf   # wall time of the last /clock sent while waiting
         self.lockstep_timeout_s = p["lockstep_timeout_s"]
         self.resend_period_s = p["resend_period_s"]
         self.startup_timeout_s = p["startup_timeout_s"]
@@ -345,6 +349,12 @@ class ControllerNode(Node):
         if self._wait is None or self._wait[0] != what:
             self._wait = (what, now)
             self._publish_clock(force=True)     # every node sees the exact time of the wait
+            self._last_clock_wall = now
+        elif now - self._last_clock_wall >= CLOCK_REPEAT_S:
+            # rclpy's /clock subscription is best effort, depth 1: a node that lost the one
+            # message of the wait (a loaded machine) would never see the time it must act at
+            self._publish_clock(force=True)
+            self._last_clock_wall = now
         rt = self.runtime
         since = self._wait[1]
         if rt.awaits_planner or what == "return reference":
