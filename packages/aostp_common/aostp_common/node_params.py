@@ -73,22 +73,35 @@ class StopRequest:
 
 SHUTDOWN_WATCHDOG_S = 6.0
 """A node still shutting down after this long (wall s) dumps its threads' stacks to stderr
-(its log) and exits with code 1: a hang is reported with where it hung, before the launcher's
-SIGKILL (its SIGINT grace is 8 s) would leave no trace."""
+(its log); one second later the kernel ends it with SIGALRM (:data:`TEARDOWN_HUNG_SIGNAL`).
+A hang is reported with where it hung, before the launcher's SIGKILL (its SIGINT grace is
+8 s) would leave no trace."""
+
+TEARDOWN_HUNG_SIGNAL = signal.SIGALRM
+"""The signal that ends a node whose shutdown hung (exit status -SIGALRM): the node had
+stopped working and said STOPPING; the middleware's teardown (a DDS entity deletion) did not
+return. The launcher counts it as a teardown hang, not as a node that died."""
 
 
 def arm_shutdown_watchdog(seconds: float = SHUTDOWN_WATCHDOG_S) -> None:
-    """Start the shutdown watchdog (faulthandler's C thread: it works while Python is stuck
-    in a native call that holds the GIL)."""
+    """Start the shutdown watchdog: faulthandler's C thread dumps the stacks after
+    ``seconds`` (it works while Python is stuck in a native call that holds the GIL) and the
+    kernel's alarm ends the process a second later (default action of SIGALRM: no Python
+    code has to run)."""
     import faulthandler
     import io
 
     try:
-        faulthandler.dump_traceback_later(seconds, exit=True, file=sys.stderr)
+        faulthandler.dump_traceback_later(seconds, exit=False, file=sys.stderr)
     except (io.UnsupportedOperation, ValueError, AttributeError):
         # stderr without a file descriptor (a node run in-process under pytest's capture):
         # the process is the test runner's; no watchdog there
-        pass
+        return
+    try:
+        signal.signal(TEARDOWN_HUNG_SIGNAL, signal.SIG_DFL)
+    except ValueError:      # not the main thread (a test's node): the stack dump only
+        return
+    signal.alarm(int(seconds) + 1)
 
 
 def disarm_shutdown_watchdog() -> None:
@@ -96,6 +109,7 @@ def disarm_shutdown_watchdog() -> None:
     import faulthandler
 
     faulthandler.cancel_dump_traceback_later()
+    signal.alarm(0)
 
 
 def run_node(name: str, factory: Callable[[], Any], done: Callable[[Any], bool] | None = None,

@@ -79,6 +79,7 @@ from importlib.metadata import entry_points
 from pathlib import Path
 from typing import Any
 
+from aostp_common.node_params import TEARDOWN_HUNG_SIGNAL
 from aostp_common.scenarios import SCENARIO_TEXT, SCENARIOS
 from aostp_common.stamps import stamp_to_s
 from aostp_common.verdicts import (
@@ -512,6 +513,7 @@ class CellLauncher:
         self.monitor = Monitor()
         self.summary: dict[str, Any] = {}
         self.died: list[str] = []
+        self.teardown_hangs: list[str] = []   # roles ended by their shutdown watchdog
         self.log_dir = Path(tempfile.mkdtemp(prefix="aostp_cell_logs_"))
         self.node_faults, self.kills = parse_faults(options.faults)
         self.faults_injected: Counter[str] = Counter()
@@ -709,11 +711,22 @@ class CellLauncher:
             c.rss_series_mb.append(round(rss, 2))
 
     def _check_shutdown_codes(self) -> None:
-        """After the stop: a node that crashed on the way out (not 0 / SIGINT / SIGTERM)."""
+        """After the stop: a node that crashed on the way out (not 0 / SIGINT / SIGTERM).
+
+        A node ended by its shutdown watchdog (-TEARDOWN_HUNG_SIGNAL, aostp_common
+        node_params) had finished its work and said STOPPING; only the middleware's teardown
+        hung. It is counted in ``teardown_hangs`` and does not fail the run - except the
+        recorder, whose bag may then be incomplete."""
         for c in self.children:
             rc = c.proc.returncode
             if c.role in self.died or c.killed or rc in (0, -signal.SIGINT, -signal.SIGTERM,
                                                          130, 143):
+                continue
+            if rc == -TEARDOWN_HUNG_SIGNAL and c.role != "recorder":
+                self.teardown_hangs.append(c.role)
+                print(f"cell: warning: node {c.role}: its middleware teardown hung at "
+                      f"shutdown (stacks in its log): {self._tail(c)}",
+                      file=sys.stderr, flush=True)
                 continue
             self.died.append(c.role)
             print(f"cell: node {c.role} ended with code {rc} on shutdown: {self._tail(c)}",
@@ -889,7 +902,8 @@ class CellLauncher:
             "enforce_wall_deadlines": self.o.enforce_wall_deadlines,
             "seed": self.o.seed, "ros_domain_id": self.domain,
             "exit_code": code, "failure": reason, "lost_bags": lost,
-            "nodes_died": list(self.died), "wall_time_s": wall_s,
+            "nodes_died": list(self.died), "teardown_hangs": list(self.teardown_hangs),
+            "wall_time_s": wall_s,
             "cell_time_s": span,
             "bags_moved": len(moved),
             "bags_per_hour": bags_per_hour(len(moved), span),
@@ -1011,6 +1025,7 @@ def summary_lines(s: dict[str, Any]) -> list[str]:
         ("anomalies", str(len(s["anomalies"]))),
         ("lost bags", ", ".join(s["lost_bags"]) or "0"),
         ("nodes died", ", ".join(s["nodes_died"]) or "0"),
+        ("teardown hangs at shutdown", ", ".join(s.get("teardown_hangs", [])) or "0"),
         ("wall time", fmt(s["wall_time_s"], " s", 1)),
     ]
     width = max(len(k) for k, _ in rows)
