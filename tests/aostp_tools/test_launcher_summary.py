@@ -17,17 +17,21 @@ import pytest
 from aostp_common.verdicts import Cause, ManualCause, Method, Stage1Outcome, Verdict
 from aostp_msgs.msg import BagEvent, BaggageSourceMessage, CycleReport, PlannerVerdict
 from aostp_tools import cli_cell
-from aostp_tools.launcher import (
-    NODE_NAMES,
-    CellLauncher,
+from aostp_tools.cell_monitor import (
     Monitor,
-    Options,
     _clean,
-    fault_barriers,
     judge_run,
     live_line,
-    parse_faults,
     summary_lines,
+)
+from aostp_tools.faults import (
+    NODE_NAMES,
+    fault_barriers,
+    parse_faults,
+)
+from aostp_tools.launcher import (
+    CellLauncher,
+    Options,
 )
 
 TAGS = ("0550000001", "0550000002", "0550000003")
@@ -328,7 +332,7 @@ def test_bsms_planned_is_the_typed_status_field() -> None:
 
 def test_the_launchers_message_constants_equal_the_messages() -> None:
     from aostp_msgs.msg import SplineTrajectory
-    from aostp_tools import launcher
+    from aostp_tools import cell_monitor as launcher
 
     assert (launcher.AT_PICKUP, launcher.PICKED, launcher.MANUAL_HANDLING) == (
         BagEvent.AT_PICKUP, BagEvent.PICKED, BagEvent.MANUAL_HANDLING)

@@ -9,7 +9,8 @@ import pytest
 
 from aostp_common.node_params import ParameterError, parse_fault_schedule
 from aostp_planner.planner_service import PlannerService
-from aostp_tools.launcher import LaunchError, parse_faults
+from aostp_tools.errors import LaunchError
+from aostp_tools.faults import parse_faults
 
 TAG = "0220009001"
 

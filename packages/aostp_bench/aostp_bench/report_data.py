@@ -19,7 +19,7 @@ from aostp_common.verdicts import (
     Stage1Outcome,
     method_name,
 )
-from aostp_tools.launcher import UNKNOWN_CAUSE, outcome_flags
+from aostp_tools.cell_monitor import UNKNOWN_CAUSE, outcome_flags
 
 STAGE_NAMES = {0: "stage 0", 1: "stage 1", 2: "return"}
 TOPICS = ("/r3/joint_states", "/planner/reference", "/cell/cycle_report", "/estimator/mass",

@@ -36,7 +36,7 @@ from aostp_bench.stats import fmt, summarize, timed
 from aostp_common.config_schema import cell_constants
 from aostp_common.scenarios import database_scenarios
 from aostp_common.verdicts import Cause, Verdict, method_name
-from aostp_tools.launcher import enum_name
+from aostp_tools.cell_monitor import enum_name
 
 DATABASE_SCENARIOS = database_scenarios()
 

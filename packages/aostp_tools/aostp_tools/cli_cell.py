@@ -62,7 +62,8 @@ def register(subparsers: Any) -> None:
 
 def run(args: argparse.Namespace) -> int:
     from aostp_planner.cli.main import UsageError
-    from aostp_tools.launcher import CellLauncher, LaunchError, Options
+    from aostp_tools.errors import LaunchError
+    from aostp_tools.launcher import CellLauncher, Options
 
     if args.bags < 1:
         raise UsageError(f"--bags must be >= 1, got {args.bags}")
