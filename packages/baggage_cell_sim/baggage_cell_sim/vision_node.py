@@ -115,6 +115,9 @@ class VisionNode(Node):
         elif all(p[1] != tag for p in self.pending):   # one still pending is ignored
             t0 = stamp_to_s(msg.stamp)
             self.pending.append((t0 + self.offset_s, tag))
+            # the clock may already be past the due time (lockstep: it then stands still at
+            # t_1 - delta and the sim-time timer would not fire again): publish now
+            self._on_timer()
 
     def _on_timer(self) -> None:
         if not self.pending:
