@@ -173,3 +173,35 @@ def test_scenario_6_resent_picked_pending_ignored_published_repeated(make_node, 
         assert np.allclose(got[2].joint_target, second, rtol=0.0, atol=1e-12)
     finally:
         node.destroy_node()
+
+
+def test_scenario_6_correction_when_the_clock_already_stands_past_its_due_time(
+        make_node, ros_context, ros_executor):
+    """Lockstep: the clock may stand still at t_1 - delta before the node handles PICKED; the
+    sim-time timer then never fires again, so the correction must go out at once, stamped
+    with its due time t_0 + offset."""
+    from rosgraph_msgs.msg import Clock
+
+    from aostp_common.stamps import s_to_stamp, stamp_to_s
+    from aostp_msgs.msg import BagEvent
+
+    node, got, _ = _setup(make_node, ros_context, ros_executor, scenario=6, offset_s=0.1,
+                          use_sim_time=True)
+    try:
+        probe = make_node("vision_clock_probe")
+        clock = probe.create_publisher(Clock, topics.CLOCK, topics.clock_qos())
+        events = probe.create_publisher(BagEvent, topics.BAG_EVENT, topics.bag_event_qos())
+        assert spin_until(ros_executor, lambda: clock.get_subscription_count() > 0
+                          and events.get_subscription_count() > 0, 5.0)
+        clock.publish(Clock(clock=s_to_stamp(100.184)))          # stands still from here on
+        assert spin_until(ros_executor,
+                          lambda: node.get_clock().now().nanoseconds >= 100_184_000_000, 5.0)
+        ros_executor.spin_once(timeout_sec=0.1)                   # the timer saw the jump
+        picked = BagEvent(tag_number=TAG, event=BagEvent.PICKED, stamp=s_to_stamp(100.0))
+        picked.header.stamp = picked.stamp
+        events.publish(picked)
+        assert spin_until(ros_executor, lambda: len(got) == 1, 5.0)
+        assert got[0].applies == got[0].MID_MOTION
+        assert abs(stamp_to_s(got[0].header.stamp) - 100.1) < 1e-9
+    finally:
+        node.destroy_node()
