@@ -329,9 +329,10 @@ def test_default_hashes_and_fingerprints_do_not_depend_on_where_a_value_is_writt
     config = default_config()
     assert config.codegen_hash().startswith("6f41196b3e0bde4a")
     assert config.problem_hash().startswith("61643ae61fca4053")
+    # the grid fingerprints leave the build settings out (they say how, not what is built)
     assert {k: g.fingerprint()[:16] for k, g in default_grids().items()} == {
-        2: "0e12abcef0ae8701", 4: "bf61626b9e4204a7", 5: "b734a812762f6e5a",
-        6: "50f39bae93bdfeb9", 7: "dda071393d36e909"}
+        2: "c5b7e229b9e6a27c", 4: "9a6e5f1ef902d11c", 5: "3817a10953e5275f",
+        6: "c9a26586ff693fcc", 7: "62a0b51c5a3da67d"}
 
 
 # -- MassModel -------------------------------------------------------------------------------------

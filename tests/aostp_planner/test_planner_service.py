@@ -553,10 +553,19 @@ def test_plan_request_without_a_verified_solution_is_refused(services, monkeypat
     assert not out.publishes and out.solution is None and not out.verified
     assert out.reason == NO_SOLUTION and out.cause == Cause.NO_VERIFIED_ANSWER
     assert out.stage == stage
-    # it was tried: warm from the seeds (theta_0R among them), then cold, on the request's input
-    assert len(failing.calls) >= 2
-    assert any(kw.get("warm") is svc.theta_0r for _, kw in failing.calls)
+    # it was tried on the request's input: stage 0 warm from the seeds (theta_0R among them),
+    # then cold; stage 1 never warm from theta_0R (other coordinates) but from its remainder
+    assert failing.calls
     assert "warm" not in failing.calls[-1][1]
+    if stage == 0:
+        assert len(failing.calls) >= 2
+        assert any(kw.get("warm") is svc.theta_0r for _, kw in failing.calls)
+    else:
+        assert not any(kw.get("warm") is svc.theta_0r for _, kw in failing.calls)
+        # from stage-1 seeds of earlier requests where there are any, else theta_0R's remainder
+        assert any(kw.get("previous") is svc.theta_0r
+                   or getattr(kw.get("warm"), "input", None) is not None
+                   and kw["warm"].input.start.stage == 1 for _, kw in failing.calls)
     for inp, _ in failing.calls:
         assert inp.mass.mean == 8.1 and inp.start.stage == stage
     assert (svc.counters.lookups, svc.counters.solves, len(svc.counters.latencies)) == counted

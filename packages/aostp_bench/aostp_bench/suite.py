@@ -9,7 +9,9 @@ The solve cases are cold, warm (+10 g) and stage 1 from theta_0R, each a median 
 repeats. The service section measures, over
 DDS between two processes, PlanTrajectory answered by lookup (scenario 2, the main figure),
 refused requests (transport only) and online solves, and the wall time from a mass estimate
-to the stage-1 reference of a scenario-5 planner (``service.estimate_to_reference``).
+to the stage-1 reference of a scenario-5 planner (``service.estimate_to_reference``); then the
+node's own work of these paths step by step in the bench process (``service.callback_steps``)
+and the median round trip split into that work and the rest (``service.breakdown``).
 """
 
 from __future__ import annotations
@@ -56,7 +58,9 @@ class Settings:
     service_solves: int
     masses: tuple[float, ...]
     estimate_bags: int = 50
-    sections: tuple[str, ...] = ("solve", "lookup", "service", "db_build", "cell", "peers")
+    principle1_cases: int = 50
+    sections: tuple[str, ...] = ("solve", "principle1", "lookup", "service", "db_build", "cell",
+                                 "peers")
 
     @classmethod
     def make(cls, quick: bool, sections: tuple[str, ...] | None = None) -> Settings:
@@ -112,6 +116,11 @@ def bench_solve(ctx: dict[str, Any], s: Settings) -> dict[str, Any]:
     cfg = solver.config
     nominal = cfg.problem.nominal      # the category prior and t_1 (cell_constants.yaml)
     out: dict[str, Any] = {}
+    from dataclasses import replace
+
+    from aostp_planner.solve import AostpSolver
+    ipm_solver = AostpSolver(cfg.with_problem(
+        solver=replace(cfg.problem.solver, cold_method="condensed_ipm")))
     for name, mass in (("stage0_deterministic", cfg.mass_model(nominal.prior_mean)),
                        ("stage0_robust", cfg.mass_model(nominal.prior_mean,
                                                         nominal.prior_sigma))):
@@ -121,19 +130,33 @@ def bench_solve(ctx: dict[str, Any], s: Settings) -> dict[str, Any]:
         warm, w = timed(lambda m=moved, sol=sol: solver.solve(m, warm=sol), s.warm_repeat)
         ipopt, wi = timed(lambda m=moved, sol=sol: solver.solve(m, warm=sol, newton=False),
                           s.warm_repeat)
+        ipm, si = timed(lambda inp=inp: ipm_solver.solve(inp), s.cold_repeat)
         out[name] = {"cold": {**cold, "iterations": sol.iterations, "t_f": sol.t_f,
-                              "objective": sol.objective, "verified": sol.verified},
+                              "objective": sol.objective, "verified": sol.verified,
+                              "ms_per_iteration": 1e3 * cold["median"] / sol.iterations},
+                     "cold_condensed_ipm": {**ipm, "iterations": si.iterations,
+                                            "status": si.status, "verified": si.verified,
+                                            "objective_rel_to_ipopt":
+                                            si.objective / sol.objective - 1.0},
                      "warm_plus_10g": {**warm, "method": w.status},
                      "warm_ipopt_plus_10g": {**ipopt, "iterations": wi.iterations}}
         ctx[name] = sol
     robust = ctx["stage0_robust"]
     inp1 = solver.stage1_input(robust.trajectory, nominal.t_1, cfg.mass_model(7.0, 0.04))
-    cold, s1 = timed(lambda: solver.solve(inp1, x0=robust.x), s.cold_repeat)
+    cold, s1 = timed(lambda: solver.solve(inp1, previous=robust), s.cold_repeat)
+    old, s1x = timed(lambda: solver.solve(inp1, x0=robust.x), s.cold_repeat)
+    default, s1d = timed(lambda: solver.solve(inp1), s.cold_repeat)
     inp1b = solver.stage1_input(robust.trajectory, nominal.t_1, cfg.mass_model(7.01, 0.04))
     warm, w1 = timed(lambda: solver.solve(inp1b, warm=s1), s.warm_repeat)
     out["stage1"] = {"cold": {**cold, "iterations": s1.iterations, "t_f": s1.t_f,
-                              "verified": s1.verified,
-                              "start": f"from theta_0R at t_1 = {nominal.t_1:g} s"},
+                              "verified": s1.verified, "objective": s1.objective,
+                              "ms_per_iteration": 1e3 * cold["median"] / s1.iterations,
+                              "start": f"from theta_0R at t_1 = {nominal.t_1:g} s (remainder "
+                                       "of theta_0R and its multipliers)"},
+                     "cold_from_stage0_x": {**old, "iterations": s1x.iterations,
+                                            "objective": s1x.objective},
+                     "cold_default_guess": {**default, "iterations": s1d.iterations,
+                                            "objective": s1d.objective},
                      "warm_plus_10g": {**warm, "method": w1.status}}
     return out
 
@@ -170,7 +193,7 @@ def bench_lookup(ctx: dict[str, Any], s: Settings) -> dict[str, Any]:
             continue
         db = TrajectoryDatabase.load(scenario, solver=ctx["solver"])
         queries = _queries(db, s.lookups, rng)
-        full, predict, verify, methods = [], [], [], {}
+        full, predict, verify, candidate, methods = [], [], [], [], {}
         for q in queries:
             t = time.perf_counter()
             idx, _ = db._locate(q)
@@ -181,6 +204,10 @@ def bench_lookup(ctx: dict[str, Any], s: Settings) -> dict[str, Any]:
             t = time.perf_counter()
             db.verifier.check(*args)
             verify.append(time.perf_counter() - t)
+            inp = db.input_for(q)
+            t = time.perf_counter()
+            db.verifier.check_free(x, db.verifier.prepare(inp), inp)
+            candidate.append(time.perf_counter() - t)
         for q in queries:
             t = time.perf_counter()
             r = db.lookup(q, allow_solve=False)
@@ -192,11 +219,15 @@ def bench_lookup(ctx: dict[str, Any], s: Settings) -> dict[str, Any]:
             "without_verification": summarize(predict),
             "with_verification": summarize(full),
             "verification_only": summarize(verify),
+            "assemble_and_verify": summarize(candidate),
             "verifier": "compiled kernel" if db.verifier.kernel is not None else "NumPy",
             "methods": methods,
             "note": "without: locate + first-order prediction (db.predict); with: the full "
                     "db.lookup incl. the fine-grid verification (no online solve); "
-                    "verification only: FastVerifier.check of the first candidate",
+                    "verification only: FastVerifier.check of the first candidate (its "
+                    "coefficient matrices given); assemble + verify: the lookup's path for "
+                    "it, FastVerifier.prepare + check_free (fixed coefficients, chance "
+                    "interval, one kernel call)",
         }
     return out
 
@@ -301,7 +332,132 @@ def bench_service(ctx: dict[str, Any], s: Settings) -> dict[str, Any]:
         out["estimate_to_reference"] = _estimate_to_reference(s, domain)
     except Exception as exc:  # noqa: BLE001
         out["estimate_to_reference"] = {"error": f"{type(exc).__name__}: {exc}"}
+    try:
+        out["callback_steps"] = _callback_steps(ctx, s)
+    except Exception as exc:  # noqa: BLE001
+        out["callback_steps"] = {"error": f"{type(exc).__name__}: {exc}"}
+    out["breakdown"] = _breakdown(out)
     return out
+
+
+def _callback_steps(ctx: dict[str, Any], s: Settings) -> dict[str, Any]:
+    """The planner node's work of both DDS figures step by step, in this process (the node's
+    code without rclpy's executor and DDS), on the same kind of inputs.
+
+    PlanTrajectory answered by a DB-2 lookup (``lookup``) and refused after validation
+    (``refused``): the request's conversion, ``PlannerService.answer_request`` (validation,
+    lookup and its verification), the response fill (``conversions.outcome_to_msg``) and its
+    serialisation (``rclpy.serialization.serialize_message``, what rclpy does before it sends).
+    Stage 1 of scenario 5 (``stage1``): ``PlannerService.plan_stage1`` on an estimate in DB 5's
+    range after theta_0R, the SplineTrajectory fill and serialisation (the reference), and the
+    JointTrajectory published after the verdict (``conversions.joint_trajectory_msg``, filled
+    and serialised).
+    """
+    from rclpy.serialization import serialize_message
+
+    from aostp_msgs.msg import MassDistribution
+    from aostp_msgs.srv import PlanTrajectory
+    from aostp_planner import conversions as conv
+    from aostp_planner.database.lookup import TrajectoryDatabase
+    from aostp_planner.database.spec import default_grids
+    from aostp_planner.inputs import MassEstimateInput
+    from aostp_planner.planner_service import PlannerService, ServiceLimits
+
+    solver = ctx["solver"]
+    cfg = solver.config
+    grids = default_grids()
+    axis = grids[2].axes[0]
+    mass_range = (axis.start, min(axis.stop, ServiceLimits().max_mass_kg))
+    rng = np.random.default_rng(2)
+    service = PlannerService(cfg, 2, {2: TrajectoryDatabase.load(2, cfg, solver=solver)},
+                             solver=solver)
+    out: dict[str, Any] = {}
+    n = min(s.service_calls, 500)
+    for name, scenario in (("lookup", 2), ("refused", 0)):
+        steps: dict[str, list[float]] = {"request": [], "answer": [], "fill": [],
+                                         "serialise": [], "callback": []}
+        methods: dict[str, int] = {}
+        for k in range(n):
+            req = PlanTrajectory.Request()
+            req.scenario, req.stage = scenario, 0
+            req.mass_mean_kg = float(rng.uniform(*mass_range)) if scenario else 7.5
+            req.distribution = MassDistribution.NORMAL
+            res = PlanTrajectory.Response()
+            t0 = time.perf_counter()
+            checked = conv.plan_request(req)
+            t1 = time.perf_counter()
+            ans = service.answer_request(checked)
+            t2 = time.perf_counter()
+            res.success = ans.publishes
+            if ans.publishes:
+                conv.outcome_to_msg(ans, 0.0, scenario, k + 1, msg=res.trajectory)
+                res.message = f"{ans.method}: verified"
+            else:
+                res.message = ans.reason
+            t3 = time.perf_counter()
+            serialize_message(res)
+            t4 = time.perf_counter()
+            _count(methods, ans.method if ans.publishes else "refused")
+            if ans.publishes and ans.method == "SOLVE":
+                continue        # a lookup without verified answer: solved online, not a step
+            for key, a, b in (("request", t0, t1), ("answer", t1, t2), ("fill", t2, t3),
+                              ("serialise", t3, t4), ("callback", t0, t4)):
+                steps[key].append(b - a)
+        out[name] = {**{k: summarize(v) for k, v in steps.items()}, "methods": methods}
+    # stage 1 of scenario 5
+    if 5 in grids:
+        axes = {a.name: a for a in grids[5].axes}
+        mean_axis, se_axis = axes["mass_mean"], axes["mass_sigma"]
+        service5 = PlannerService(cfg, 5, {5: TrajectoryDatabase.load(5, cfg, solver=solver)},
+                                  solver=solver, t_1=T_1)
+        steps = {"plan_stage1": [], "reference_fill": [], "reference_serialise": [],
+                 "joint_trajectory": []}
+        methods = {}
+        for k in range(min(s.service_calls, 200)):
+            tag = f"05501{k:05d}"
+            service5.plan_stage0(tag)
+            est = MassEstimateInput(float(rng.uniform(mean_axis.start, mean_axis.stop)),
+                                    float(rng.uniform(se_axis.start, se_axis.stop)), True,
+                                    False, tag)
+            t0 = time.perf_counter()
+            ans = service5.plan_stage1(tag, est)
+            t1 = time.perf_counter()
+            service5.forget(tag)
+            if ans is None or not ans.publishes:
+                _count(methods, "none")
+                continue
+            _count(methods, ans.method)
+            ref = conv.outcome_to_msg(ans, 1.45, 5, k + 1)
+            t2 = time.perf_counter()
+            serialize_message(ref)
+            t3 = time.perf_counter()
+            serialize_message(conv.joint_trajectory_msg(ans.solution.trajectory, 1.45,
+                                                        ans.solution.input.mass.mean, 100))
+            t4 = time.perf_counter()
+            for key, a, b in (("plan_stage1", t0, t1), ("reference_fill", t1, t2),
+                              ("reference_serialise", t2, t3), ("joint_trajectory", t3, t4)):
+                steps[key].append(b - a)
+        out["stage1"] = {**{k: summarize(v) for k, v in steps.items()}, "methods": methods}
+    out["note"] = ("the node's work per call in the bench process (its own functions, no "
+                   "executor or DDS); lookups answered by an online solve are left out")
+    return out
+
+
+def _breakdown(out: dict[str, Any]) -> dict[str, Any]:
+    """Median round trip = the node's callback work + the rest (rclpy executors on both
+    sides, DDS and the client's wait), from the DDS figures and :func:`_callback_steps`."""
+    steps = out.get("callback_steps", {})
+    rows: dict[str, Any] = {}
+    for key in ("lookup", "transport"):
+        trip = out.get(key, {}).get("round_trip", {}).get("median")
+        work = steps.get("lookup" if key == "lookup" else "refused", {})
+        cb = work.get("callback", {}).get("median") if isinstance(work, dict) else None
+        if trip is None or cb is None:
+            continue
+        rows[key] = {"round_trip_median_s": trip, "callback_median_s": cb,
+                     "serialise_median_s": work["serialise"]["median"],
+                     "executor_and_dds_median_s": trip - cb}
+    return rows
 
 
 def _service_calls(s: Settings, domain: int) -> dict[str, Any]:
@@ -564,18 +720,20 @@ def bench_db_build(ctx: dict[str, Any], s: Settings) -> dict[str, Any]:
         out[f"grid_points_{workers}"] = int(spec.size)
         client, n = local_client(workers)
         try:
-            rates = []
+            rates, cpu = [], []
             for _ in range(1 if s.quick else 2):
                 with tempfile.TemporaryDirectory() as folder:
                     _, stats = build_with_dask(spec, ctx["solver"].config, client,
                                                Checkpoint(Path(folder)),
                                                Progress(spec.size, quiet=True))
                 rates.append(spec.size / stats["build_seconds"] / n)
+                cpu.append(sum(stats["cpu_seconds"].values()) / spec.size)
         finally:
             client.close()
             client.cluster.close()
+        # CPU time of the work units per point: what the build costs, whatever else runs
         out[f"workers_{workers}"] = {"points_per_s_per_worker": summarize(rates, "1/s"),
-                                     "workers": n}
+                                     "cpu_per_point": summarize(cpu), "workers": n}
     r1 = out["workers_1"]["points_per_s_per_worker"]["median"]
     r2 = out["workers_2"]["points_per_s_per_worker"]["median"]
     out["scaling_ratio"] = (2 * r2) / r1 if r1 else None
@@ -717,8 +875,47 @@ def bench_peers(ctx: dict[str, Any], s: Settings) -> list[dict[str, Any]]:
     return rows
 
 
+# -- principle 1 ----------------------------------------------------------------------------------
+def bench_principle1(ctx: dict[str, Any], s: Settings) -> dict[str, Any]:
+    """Online solves as the planner runs them when their input arrives (principle 1): scenario
+    1's deterministic solve per BSM weight, scenario 3's robust solve per flight distribution,
+    each with the node's warm-start databases loaded (node_startup.load_seed_databases), on
+    ``s.principle1_cases`` random inputs (seed 0); time of ``PlannerService.deterministic`` /
+    ``robust`` and how each was answered (Newton from a database point, IPOPT, fallback)."""
+    from aostp_planner.node_startup import load_seed_databases
+    from aostp_planner.planner_service import PlannerService
+
+    solver = ctx["solver"]
+    cfg = solver.config
+    rng = np.random.default_rng(0)
+    out: dict[str, Any] = {}
+    for scenario, name in ((1, "deterministic_at_bsm"), (3, "robust_at_flight_stats")):
+        databases, notes = load_seed_databases(scenario, cfg, "")
+        service = PlannerService(cfg, scenario, databases, solver=solver)
+        times, answers = [], {}
+        for i in range(s.principle1_cases):
+            if scenario == 1:
+                weight = float(rng.uniform(0.2, 15.0))
+                t = time.perf_counter()
+                res = service.deterministic(f"b{i}", weight, "bench")
+                times.append(time.perf_counter() - t)
+                sol = res.solution if res.method == "SOLVE" else None
+                key = res.method if sol is None else sol.status
+            else:
+                mean, sigma = float(rng.uniform(6.0, 9.0)), float(rng.uniform(1.6, 4.5))
+                t = time.perf_counter()
+                sol, method = service.robust(mean, sigma)
+                times.append(time.perf_counter() - t)
+                key = "FAILED" if sol is None else sol.status
+            _count(answers, key)
+        out[name] = {"latency": summarize(times), "answers": answers,
+                     "databases": sorted(databases), "notes": notes}
+    return out
+
+
 # -- driver ---------------------------------------------------------------------------------------
-SECTIONS = {"solve": bench_solve, "lookup": bench_lookup, "service": bench_service,
+SECTIONS = {"solve": bench_solve, "principle1": bench_principle1, "lookup": bench_lookup,
+            "service": bench_service,
             "db_build": bench_db_build, "cell": bench_cell, "peers": bench_peers}
 
 
@@ -730,7 +927,7 @@ def run(settings: Settings, log=print) -> dict[str, Any]:
     t = time.perf_counter()
     ctx: dict[str, Any] = {"solver": AostpSolver()}
     result["machine"]["solver_load_s"] = time.perf_counter() - t
-    for name in ("solve", "lookup", "service", "db_build", "cell", "peers"):
+    for name in ("solve", "principle1", "lookup", "service", "db_build", "cell", "peers"):
         if name not in settings.sections:
             result[name] = {"skipped": True} if name != "peers" else []
             continue
@@ -772,11 +969,24 @@ def format_tables(r: dict[str, Any]) -> str:
         k = solve.get(kind)
         if not k:
             continue
-        row(f"solve {kind} cold [ms]", _ms(k["cold"]), k["cold"]["runs"])
+        row(f"solve {kind} cold [ms] ({k['cold']['iterations']} it)", _ms(k["cold"]),
+            k["cold"]["runs"])
+        for extra in ("cold_condensed_ipm", "cold_from_stage0_x", "cold_default_guess"):
+            if extra in k:
+                row(f"  {extra} [ms] ({k[extra]['iterations']} it)", _ms(k[extra]),
+                    k[extra]["runs"])
         row(f"solve {kind} warm +10 g [ms] ({k['warm_plus_10g'].get('method', '')})",
             _ms(k["warm_plus_10g"]), k["warm_plus_10g"]["runs"])
     if "error" in solve:
         row("solve", solve["error"][:34])
+    for key, v in r.get("principle1", {}).items():
+        if isinstance(v, dict) and "latency" in v:
+            row(f"principle 1 {key} p50/p99 [ms]", fmt(v["latency"], 1e3, 1, p99=True),
+                v["latency"]["runs"])
+            lines.append(f"  (warm-start databases {v['databases']}; answers "
+                         f"{_counts(v['answers'])})")
+        elif key == "error":
+            row("principle 1", str(v)[:34])
     for key, v in r.get("lookup", {}).items():
         if isinstance(v, dict) and v.get("available"):
             row(f"lookup {key} without verification p50/p99 [ms]",
@@ -786,6 +996,9 @@ def format_tables(r: dict[str, Any]) -> str:
             if "verification_only" in v:
                 row(f"lookup {key} verification alone p50/p99 [ms]",
                     fmt(v["verification_only"], 1e3, 3, p99=True), v["queries"])
+            if "assemble_and_verify" in v:
+                row(f"lookup {key} assemble + verify p50/p99 [ms]",
+                    fmt(v["assemble_and_verify"], 1e3, 3, p99=True), v["queries"])
         elif isinstance(v, dict):
             row(f"lookup {key}", v.get("note", v.get("error", "n/a"))[:34])
     sv = r.get("service", {})
@@ -801,6 +1014,32 @@ def format_tables(r: dict[str, Any]) -> str:
                              f"{_counts(v['methods'])})")
     if sv.get("note"):
         lines.append(f"  ({sv['note']})")
+    steps = sv.get("callback_steps", {})
+    for key, label in (("lookup", "DB 2 lookup"), ("refused", "refused")):
+        v = steps.get(key)
+        if v and v.get("callback", {}).get("runs"):
+            row(f"service node work, {label}, p50/p99 [ms]",
+                fmt(v["callback"], 1e3, 3, p99=True), v["callback"]["runs"])
+            lines.append("  (request " + fmt(v["request"], 1e3, 3, p99=True)
+                         + ", answer_request " + fmt(v["answer"], 1e3, 3, p99=True)
+                         + ", response fill " + fmt(v["fill"], 1e3, 3, p99=True)
+                         + ", serialisation " + fmt(v["serialise"], 1e3, 3, p99=True) + " ms)")
+    v = steps.get("stage1")
+    if v and v.get("plan_stage1", {}).get("runs"):
+        row("service node work, stage 1 (sc. 5) p50/p99 [ms]",
+            fmt(v["plan_stage1"], 1e3, 3, p99=True), v["plan_stage1"]["runs"])
+        lines.append("  (plan_stage1 as above; reference fill "
+                     + fmt(v["reference_fill"], 1e3, 3, p99=True) + ", serialisation "
+                     + fmt(v["reference_serialise"], 1e3, 3, p99=True)
+                     + "; after the verdict: JointTrajectory of 100 points sampled and "
+                     "serialised " + fmt(v["joint_trajectory"], 1e3, 3, p99=True) + " ms)")
+    for key, b in sv.get("breakdown", {}).items():
+        lines.append(f"  ({key}: median round trip {1e3 * b['round_trip_median_s']:.2f} ms = "
+                     f"node work {1e3 * b['callback_median_s']:.2f} ms (serialisation "
+                     f"{1e3 * b['serialise_median_s']:.2f}) + executors, DDS and client "
+                     f"{1e3 * b['executor_and_dds_median_s']:.2f} ms)")
+    if isinstance(steps, dict) and steps.get("error"):
+        lines.append(f"  (node work: {steps['error'][:200]})")
     e2r = sv.get("estimate_to_reference")
     if e2r and "latency" in e2r:
         row("service estimate -> stage-1 ref. (sc. 5) p50/p99 [ms]",

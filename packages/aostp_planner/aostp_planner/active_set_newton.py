@@ -24,13 +24,22 @@ _RESIDUAL_TOL = 1e-10
 _FEAS_TOL = 1e-9
 
 
+_CHORD_RATE = 0.1
+"""A step on the kept Hessian (chord step) must shrink the KKT residual at least this much,
+else the Hessian is evaluated anew (the exact-Newton step)."""
+
+
 @dataclass
 class NewtonResult:
+    """x, the multipliers, the steps, success and why; ``g``: the constraint values at x
+    (None when not evaluated there)."""
+
     x: np.ndarray
     lam_g: np.ndarray
     iterations: int
     success: bool
     reason: str
+    g: np.ndarray | None = None
 
 
 class ActiveSetNewton:
@@ -47,7 +56,14 @@ class ActiveSetNewton:
 
     def solve(self, x0: np.ndarray, lam_g0: np.ndarray, active: np.ndarray, p: np.ndarray,
               lbg: np.ndarray, ubg: np.ndarray) -> NewtonResult:
-        """Newton from (x0, lam_g0) on the rows ``active`` (bool mask, strictly active)."""
+        """Newton from (x0, lam_g0) on the rows ``active`` (bool mask, strictly active).
+
+        The Hessian of the Lagrangian (the costly evaluation: every constraint row's second
+        derivatives) is kept between steps while a step on it shrinks the KKT residual by
+        ``_CHORD_RATE`` (a chord step); otherwise it is evaluated anew. Either way a step
+        only ends on the residual test ``_RESIDUAL_TOL``, so the converged point is the
+        same KKT point as with exact Newton steps.
+        """
         x = np.array(x0, dtype=float)
         lam = np.where(active, lam_g0, 0.0)
         idx = np.where(active)[0]
@@ -56,16 +72,26 @@ class ActiveSetNewton:
         if not np.all(np.isfinite(target)):
             return NewtonResult(x, lam, 0, False, "active row without a finite bound")
         n, k = len(x), len(idx)
-        for step in range(1, _MAX_STEPS + 1):
+        rows = idx.tolist()
+        H: np.ndarray | None = None
+        previous = np.inf
+        for step in range(1, 2 * _MAX_STEPS + 1):
             _, grad = self._grad_f(x, p)
             g_dm, jac = self._jac_g(x, p)
             g = g_dm.full().ravel()
-            A = jac[idx.tolist(), :].full() if k else np.zeros((0, n))
+            A = jac[rows, :].full() if k else np.zeros((0, n))
             r_dual = grad.full().ravel() + A.T @ lam[idx]
             r_prim = g[idx] - target
-            if max(np.max(np.abs(r_dual)), np.max(np.abs(r_prim), initial=0.0)) < _RESIDUAL_TOL:
+            residual = max(np.max(np.abs(r_dual)), np.max(np.abs(r_prim), initial=0.0))
+            if residual < _RESIDUAL_TOL:
                 return self._check(x, lam, g, idx, upper, lbg, ubg, step - 1)
-            H = self._hessian(x, p, lam)
+            if not np.isfinite(residual):
+                return NewtonResult(x, lam, step, False, "residual not finite", g)
+            if H is None or residual > _CHORD_RATE * previous:
+                if step > _MAX_STEPS:
+                    break
+                H = self._hessian(x, p, lam)
+            previous = residual
             kkt = np.block([[H, A.T], [A, np.zeros((k, k))]])
             try:
                 delta = np.linalg.solve(kkt, -np.concatenate([r_dual, r_prim]))
@@ -74,18 +100,72 @@ class ActiveSetNewton:
             x = x + delta[:n]
             lam[idx] = lam[idx] + delta[n:]
         g = self._jac_g(x, p)[0].full().ravel()
-        return self._check(x, lam, g, idx, upper, lbg, ubg, _MAX_STEPS, converged=False)
+        return self._check(x, lam, g, idx, upper, lbg, ubg, step, converged=False)
+
+    @staticmethod
+    def classify(g: np.ndarray, lam_g: np.ndarray, lbg: np.ndarray, ubg: np.ndarray
+                 ) -> tuple[np.ndarray, np.ndarray]:
+        """(strictly active mask, weakly active mask) of constraint values ``g`` with
+        multipliers ``lam_g`` and bounds ``lbg``/``ubg`` (``AostpSolver.classify_rows`` on
+        precomputed values: a row is strictly active when its multiplier exceeds its slack,
+        both scaled by the bound)."""
+        bound = np.where(lam_g >= 0.0, ubg, lbg)
+        finite = np.isfinite(bound)
+        span = np.maximum(1.0, np.abs(np.where(finite, bound, 0.0)))
+        with np.errstate(invalid="ignore"):
+            slack = np.where(finite, np.abs(g - np.where(finite, bound, 0.0)) / span, np.inf)
+        lam = np.abs(lam_g) / span
+        strict = finite & (lam > np.maximum(slack, 1e-12))
+        weak = finite & ~strict & (slack < 1e-7) & (lam < 1e-7)
+        return strict, weak
 
     @staticmethod
     def _check(x, lam, g, idx, upper, lbg, ubg, steps, converged: bool = True) -> NewtonResult:
         if not converged:
-            return NewtonResult(x, lam, steps, False, "no convergence")
+            return NewtonResult(x, lam, steps, False, "no convergence", g)
         if np.any(lam[idx][upper] <= 0.0) or np.any(lam[idx][~upper] >= 0.0):
-            return NewtonResult(x, lam, steps, False, "a multiplier changed sign")
+            return NewtonResult(x, lam, steps, False, "a multiplier changed sign", g)
         span = np.maximum(1.0, np.maximum(np.abs(np.where(np.isfinite(ubg), ubg, 0.0)),
                                           np.abs(np.where(np.isfinite(lbg), lbg, 0.0))))
         violation = np.maximum(g - ubg, lbg - g) / span
         violation[idx] = 0.0
         if np.max(violation) > _FEAS_TOL:
-            return NewtonResult(x, lam, steps, False, "a row outside the active set is violated")
-        return NewtonResult(x, lam, steps, True, "converged")
+            return NewtonResult(x, lam, steps, False, "a row outside the active set is violated",
+                                g)
+        return NewtonResult(x, lam, steps, True, "converged", g)
+
+
+class RowBounds:
+    """``AostpProblem.constraint_bounds`` vectorised over the constraint rows (the same
+    products in the same order, so bit for bit the same bounds), for margins that change
+    with every warm start (each database point has its own)."""
+
+    def __init__(self, problem) -> None:
+        lim = problem.config.limits
+        layout = problem.row_layout
+        self._keys = sorted({(kind, joint) for kind, joint, _ in layout})
+        self._row_key = np.array([self._keys.index((kind, joint)) for kind, joint, _ in layout])
+        kinds = np.array([kind for kind, _, _ in layout])
+        joints = np.array([joint for _, joint, _ in layout])
+        self._tau = np.isin(kinds, ("tau_lo", "tau_hi"))
+        self._theta = kinds == "theta"
+        self._thd = kinds == "thetadot_sq"
+        self._beta = kinds == "beta"
+        tau_base = np.array([lim.tau_max[i] * (1.0 - problem.config.problem.torque_margin)
+                             for i in range(3)])
+        self._base = np.zeros(len(layout))
+        self._base[self._tau] = tau_base[joints[self._tau]]
+        self._base[self._theta] = np.asarray(lim.theta_max, dtype=float)[joints[self._theta]]
+        self._base[self._thd] = np.asarray(lim.thetadot_max, dtype=float)[joints[self._thd]]
+
+    def __call__(self, margins: dict[tuple[str, int], float] | None = None
+                 ) -> tuple[np.ndarray, np.ndarray]:
+        """(lbg, ubg) with each limit shrunk by its relative margin (kind, joint) -> fraction."""
+        margins = margins or {}
+        per_key = np.array([1.0 - margins.get(key, 0.0) for key in self._keys])
+        bound = self._base * per_key[self._row_key]
+        lbg = np.where(self._thd, -np.inf, -bound)
+        ubg = np.where(self._thd, bound * bound, bound)
+        lbg[self._beta] = 0.0
+        ubg[self._beta] = np.inf
+        return lbg, ubg

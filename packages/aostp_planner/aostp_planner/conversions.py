@@ -31,12 +31,12 @@ def trajectory_to_msg(traj: Trajectory, start_time_s: float, msg: Any | None = N
     msg.start_time = s_to_stamp(start_time_s)
     msg.start_path_parameter = float(traj.s_start)
     msg.duration_s = float(traj.duration)
-    msg.knots = [float(v) for v in traj.basis.knots]
+    # tolist(): Python floats, the same values as float(v) of each entry
+    msg.knots = np.asarray(traj.basis.knots, dtype=float).tolist()
     msg.spline_order = int(traj.basis.order)
-    msg.beta_coefficients = [float(v) for v in traj.gamma_beta]
-    msg.theta1_coefficients = [float(v) for v in traj.gamma_theta[0]]
-    msg.theta2_coefficients = [float(v) for v in traj.gamma_theta[1]]
-    msg.theta3_coefficients = [float(v) for v in traj.gamma_theta[2]]
+    msg.beta_coefficients = np.asarray(traj.gamma_beta, dtype=float).tolist()
+    theta = np.asarray(traj.gamma_theta, dtype=float).tolist()
+    msg.theta1_coefficients, msg.theta2_coefficients, msg.theta3_coefficients = theta
     return msg
 
 
@@ -64,11 +64,13 @@ def msg_to_trajectory(msg: Any, config: AostpConfig | None = None,
 
 def _reference_msg(traj: Trajectory, start_time_s: float, *, tag: str, trajectory_id: int,
                    stage: int, scenario: int, mass: MassModel, method: int, verified: bool,
-                   verification: Verification, objective: float, energy: float):
-    """A SplineTrajectory with every field: spline, identity, planned mass and figures."""
+                   verification: Verification, objective: float, energy: float,
+                   msg: Any | None = None):
+    """A SplineTrajectory with every field: spline, identity, planned mass and figures
+    (``msg``: the message to fill, else a new one)."""
     from aostp_msgs.msg import MassDistribution
 
-    msg = trajectory_to_msg(traj, start_time_s)
+    msg = trajectory_to_msg(traj, start_time_s, msg)
     msg.tag_number = tag
     msg.trajectory_id = trajectory_id
     msg.stage = stage
@@ -87,14 +89,16 @@ def _reference_msg(traj: Trajectory, start_time_s: float, *, tag: str, trajector
     return msg
 
 
-def outcome_to_msg(out: PlanOutcome, start_time_s: float, scenario: int, trajectory_id: int):
-    """The SplineTrajectory of a verified outcome."""
+def outcome_to_msg(out: PlanOutcome, start_time_s: float, scenario: int, trajectory_id: int,
+                   msg: Any | None = None):
+    """The SplineTrajectory of a verified outcome (``msg``: fill this one, e.g. a service
+    response's own, instead of a new message)."""
     from aostp_msgs.msg import SplineTrajectory
 
     sol = out.solution
     assert sol is not None
     return _reference_msg(
-        sol.trajectory, start_time_s, tag=out.tag, trajectory_id=trajectory_id,
+        sol.trajectory, start_time_s, msg=msg, tag=out.tag, trajectory_id=trajectory_id,
         stage=SplineTrajectory.STAGE_1 if out.stage == 1 else SplineTrajectory.STAGE_0,
         scenario=scenario, mass=sol.input.mass, method=int(getattr(SplineTrajectory, out.method)),
         verified=bool(sol.verified and out.verified), verification=sol.verification,
@@ -117,7 +121,13 @@ def return_reference_msg(plan: ReturnPlan, scenario: int, trajectory_id: int):
 
 def joint_trajectory_msg(traj: Trajectory, start_time_s: float, mass_kg: float,
                          points: int = 100):
-    """trajectory_msgs/JointTrajectory: ``points`` samples from t_j to t_f with efforts [N m]."""
+    """trajectory_msgs/JointTrajectory: ``points`` (at least 2) samples equally spaced in time
+    from t_j to t_f with positions [rad], velocities [rad/s], accelerations [rad/s^2] and
+    efforts [N m] at payload ``mass_kg``; ``time_from_start`` in whole ns (rounded).
+
+    The samples are computed at once (:meth:`Trajectory.joint_samples`) and each point's
+    arrays filled from one transposed block, without a per-value conversion.
+    """
     from builtin_interfaces.msg import Duration
     from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
 
@@ -125,20 +135,18 @@ def joint_trajectory_msg(traj: Trajectory, start_time_s: float, mass_kg: float,
     msg.header.stamp = s_to_stamp(start_time_s)
     msg.joint_names = list(topics.JOINT_NAMES)
     rel = np.linspace(0.0, traj.duration, max(2, points))
-    s = traj.sample(traj.t_start + rel, mass_kg)
-    for i, dt in enumerate(rel):
-        p = JointTrajectoryPoint()
-        p.positions = [float(v) for v in s["theta"][:, i]]
-        p.velocities = [float(v) for v in s["thetadot"][:, i]]
-        p.accelerations = [float(v) for v in s["thetaddot"][:, i]]
-        p.effort = [float(v) for v in s["tau"][:, i]]
-        ns = s_to_ns(float(dt))
-        p.time_from_start = Duration(sec=ns // 1_000_000_000, nanosec=ns % 1_000_000_000)
-        msg.points.append(p)
+    theta, thetadot, thetaddot, tau = traj.joint_samples(traj.t_start + rel, mass_kg)
+    # (N, 3) rows of Python floats, the same values as float(v) of each array entry
+    rows = zip(theta.T.tolist(), thetadot.T.tolist(), thetaddot.T.tolist(), tau.T.tolist(),
+               (s_to_ns(dt) for dt in rel.tolist()), strict=True)
+    msg.points = [
+        JointTrajectoryPoint(positions=q, velocities=qd, accelerations=qdd, effort=eff,
+                             time_from_start=Duration(sec=ns // 1_000_000_000,
+                                                      nanosec=ns % 1_000_000_000))
+        for q, qd, qdd, eff, ns in rows]
     return msg
 
 
-# -- inputs --------------------------------------------------------------------------------------
 def bsm_input(msg: Any) -> BsmInput:
     """The planner's view of a BaggageSourceMessage."""
     return BsmInput(tag_number=str(msg.tag_number), valid=bool(msg.valid),

@@ -147,3 +147,38 @@ def load_database(scenario: int, config: AostpConfig, directory: str, require: b
         if isinstance(exc, DatabaseMissing) and not require:
             return None, f"database {db_id} missing ({text}): solve-only mode"
         raise StartupError(f"database {db_id}: {text}") from exc
+
+
+SEED_DATABASES: dict[int, tuple[int, ...]] = {1: (2,), 3: (4,)}
+"""Databases a scenario without its own loads only as warm starts for its online solves
+(principle 1, :mod:`aostp_planner.warm_seeds`): scenario 1's deterministic solves at BSM
+arrival from database 2 (mass), scenario 3's robust solves at new flight statistics from
+database 4 (mean, sigma). A scenario's own database seeds its solves anyway."""
+
+
+def load_seed_databases(scenario: int, config: AostpConfig, directory: str
+                        ) -> tuple[dict[int, Any], list[str]]:
+    """({DB id: TrajectoryDatabase} of :data:`SEED_DATABASES`, notes).
+
+    A seed database is optional: a missing, corrupt or mismatching one is left out with a
+    note (the solves then start from cached solutions and theta_0R, as before), never a
+    start-up refusal.
+    """
+    out: dict[int, Any] = {}
+    notes: list[str] = []
+    wanted = SEED_DATABASES.get(scenario, ())
+    if not wanted:
+        return out, notes
+    try:
+        from aostp_planner.database.lookup import DatabaseError, TrajectoryDatabase
+        from aostp_planner.database.storage import default_path
+    except ImportError as exc:
+        return out, [f"warm-start databases not available ({exc})"]
+    for db_id in wanted:
+        kwargs: dict[str, Any] = {"path": default_path(db_id, directory)} if directory else {}
+        try:
+            out[db_id] = TrajectoryDatabase.load(db_id, config, **kwargs)
+        except DatabaseError as exc:
+            text = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
+            notes.append(f"warm-start database {db_id} not loaded ({text})")
+    return out, notes

@@ -22,8 +22,12 @@ typed ``cause`` and ``method``, the wall latency from receiving the triggering i
 AT_PICKUP; stage 1: the estimate or mid-motion correction; the watchdog: PICKED) and the
 real-time budget (stage 0: ``pickup_dwell_s``; stage 1: t_0 + t_1 - the input's stamp).
 PlannerStatus.message and /diagnostics say the same in prose, for people; nothing is decided
-from prose. A repeated AT_PICKUP (the controller re-sends it while it waits) gets the earlier
-answers again, never a new plan.
+from prose. What only people and tools read (the JointTrajectory of a reference, the status,
+/diagnostics and the log line of a decision, the /diagnostics entry of a refused
+PlanTrajectory request) is published right after the callback that decided, from a guard
+condition: the reference, its verdict and a service response go out first, in the same
+order as before, and nothing is dropped (:meth:`PlannerNode._defer`). A repeated AT_PICKUP
+(the controller re-sends it while it waits) gets the earlier answers again, never a new plan.
 
 Timing: on AT_PICKUP (stamp T) the stage-0 reference starts at T + ``pickup_dwell_s``; the
 stage-1 reference (scenarios with a stage-1 trigger: 5 and 6) starts at t_0 + ``t_1`` with t_0
@@ -34,7 +38,9 @@ t_0 + t_1 + ``watchdog_grace_s`` of ROS time, the node says NO_CORRECTION (INPUT
 With ``lockstep`` (sim time; the controller holds the clock until the verdict) the waits for
 owed inputs are wall time instead, at most ``lockstep_input_timeout_s`` from PICKED (stage 1)
 or from AT_PICKUP (every stage 0 waits for the bag's BSM, scenario 7 also for its vision
-correction), on a steady-clock timer: the ROS clock stands still.
+correction), on a steady-clock timer: the ROS clock stands still. The watchdog timer
+(every ``WATCHDOG_PERIOD_S``) runs only while some bag waits for an input, so an idle node's
+executor wakes for requests and inputs only.
 
 The node spins a SingleThreadedExecutor: rclpy's MultiThreadedExecutor busy-loops
 in its wait set and starves the planning thread of the GIL (estimate -> stage-1 reference
@@ -57,6 +63,7 @@ from __future__ import annotations
 import math
 import sys
 import time
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
@@ -84,9 +91,14 @@ from aostp_msgs.msg import (
 from aostp_msgs.srv import PlanTrajectory
 from aostp_planner import conversions as conv
 from aostp_planner.config import AostpConfig, ConfigError, default_config
-from aostp_planner.node_startup import StartupError, load_database, read_parameters
+from aostp_planner.node_startup import (
+    StartupError,
+    load_database,
+    load_seed_databases,
+    read_parameters,
+)
 from aostp_planner.outcomes import VERDICT_NO_CORRECTION, PlanOutcome, keep_text, status_text
-from aostp_planner.planner_service import PlannerService, ServiceLimits
+from aostp_planner.planner_service import PlannerService, ServiceLimits, stage0_solve_budget
 from aostp_planner.return_motion import ReturnPlanError, plan_return
 from aostp_planner.stage1_scheduler import Pending, Stage1Scheduler
 
@@ -140,7 +152,9 @@ class PlannerNode(Node):
             input_timeout_s=p.lockstep_input_timeout_s, ros_now=self._now, wall_now=time.monotonic)
         self._answers: dict[tuple[str, int], _Answer] = {}     # (tag, stage) -> answer
         self._last_message = self.db_note
-
+        # work published after the deciding callback (_defer), in the order it was deferred
+        self._deferred: list[Callable[[], None]] = []
+        self._after = self.create_guard_condition(self._run_deferred)
         self.pub_reference = self.create_publisher(SplineTrajectory, topics.REFERENCE,
                                                    topics.reference_qos())
         self.pub_return = self.create_publisher(SplineTrajectory, topics.RETURN_REFERENCE,
@@ -172,8 +186,12 @@ class PlannerNode(Node):
                           clock=Clock(clock_type=ClockType.STEADY_TIME))
         # lockstep: the ROS clock stands still while the controller waits for this node,
         # so the waits for owed inputs run on the steady clock (docs/lockstep.md)
-        self.create_timer(WATCHDOG_PERIOD_S, self._watchdog,
-                          clock=Clock(clock_type=ClockType.STEADY_TIME) if p.lockstep else None)
+        # it runs only while a bag waits for an input (_watch), not every 10 ms of an idle
+        # node: a service request never waits behind an empty watchdog turn
+        self._watchdog_timer = self.create_timer(
+            WATCHDOG_PERIOD_S, self._watchdog,
+            clock=Clock(clock_type=ClockType.STEADY_TIME) if p.lockstep else None)
+        self._watchdog_timer.cancel()
         self.get_logger().info(
             f"planner ready: scenario {p.scenario}, mode {service.mode}, dwell "
             f"{p.pickup_dwell_s} s, t_1 {p.t_1} s"
@@ -190,12 +208,16 @@ class PlannerNode(Node):
         """The service of the parameters: the scenario's database (or solve-only mode)."""
         p = self.params
         db, note = load_database(p.scenario, self.config, p.database_dir, p.require_databases)
+        databases, seed_notes = load_seed_databases(p.scenario, self.config, p.database_dir)
+        if db is not None:
+            databases[self.spec.database] = db
+        note = "; ".join(n for n in (note, *seed_notes) if n)
         limits = ServiceLimits(max_standard_error_kg=p.max_standard_error_kg,
                                solve_time_limit_s=p.solve_time_limit_s)
         try:
-            service = PlannerService(self.config, p.scenario,
-                                     {self.spec.database: db} if db is not None else {},
-                                     t_1=p.t_1, limits=limits)
+            service = PlannerService(
+                self.config, p.scenario, databases, t_1=p.t_1, limits=limits,
+                stage0_solve_budget_s=stage0_solve_budget(p.pickup_dwell_s, p.lockstep))
         except Exception as exc:  # noqa: BLE001 - refuse with one line
             raise StartupError(f"planner service: {exc}") from exc
         service.warm_up()
@@ -212,6 +234,31 @@ class PlannerNode(Node):
                                                           self._trajectory_id))
 
     # -- helpers ----------------------------------------------------------------------------
+    def _defer(self, work: Callable[[], None]) -> None:
+        """Run ``work`` after the current callback (and a service's response) is done: the
+        guard condition wakes the executor for :meth:`_run_deferred` in its next turn."""
+        self._deferred.append(work)
+        if len(self._deferred) == 1:
+            self._after.trigger()
+
+    def _run_deferred(self) -> None:
+        """Everything deferred so far, oldest first (work deferred meanwhile runs next turn)."""
+        work, self._deferred = self._deferred, []
+        for item in work:
+            item()
+
+    def flush_deferred(self) -> None:
+        """Run deferred work now (before a shutdown, or in a test without an executor)."""
+        self._run_deferred()
+
+    def destroy_node(self) -> None:
+        """Publish what is still deferred, then destroy the node (rclpy)."""
+        try:
+            self.flush_deferred()
+        except Exception as exc:  # noqa: BLE001 - a shutdown goes on whatever failed here
+            self.get_logger().warning(f"deferred publications lost at shutdown: {exc}")
+        super().destroy_node()
+
     def _now(self) -> float:
         return self.get_clock().now().nanoseconds * 1e-9
 
@@ -260,24 +307,32 @@ class PlannerNode(Node):
 
     def _report(self, out: PlanOutcome, start_time_s: float, received_wall_s: float,
                 budget_s: float) -> None:
-        """Publish an outcome: its reference if verified, then its verdict; status,
-        /diagnostics and the log say the same in prose (arguments: :meth:`_verdict`)."""
+        """Publish an outcome: its reference if verified, then its verdict; right after the
+        callback (:meth:`_defer`) the JointTrajectory of the reference, and the status,
+        /diagnostics and the log saying the same in prose (arguments: :meth:`_verdict`)."""
         ref = self._reference(out, start_time_s) if out.publishes else None
         text = out.status_text
         msg = self._verdict(out.tag, out.stage, out.verdict, out.cause, Method[out.method], ref,
                             out.mass_mean, out.mass_sigma, received_wall_s, budget_s, text)
         self._answers[(out.tag, out.stage)] = _Answer(msg, ref, out, start_time_s)
-        if ref is not None:
+        self._last_message = text
+        self._defer(lambda: self._report_after(out, start_time_s, budget_s, ref is not None,
+                                               msg.deadline_missed, msg.wall_latency_s, text))
+
+    def _report_after(self, out: PlanOutcome, start_time_s: float, budget_s: float,
+                      published: bool, deadline_missed: bool, wall_latency_s: float,
+                      text: str) -> None:
+        """The deferred part of :meth:`_report`: JointTrajectory, log, /diagnostics, status."""
+        if published:
             self.pub_joint.publish(conv.joint_trajectory_msg(
                 out.solution.trajectory, start_time_s, out.solution.input.mass.mean,
                 self.params.joint_trajectory_points))
-        self._last_message = text
-        if msg.deadline_missed:
-            text_log = (f"{text} [wall latency {1e3 * msg.wall_latency_s:.0f} ms > budget "
+        if deadline_missed:
+            text_log = (f"{text} [wall latency {1e3 * wall_latency_s:.0f} ms > budget "
                         f"{1e3 * budget_s:.0f} ms]")
         else:
             text_log = text
-        if out.fallback or out.manual_handling or not out.publishes or msg.deadline_missed:
+        if out.fallback or out.manual_handling or not out.publishes or deadline_missed:
             self.get_logger().warning(text_log)
             self._diagnose(DiagnosticStatus.WARN, text, tag=out.tag, stage=out.stage,
                            method=out.method, reason=out.reason, cause=Cause(out.cause).name)
@@ -337,7 +392,8 @@ class PlannerNode(Node):
             self._on_pickup(tag, stamp, received)
         elif msg.event == BagEvent.PICKED:
             if (tag, 1) not in self._answers:
-                self.timing.picked(tag, stamp, received)
+                if self.timing.picked(tag, stamp, received):
+                    self._watch()
         elif msg.event in _TERMINAL_EVENTS:
             self.timing.forget(tag)
             self._answers.pop((tag, 0), None)
@@ -360,6 +416,7 @@ class PlannerNode(Node):
             # dwell; lockstep: wait for the bag's BSM (and vision) until they came, at most
             # the input timeout; then plan on whatever is known
             self.timing.await_stage0(tag, stamp, received)
+            self._watch()
             return
         self._report(self.service.plan_stage0(tag), start, received, self.params.pickup_dwell_s)
 
@@ -448,6 +505,13 @@ class PlannerNode(Node):
                          wait.received_wall_s, self.params.pickup_dwell_s)
         for tag, pend in self.timing.expired_stage1(now):
             self._no_correction(tag, pend)
+        if self.timing.idle():
+            self._watchdog_timer.cancel()
+
+    def _watch(self) -> None:
+        """Run the watchdog (every ``WATCHDOG_PERIOD_S``) now that a bag waits for an input."""
+        if self._watchdog_timer.is_canceled():
+            self._watchdog_timer.reset()
 
     def _no_correction(self, tag: str, pend: Pending) -> None:
         """The watchdog's stage-1 NO_CORRECTION: no input came in time."""
@@ -475,19 +539,23 @@ class PlannerNode(Node):
         self._publish_status(text)
 
     def _on_plan(self, request: Any, response: Any) -> Any:
+        """PlanTrajectory: the service's answer (:meth:`PlannerService.answer_request`) in the
+        response; nothing is published before the response is sent (a refusal's
+        /diagnostics entry follows it, :meth:`_defer`)."""
         out = self.service.answer_request(conv.plan_request(request))
         response.success = out.publishes
         if out.publishes:
             self._trajectory_id += 1
-            response.trajectory = conv.outcome_to_msg(out, float(request.start_time_s),
-                                                      int(request.scenario), self._trajectory_id)
-            response.trajectory.header.stamp = self._stamp()
+            traj = conv.outcome_to_msg(out, float(request.start_time_s), int(request.scenario),
+                                       self._trajectory_id, msg=response.trajectory)
+            traj.header.stamp = self._stamp()
             response.message = (f"{out.method}: verified, t_f - t_j "
                                 f"{out.solution.duration:.4f} s, {1e3 * out.latency_s:.1f} ms"
                                 + (f"; {out.reason}" if out.reason else ""))
         else:
-            response.message = out.reason
-            self._diagnose(DiagnosticStatus.WARN, f"plan request refused: {out.reason}")
+            response.message = reason = out.reason
+            self._defer(lambda: self._diagnose(DiagnosticStatus.WARN,
+                                               f"plan request refused: {reason}"))
         return response
 
 

@@ -45,8 +45,16 @@ describes by its verified lookup: DB 2 a known mass (mass_stddev_kg 0) to the no
 from the nominal start, DB 4 a normal distribution to the nominal target, DB 7 the fixed
 7.5/2.5 kg distribution to a target (empty: the nominal one) - as read from the database's
 spec (stage, axes, fixed values). Everything else (stage 1, other distributions or targets, a
-lookup outside the range or without a verified answer) is solved online (SOLVE, about 1 s); a
-failed solve is refused.
+lookup outside the range or without a verified answer) is solved online (SOLVE); a failed
+solve is refused.
+
+Every online solve (scenario 1 at the BSM, scenario 3 at new flight statistics, principle 1
+at the pick-up, stage 1 without a database, service requests) starts warm from the nearest
+verified point of the databases held that describe its input (:mod:`aostp_planner.warm_seeds`:
+DB 2 a known mass, DB 4/5 a distribution, DB 7/6 a target), Newton first (tens of ms), then
+IPOPT warm, then cold (seconds). At the pick-up in real time the solve has a wall-time budget
+(``stage0_solve_budget_s``); past it the bag takes the scenario's fallback (cause
+NOT_FINISHED), not manual handling.
 """
 
 from __future__ import annotations
@@ -54,6 +62,7 @@ from __future__ import annotations
 import math
 import threading
 import time
+from collections import deque
 from collections.abc import Mapping
 from dataclasses import replace
 from typing import Any
@@ -96,29 +105,50 @@ from aostp_planner.request_checks import (
 )
 from aostp_planner.scenario_policies import LookupAnswer, policy_for
 from aostp_planner.solve import AostpSolver, Solution, validate_input, validate_target
+from aostp_planner.warm_seeds import WarmSeeds
 
 __all__ = ["LOOKUP_METHODS", "METHODS", "PRINCIPLE_2", "VERDICT_MANUAL", "VERDICT_NO_CORRECTION",
            "VERDICT_REFERENCE", "BagRecord", "BsmNote", "Counters", "PlanOutcome",
-           "PlannerService", "ServiceLimits", "status_text"]
+           "PlannerService", "ServiceLimits", "stage0_solve_budget", "status_text"]
 
 FINISHED_TAGS_KEPT = 10000
 """How many finished tags the planner remembers (to ignore their late duplicate BSMs)."""
 STAGE1_SEEDS_KEPT = 50
 """How many stage-1 solutions are kept as warm starts (solve-only mode)."""
+EARLY_SOLVES_KEPT = 1000
+"""How many wall times of solves at input arrival the status line summarises (newest)."""
+SEEDS_TRIED = 3
+"""How many seeds (nearest first) an online solve tries the active-set Newton step from
+before IPOPT runs warm from the nearest."""
+STAGE0_SOLVE_SHARE = 0.8
+"""Share of the pick-up dwell (``pickup_dwell_s``, the stage-0 real-time budget) an online
+solve at the pick-up may take in real time (:func:`stage0_solve_budget`); the rest is for
+verifying, converting and publishing the answer."""
+
+
+def stage0_solve_budget(pickup_dwell_s: float, lockstep: bool) -> float | None:
+    """The ``stage0_solve_budget_s`` of a planner [s]: a share of the pick-up dwell on the
+    wall clock, None (no budget) in lockstep sim time, where the clock waits for the answer
+    and a bag's outcome must not depend on the machine's speed (docs/lockstep.md)."""
+    return None if lockstep else STAGE0_SOLVE_SHARE * float(pickup_dwell_s)
 
 
 class PlannerService:
     """Scenario logic, caches and fallbacks of the planner (thread-safe, no ROS).
 
     ``databases`` maps DB id (the scenario's ``database`` in the scenario table) -> loaded
-    ``TrajectoryDatabase`` (or is empty: solve-only mode). ``t_1`` [s] is the stage-1
-    correction time on the motion clock (t_0 = 0).
+    ``TrajectoryDatabase`` (or is empty: solve-only mode); databases other than the
+    scenario's own only seed its online solves (:mod:`aostp_planner.warm_seeds`). ``t_1`` [s]
+    is the stage-1 correction time on the motion clock (t_0 = 0). ``stage0_solve_budget_s``
+    [s]: wall time an online solve at the pick-up may take before the bag takes the
+    scenario's fallback (cause NOT_FINISHED); None: no budget (:func:`stage0_solve_budget`).
     """
 
     def __init__(self, config: AostpConfig | None, scenario: int,
                  databases: dict[int, Any] | None = None, *, t_1: float | None = None,
                  limits: ServiceLimits | None = None, solver: AostpSolver | None = None,
-                 grids: dict[int, Any] | None = None) -> None:
+                 grids: dict[int, Any] | None = None,
+                 stage0_solve_budget_s: float | None = None) -> None:
         if scenario not in tuple(SCENARIOS):
             raise InputError(f"scenario must be one of {SCENARIO_TEXT}, got {scenario!r}")
         self._bsms_processed = 0
@@ -132,7 +162,19 @@ class PlannerService:
         self.prior = self.mass(nominal.prior_mean, nominal.prior_sigma)
         self.theta_f_nominal = tuple(float(v) for v in nominal.theta_f)
         self.solver = solver or AostpSolver(self.config)
+        # every online solve starts warm from the nearest verified point of the databases
+        # that describe its input (principle 1; aostp_planner.warm_seeds)
+        self.warm_seeds = WarmSeeds(self.databases, self.solver) \
+            if isinstance(self.solver, AostpSolver) else None
         self._limited: tuple[Any, Any] | None = None
+        # wall time [s] a solve at the pick-up may take (inf: none, e.g. lockstep sim time,
+        # where the clock waits and the outcome must not depend on the machine's speed)
+        self.stage0_solve_budget_s = math.inf if stage0_solve_budget_s is None \
+            else float(stage0_solve_budget_s)
+        self._deadline: float | None = None      # perf_counter() [s] a stage-0 solve ends at
+        # wall times [s] of the solves made when their input arrived (BSM, flight statistics)
+        self.early_solve_s: deque[float] = deque(maxlen=EARLY_SOLVES_KEPT)
+        self._out_of_time = False
         if grids is None:
             from aostp_planner.database.spec import default_grids
             grids = default_grids()
@@ -237,11 +279,18 @@ class PlannerService:
         return self._bsms_processed
 
     def status_summary(self) -> str:
-        """The periodic /planner/status line (prose): mode, methods so far, BSMs planned."""
+        """The periodic /planner/status line (prose): mode, methods so far, BSMs planned and,
+        where the scenario solves when its input arrives (principle 1), those solves' wall
+        times."""
         c = self.counters
         methods = ", ".join(f"{k} {v}" for k, v in sorted(c.methods.items()))
-        return (f"{self.mode} mode; methods: {methods or 'none yet'}; "
+        text = (f"{self.mode} mode; methods: {methods or 'none yet'}; "
                 f"bsms planned {self.bsms_processed}")
+        times = sorted(self.early_solve_s)
+        if times:
+            text += (f"; early solves {len(times)}, p50 {1e3 * times[len(times) // 2]:.1f} ms, "
+                     f"max {1e3 * times[-1]:.1f} ms")
+        return text
 
     def count_no_correction(self) -> None:
         """Count a stage-1 NO_CORRECTION decided outside the service (no input in time)."""
@@ -310,6 +359,8 @@ class PlannerService:
                 bag.weight_kg, bag.weight_cause, bag.weight_note = float(weight), Cause.NONE, ""
             if self.spec.solves_at_bsm and bag.weight_kg is not None and not bag.weight_note:
                 bag.cached = self.deterministic(tag, bag.weight_kg, "bsm weight (early)")
+                if bag.cached.method == "SOLVE" or bag.cached.fallback:
+                    self.early_solve_s.append(bag.cached.latency_s)
             return BsmNote(bag.weight_note, bag.weight_cause)
 
     def on_flight_stats(self, mean: float, std: float, n: int, source: str = "flight_statistics"
@@ -328,7 +379,9 @@ class PlannerService:
         with self._lock:
             self.flight = FlightDistribution(float(mean), float(std), int(n), source)
             if self.spec.solves_at_flight_stats:
-                self.robust(float(mean), float(std))
+                started = time.perf_counter()
+                if self.robust(float(mean), float(std))[1] == "SOLVE":
+                    self.early_solve_s.append(time.perf_counter() - started)
         return ""
 
     def on_vision(self, tag: str, theta_f: Any, reachable: bool, applies: int,
@@ -382,28 +435,82 @@ class PlannerService:
 
     def _solve(self, inp: PlanningInput, seeds: list[Solution], *,
                limited: bool = True) -> Solution | None:
-        """Warm from the first seed that verifies, else cold; None if nothing verifies.
+        """Warm from the nearest verified database point and the given seeds, else cold;
+        None if nothing verifies.
 
+        Order (principle 1, section 8.3.6): the active-set Newton step from each of the
+        first ``SEEDS_TRIED`` seeds (database points first, nearest first; milliseconds
+        each), then IPOPT warm from the first seed, then cold from its x. A seed of the
+        other stage (theta_0R for a stage-1 input) is no warm start; with no seed of the
+        input's stage the solve starts from that trajectory's remainder
+        (:meth:`AostpSolver.solve` ``previous``).
         limited: each IPOPT run stops at ``limits.solve_time_limit_s`` (start-up work such as
-        the stage-1 seed of :meth:`warm_up` is not limited).
+        the stage-1 seed of :meth:`warm_up` is not limited). During :meth:`plan_stage0` the
+        whole solve also ends at its budget (``stage0_solve_budget_s`` from the pick-up): an
+        IPOPT run gets what is left, and past it the solve gives up (None, and the stage-0
+        answer's cause becomes NOT_FINISHED), so the bag takes the scenario's fallback in
+        time instead of missing its dwell.
         """
         try:
             validate_input(inp, self.config)
         except InputError:
             return None
+        if self.warm_seeds:
+            seeds = self.warm_seeds.for_input(inp) + list(seeds)
+        # A seed of another stage (theta_0R for a stage-1 input) has free coefficients in
+        # other coordinates: not a warm start, but the trajectory this stage continues.
+        previous = next((s for s in seeds if s.input.start.stage != inp.start.stage), None)
+        seeds = [s for s in seeds if s.input.start.stage == inp.start.stage]
         solver = self._online_solver() if limited else self.solver
-        for seed in seeds[:2]:
+        deadline = self._deadline if limited else None
+
+        def out_of_time() -> bool:
+            if deadline is not None and time.perf_counter() >= deadline:
+                self._out_of_time = True
+            return self._out_of_time and deadline is not None
+
+        def in_budget(s: Any) -> Any:
+            """``s`` for an IPOPT run, limited to what is left of the budget."""
+            left = math.inf if deadline is None else deadline - time.perf_counter()
+            if isinstance(s, AostpSolver) and left < self.limits.solve_time_limit_s:
+                return self.solver.with_time_limit(max(left, 1e-3))
+            return s
+
+        if isinstance(solver, AostpSolver):
+            for seed in seeds[:SEEDS_TRIED]:
+                if out_of_time():
+                    return None
+                try:
+                    sol = solver._newton_from(inp, seed)
+                except (AostpError, RuntimeError, ValueError):
+                    sol = None
+                if sol is not None and sol.verified:
+                    return sol
+            warm_runs = [{"warm": seed, "newton": False} for seed in seeds[:1]]
+        else:  # another solver (a test double): its own warm path from the first two seeds
+            warm_runs = [{"warm": seed} for seed in seeds[:2]]
+        for kwargs in warm_runs:
+            if out_of_time():
+                return None
             try:
-                sol = solver.solve(inp, warm=seed)
+                sol = in_budget(solver).solve(inp, **kwargs)
             except (AostpError, RuntimeError):
                 continue
             if sol.verified:
                 return sol
+        if out_of_time():
+            return None
         try:
-            sol = solver.solve(inp, x0=seeds[0].x if seeds else None)
+            if seeds or previous is None:
+                sol = in_budget(solver).solve(inp, x0=seeds[0].x if seeds else None)
+            else:  # from the remainder of the stage it continues (AostpSolver.solve)
+                sol = in_budget(solver).solve(inp, previous=previous)
         except (AostpError, RuntimeError):
             return None
-        return sol if sol.verified else None
+        if not sol.verified:
+            out_of_time()
+            return None
+        return sol
 
     def solve(self, inp: PlanningInput, seeds: list[Solution]) -> Solution | None:
         """An online (time-limited) solve, warm from the seeds; None if nothing verifies."""
@@ -515,7 +622,15 @@ class PlannerService:
                 out = PlanOutcome.manual(tag, bag.weight_kg, bag.weight_note,
                                          time.perf_counter() - started)
             else:
-                out = self.policy.stage0(bag)
+                self._deadline, self._out_of_time = started + self.stage0_solve_budget_s, False
+                try:
+                    out = self.policy.stage0(bag)
+                finally:
+                    self._deadline = None
+                if self._out_of_time and out.cause == Cause.NO_VERIFIED_ANSWER:
+                    out.cause = Cause.NOT_FINISHED
+                    out.reason = (f"{out.reason} (online solve not finished within its "
+                                  f"{self.stage0_solve_budget_s:g} s budget)")
                 out.latency_s = time.perf_counter() - started
             if out.solution is not None and not out.solution.verified and \
                     out.method != "FALLBACK_REFERENCE":

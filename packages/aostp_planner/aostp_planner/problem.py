@@ -319,6 +319,59 @@ class AostpProblem:
             path.append(line)
         return np.concatenate([beta, *path])
 
+    def remainder_guess(self, inp: PlanningInput, previous, samples: int = 200) -> np.ndarray:
+        """Free coefficients of stage ``inp`` that continue ``previous`` (a Trajectory) from s_j.
+
+        The previous stage's path theta~(s~) and velocity profile beta~ (both on the global
+        path parameter, (6.52)-(6.61)) are sampled on [s_j, 1] and the stage-1 B-splines are
+        fitted to them by least squares with the fixed coefficients (7.3)-(7.13) held: the
+        first two path coefficients (state at t_j), gamma_1beta = beta(s_j) and the end
+        coefficients. The fit is exact up to the knot mismatch of the two stages.
+        Edge case: a ``previous`` that ends before s_j is clipped to its end point.
+        """
+        basis = self.basis
+        K = basis.size
+        p = inp.parameter_vector(self.config.problem.k_t, self.config.problem.k_e)
+        sigma = np.linspace(0.0, 1.0, samples)
+        s_global = inp.start.s + sigma * (1.0 - inp.start.s)
+        s_prev = np.clip((s_global - previous.s_start) / (1.0 - previous.s_start), 0.0, 1.0)
+        theta, _, _, beta, _ = previous.path(s_prev)
+        B = basis.evaluate(sigma, 0)
+        gb, gt = coefficients(basis, np.zeros(N_FREE), p)
+        ends = [0, K - 1]
+        parts = [np.linalg.lstsq(B[:, 1:K - 1], beta - B[:, ends] @ gb[ends], rcond=None)[0]]
+        fixed = [0, 1, K - 1]
+        for i in range(3):
+            parts.append(np.linalg.lstsq(B[:, 2:K - 1], theta[i] - B[:, fixed] @ gt[i, fixed],
+                                         rcond=None)[0])
+        return np.concatenate(parts)
+
+    def transfer_multipliers(self, inp: PlanningInput, previous_s_start: float,
+                             lam_g: np.ndarray) -> np.ndarray:
+        """Multipliers of a previous stage moved to the nearest collocation point of ``inp``.
+
+        Each row's multiplier is added to the row of the same kind and joint at the stage-1
+        point nearest in the global path parameter; rows before s_j are dropped, and the
+        velocity and beta rows have no row at the end point (their multipliers are dropped
+        there). A point constraint's multiplier stands for the constraint force near that
+        point, so the sum is kept where the new grid is coarser or finer.
+        """
+        layout = self.row_layout
+        n = len(self.collocation)
+        index = {key: r for r, key in enumerate(layout)}
+        s_global = previous_s_start + self.collocation * (1.0 - previous_s_start)
+        sigma = (s_global - inp.start.s) / (1.0 - inp.start.s)
+        out = np.zeros(len(layout))
+        for r in np.nonzero(lam_g)[0]:
+            kind, joint, point = layout[r]
+            if sigma[point] < 0.0:
+                continue
+            target = index.get((kind, joint, int(np.clip(np.rint(sigma[point] * (n - 1)), 0,
+                                                        n - 1))))
+            if target is not None:
+                out[target] += lam_g[r]
+        return out
+
     def multistart_guesses(self, inp: PlanningInput) -> list[np.ndarray]:
         """Cold starts for a multistart: beta levels times straight and bent paths."""
         guesses = []

@@ -18,8 +18,9 @@ from typing import Any
 import casadi as ca
 import numpy as np
 
-from aostp_planner.active_set_newton import ActiveSetNewton
+from aostp_planner.active_set_newton import ActiveSetNewton, RowBounds
 from aostp_planner.codegen.solver import library_folder
+from aostp_planner.condensed_ipm import CondensedIpm
 from aostp_planner.config import AostpConfig, default_config
 from aostp_planner.errors import InputError
 from aostp_planner.problem import (
@@ -157,6 +158,13 @@ class AostpSolver:
             "ipopt.warm_start_mult_bound_push": 1e-9,
             "ipopt.mu_init": 1e-7,
         }
+        from_previous = {
+            **warm,
+            "ipopt.warm_start_bound_push": settings.stage1_bound_push,
+            "ipopt.warm_start_slack_bound_push": settings.stage1_bound_push,
+            "ipopt.warm_start_mult_bound_push": settings.stage1_bound_push,
+            "ipopt.mu_init": settings.stage1_mu_init,
+        }
         if folder is not None:
             source: Any = str(folder / "aostp_nlp.so")
             self._sens = ca.external("aostp_sens", str(folder / "aostp_sens.so"))
@@ -167,16 +175,20 @@ class AostpSolver:
             source = self.problem.nlp
             base["expand"] = True
             warm["expand"] = True
+            from_previous["expand"] = True
             self._sens = self.problem.sensitivity_function
             self._integrals = self.problem.integrals
             x, p = self.problem.symbols
             self.constraint_function = ca.Function("nlp_g", [x, p], [self.problem.nlp["g"]])
             self.compiled = False
-        self._source, self._options = source, (base, warm)
+        self._source, self._options = source, (base, warm, from_previous)
         self._cold = ca.nlpsol("aostp_cold", "ipopt", source, base)
         self._warm = ca.nlpsol("aostp_warm", "ipopt", source, warm)
+        self._from_previous = ca.nlpsol("aostp_from_previous", "ipopt", source, from_previous)
         self._lbx, self._ubx = self.problem.variable_bounds()
         self._newton = ActiveSetNewton(self._cold)
+        self._ipm = CondensedIpm(self._cold, settings.tol, settings.compl_inf_tol,
+                                 settings.ipm_mu_init, settings.ipm_max_iter)
 
     def with_time_limit(self, seconds: float) -> AostpSolver:
         """A solver sharing this one's problem whose IPOPT runs stop after ``seconds`` s wall.
@@ -188,10 +200,16 @@ class AostpSolver:
         if not (math.isfinite(seconds) and seconds > 0.0):
             raise InputError(f"time limit must be finite and > 0 s, got {seconds!r}")
         other = copy.copy(self)
-        base, warm = ({**o, "ipopt.max_wall_time": float(seconds)} for o in self._options)
-        other._options = (base, warm)
+        base, warm, from_previous = ({**o, "ipopt.max_wall_time": float(seconds)}
+                                     for o in self._options)
+        other._options = (base, warm, from_previous)
         other._cold = ca.nlpsol("aostp_cold_limited", "ipopt", self._source, base)
         other._warm = ca.nlpsol("aostp_warm_limited", "ipopt", self._source, warm)
+        other._from_previous = ca.nlpsol("aostp_from_previous_limited", "ipopt", self._source,
+                                         from_previous)
+        ipm = self._ipm
+        other._ipm = CondensedIpm(other._cold, ipm.tol, ipm.compl_inf_tol, ipm.mu_init,
+                                  ipm.max_iter, max_wall_s=float(seconds))
         other._newton = ActiveSetNewton(other._cold)
         return other
 
@@ -225,19 +243,42 @@ class AostpSolver:
         return Trajectory(gb, gt, inp.start.t, inp.start.s, self.config)
 
     def _run(self, inp: PlanningInput, x0: np.ndarray, lam_g0, lam_x0,
-             lbg: np.ndarray, ubg: np.ndarray):
+             lbg: np.ndarray, ubg: np.ndarray, solver: ca.Function | None = None):
+        """One NLP run: ``solver`` if given, else IPOPT warm (multipliers given) or cold.
+
+        A cold run uses the condensed interior-point method first when the config's
+        ``cold_method`` says so; if it fails, IPOPT runs and its status names the failure.
+        """
         p = inp.parameter_vector(self.config.problem.k_t, self.config.problem.k_e)
         warm = lam_g0 is not None
-        solver = self._warm if warm else self._cold
+        note = ""
+        if solver is None and not warm and self.config.problem.solver.cold_method == (
+                "condensed_ipm"):
+            fast = self._ipm.solve(np.asarray(x0, dtype=float), p, lbg, ubg, self._lbx,
+                                   self._ubx)
+            if fast.success:
+                result = {"x": fast.x, "lam_g": fast.lam_g, "lam_x": fast.lam_x, "f": fast.f}
+                stats = {"success": True, "return_status": "Condensed_IPM_Converged",
+                         "iter_count": fast.iterations}
+                return result, stats, p
+            if fast.reason == "wall time exceeded":  # the time limit holds for the fallback too
+                result = {"x": fast.x, "lam_g": fast.lam_g, "lam_x": fast.lam_x, "f": fast.f}
+                return result, {"success": False, "iter_count": fast.iterations,
+                                "return_status": "Maximum_WallTime_Exceeded (condensed IPM)"}, p
+            note = f" (condensed IPM: {fast.reason} after {fast.iterations} iterations; IPOPT)"
+        if solver is None:
+            solver = self._warm if warm else self._cold
         args = {"x0": x0, "p": p, "lbg": lbg, "ubg": ubg, "lbx": self._lbx, "ubx": self._ubx}
         if warm:
             args["lam_g0"] = lam_g0
             args["lam_x0"] = lam_x0 if lam_x0 is not None else np.zeros(N_FREE)
         result = solver(**args)
-        return result, solver.stats(), p
+        stats = dict(solver.stats())
+        stats["return_status"] = str(stats["return_status"]) + note
+        return result, stats, p
 
     def _screened_run(self, inp: PlanningInput, x0: np.ndarray, lam_g0, lam_x0,
-                      margins: dict[tuple[str, int], float]):
+                      margins: dict[tuple[str, int], float], solver: ca.Function | None = None):
         """Solve with only a subset of the collocation rows, adding rows until none is violated.
 
         Rows left out get infinite bounds, which IPOPT drops from its KKT system. The subset
@@ -249,7 +290,7 @@ class AostpSolver:
         lbg, ubg = self.problem.constraint_bounds(margins)
         stride = self.config.problem.screening_stride
         if stride <= 1:
-            result, stats, p = self._run(inp, x0, lam_g0, lam_x0, lbg, ubg)
+            result, stats, p = self._run(inp, x0, lam_g0, lam_x0, lbg, ubg, solver)
             return result, stats, p, int(stats["iter_count"])
         points = self.problem.row_points
         keep = (points % stride == 0) | (points == points[-1])
@@ -259,7 +300,8 @@ class AostpSolver:
         for _ in range(8):
             sub_lbg = np.where(keep, lbg, -np.inf)
             sub_ubg = np.where(keep, ubg, np.inf)
-            result, stats, p = self._run(inp, x0, lam_g0, lam_x0, sub_lbg, sub_ubg)
+            result, stats, p = self._run(inp, x0, lam_g0, lam_x0, sub_lbg, sub_ubg, solver)
+            solver = None
             iterations += int(stats["iter_count"])
             x = np.asarray(result["x"]).ravel()
             g = np.asarray(self.constraint_function(x, p)).ravel()
@@ -292,13 +334,20 @@ class AostpSolver:
         multistart: bool = False,
         warm: Solution | None = None,
         newton: bool = True,
+        previous: Solution | None = None,
     ) -> Solution:
         """Solve one problem: cold, warm (from ``warm`` or given multipliers) or multistart.
 
         With ``warm`` the active-set Newton fast path is tried first (``newton=True``); it is
         accepted only if it passes the optimality and fine-grid tests, else IPOPT runs warm.
+        ``previous``: the solution of the stage this input continues (e.g. theta_0R for a
+        stage-1 input from its state at t_1); without ``x0``, ``warm`` and ``multistart`` the
+        solve starts from its remainder (see :meth:`_solve_from_previous`).
         """
         validate_input(inp, self.config)
+        if (previous is not None and warm is None and x0 is None and not multistart
+                and inp.start.s > previous.input.start.s):
+            return self._solve_from_previous(inp, previous)
         if warm is not None:
             fast = self._newton_from(inp, warm) if newton else None
             if fast is not None:
@@ -324,12 +373,23 @@ class AostpSolver:
         return self._solve_verified(inp, np.asarray(x0, dtype=float), lam_g0, lam_x0)
 
     def _newton_from(self, inp: PlanningInput, warm: Solution) -> Solution | None:
-        """Newton on the warm solution's active set; None if it does not pass every test."""
+        """Newton on the warm solution's active set; None if it does not pass every test.
+
+        The bounds of the warm margins are computed vectorised (``RowBounds``), the warm and
+        final active sets are classified on constraint values already at hand
+        (the final ones are Newton's last evaluation, at the returned x). The answer is
+        verified on the time grid (``Trajectory.verify``) like every IPOPT answer.
+        """
         started = time.perf_counter()
-        p = inp.parameter_vector(self.config.problem.k_t, self.config.problem.k_e)
-        p_warm = warm.input.parameter_vector(self.config.problem.k_t, self.config.problem.k_e)
-        strict, _ = self.classify_rows(warm.x, p_warm, warm.lam_g, warm.margins)
-        lbg, ubg = self.problem.constraint_bounds(warm.margins)
+        k = (self.config.problem.k_t, self.config.problem.k_e)
+        p = inp.parameter_vector(*k)
+        p_warm = warm.input.parameter_vector(*k)
+        bounds = self.__dict__.get("_row_bounds")
+        if bounds is None:
+            bounds = self.__dict__["_row_bounds"] = RowBounds(self.problem)
+        lbg, ubg = bounds(warm.margins)
+        g_warm = np.asarray(self.constraint_function(warm.x, p_warm)).ravel()
+        strict, _ = ActiveSetNewton.classify(g_warm, warm.lam_g, lbg, ubg)
         result = self._newton.solve(warm.x, warm.lam_g, strict, p, lbg, ubg)
         if not result.success:
             return None
@@ -338,21 +398,64 @@ class AostpSolver:
         if not verification.ok:
             return None
         f, duration, energy = (float(v) for v in self._integrals(result.x, p))
+        g = result.g if result.g is not None else np.asarray(
+            self.constraint_function(result.x, p)).ravel()
+        final, _ = ActiveSetNewton.classify(g, result.lam_g, lbg, ubg)
+        layout = self.problem.row_layout
         return Solution(
             input=inp, status="Newton_Converged", success=True, iterations=result.iterations,
             solve_time_s=time.perf_counter() - started, x=result.x, lam_g=result.lam_g,
             lam_x=np.zeros(N_FREE), objective=f, duration=duration, energy=energy,
             trajectory=traj, verification=verification,
-            active=self.active_set(inp, result.x, result.lam_g, warm.margins),
+            active=[(layout[r][0], layout[r][1], layout[r][2], float(result.lam_g[r]))
+                    for r in np.where(final)[0]],
             margins=dict(warm.margins),
         )
 
-    def _solve_verified(self, inp, x0, lam_g0, lam_x0, margins=None) -> Solution:
+    def _solve_from_previous(self, inp: PlanningInput, previous: Solution) -> Solution:
+        """Stage ``inp`` started from the remainder of ``previous`` from s_j.
+
+        x0 is the least-squares fit of the stage's free coefficients to the previous
+        trajectory on [s_j, 1] (:meth:`AostpProblem.remainder_guess`), the multipliers are the
+        previous ones moved to the nearest collocation points, and IPOPT runs warm with the
+        config's ``stage1_mu_init``. (IPOPT from that x0 but cold pushes the near-active
+        point back to the central path of mu = 0.1 and needs more iterations than from the
+        straight-line guess.) If the result is not verified, the default cold solve runs and
+        its status says so.
+        """
+        started = time.perf_counter()
+        x0 = self.problem.remainder_guess(inp, previous.trajectory)
+        if not np.all(np.isfinite(x0)):
+            cold = self._solve_verified(inp, self.problem.initial_guess(inp), None, None)
+            cold.status = f"{cold.status} (remainder of the previous stage not finite; cold)"
+            return cold
+        lam0 = self.problem.transfer_multipliers(inp, previous.input.start.s, previous.lam_g)
+        sol = self._solve_verified(inp, x0, lam0, np.zeros(N_FREE), first=self._from_previous)
+        if sol.verified:
+            sol.status = f"{sol.status} (from the previous stage's remainder)"
+            return sol
+        cold = self._solve_verified(inp, self.problem.initial_guess(inp), None, None)
+        cold.status = f"{cold.status} (start from the previous stage: {sol.status}; cold)"
+        cold.iterations += sol.iterations
+        cold.solve_time_s = time.perf_counter() - started
+        return cold
+
+    def _solve_verified(self, inp, x0, lam_g0, lam_x0, margins=None,
+                        first: ca.Function | None = None) -> Solution:
         started = time.perf_counter()
         margins = margins if margins is not None else {}
         iterations = 0
+        first_status = ""
+        strict: np.ndarray | None = None  # active rows of the round before a tightening
         for _ in range(_MAX_TIGHTENING + 1):
-            result, stats, p, its = self._screened_run(inp, x0, lam_g0, lam_x0, margins)
+            fast = self._tightened_newton(inp, x0, lam_g0, strict, margins)
+            if fast is not None:
+                result, stats, p, its = fast
+            else:
+                result, stats, p, its = self._screened_run(inp, x0, lam_g0, lam_x0, margins,
+                                                           first)
+            first = None
+            first_status = first_status or str(stats["return_status"])
             iterations += its
             x = np.asarray(result["x"]).ravel()
             traj = self.trajectory(inp, x)
@@ -361,6 +464,7 @@ class AostpSolver:
             excess = {k: v for k, v in verification.by_joint.items() if v > _VIOLATION_TARGET}
             if not success or not excess or verification.max_violation > 0.05:
                 break
+            strict, _ = self.classify_rows(x, p, np.asarray(result["lam_g"]).ravel(), margins)
             for (kind, joint), value in excess.items():
                 for row in _KIND_ROWS[kind]:
                     margins[(row, joint)] = margins.get((row, joint), 0.0) + 1.2 * value + 1e-8
@@ -368,9 +472,12 @@ class AostpSolver:
                 result["lam_x"]).ravel()
         lam_g = np.asarray(result["lam_g"]).ravel()
         f, duration, energy = (float(v) for v in self._integrals(x, p))
+        status = str(stats["return_status"])
+        if first_status != status:  # the tightening re-solves ran warm after another method
+            status = f"{status} (first run: {first_status})"
         return Solution(
             input=inp,
-            status=str(stats["return_status"]),
+            status=status,
             success=success,
             iterations=iterations,
             solve_time_s=time.perf_counter() - started,
@@ -385,6 +492,27 @@ class AostpSolver:
             active=self.active_set(inp, x, lam_g, margins),
             margins=margins,
         )
+
+    def _tightened_newton(self, inp: PlanningInput, x: np.ndarray, lam_g: np.ndarray | None,
+                          strict: np.ndarray | None, margins: dict[tuple[str, int], float]):
+        """A tightening round by Newton on the previous round's active set, or None.
+
+        Tightening shrinks a few bounds by about 1e-5 relative; the active set then usually
+        stays, and Newton (:class:`ActiveSetNewton`, with its full optimality test) replaces
+        the warm IPOPT run (about 11 iterations). None (IPOPT runs) when switched off in the
+        config, on the first round, or when Newton fails a test.
+        """
+        if strict is None or lam_g is None or not self.config.problem.solver.tightening_newton:
+            return None
+        p = inp.parameter_vector(self.config.problem.k_t, self.config.problem.k_e)
+        lbg, ubg = self.problem.constraint_bounds(margins)
+        res = self._newton.solve(x, lam_g, strict, p, lbg, ubg)
+        if not res.success:
+            return None
+        result = {"x": res.x, "lam_g": res.lam_g, "lam_x": np.zeros(N_FREE)}
+        stats = {"success": True, "return_status": "Newton_Converged",
+                 "iter_count": res.iterations}
+        return result, stats, p, res.iterations
 
     def classify_rows(self, sol_x: np.ndarray, p: np.ndarray, lam_g: np.ndarray,
                       margins: dict[tuple[str, int], float]) -> tuple[np.ndarray, np.ndarray]:

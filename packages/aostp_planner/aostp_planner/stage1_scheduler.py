@@ -164,6 +164,11 @@ class Stage1Scheduler:
         return [(tag, p) for tag, p in self._pending.items()
                 if not p.decided and now > p.give_up_s]
 
+    def idle(self) -> bool:
+        """True if no bag waits for an input: no stage 0 waiting, no stage 1 undecided (the
+        watchdog has nothing to give up)."""
+        return not self._awaiting and not any(not p.decided for p in self._pending.values())
+
     def forget(self, tag: str) -> None:
         """The bag left the cell (dropped, manual handling, protective stop)."""
         self._start.pop(tag, None)

@@ -14,7 +14,7 @@ interpolation with exact slopes, so any time maps to its path parameter to about
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from functools import cached_property
+from functools import cached_property, lru_cache
 
 import numpy as np
 
@@ -25,6 +25,55 @@ from aostp_planner.spline import BSplineBasis, gauss_legendre
 
 _TABLE_CELLS = 1024
 _CELL_NODES = 6
+
+
+@lru_cache(maxsize=8)
+def shared_basis(intervals: int, order: int) -> BSplineBasis:
+    """One :class:`BSplineBasis` per (intervals, order), shared by every trajectory.
+
+    Its polynomial table and end values are computed once (about 3.5 ms per new basis),
+    not once per trajectory; they are only read, so sharing changes no number.
+    """
+    return BSplineBasis(intervals, order)
+
+
+@dataclass(frozen=True)
+class _TimeGrid:
+    """Points v in [0, 1] of the time table with s~ = v (2 - v) and the B-spline basis at
+    s~, evaluated once: every trajectory's beta~ there is ``basis @ gamma_beta``, the same
+    numbers as ``BSplineBasis.evaluate(s, 0) @ gamma_beta`` at a fraction of the cost."""
+
+    v: np.ndarray
+    inner: np.ndarray              # 1 - s~ > 1e-12 (else the limit at s~ = 1 applies)
+    one_minus: np.ndarray          # max(1 - s~, 1e-300)
+    basis: np.ndarray              # (N, K)
+
+    @classmethod
+    def at(cls, v: np.ndarray, basis: BSplineBasis) -> _TimeGrid:
+        s = v * (2.0 - v)
+        one_minus = 1.0 - s
+        grid = cls(v, one_minus > 1e-12, np.maximum(one_minus, 1e-300), basis.evaluate(s, 0))
+        for arr in (grid.v, grid.inner, grid.one_minus, grid.basis):
+            arr.flags.writeable = False
+        return grid
+
+
+@lru_cache(maxsize=8)
+def _time_grid(intervals: int, order: int
+               ) -> tuple[_TimeGrid, _TimeGrid, np.ndarray, np.ndarray]:
+    """The time table's cell edges and Gauss-Legendre nodes in v (``_TABLE_CELLS`` cells,
+    ``_CELL_NODES`` nodes each), the nodes' weights times the cell width h, and the row
+    B'(1) (1, K) of the basis derivatives at s~ = 1."""
+    basis = shared_basis(intervals, order)
+    edges = np.linspace(0.0, 1.0, _TABLE_CELLS + 1)
+    x, w = gauss_legendre(_CELL_NODES, 0.0, 1.0)
+    h = edges[1] - edges[0]
+    nodes = edges[:-1, None] + h * x[None, :]
+    hw = h * w
+    hw.flags.writeable = False
+    end_row = basis.evaluate(1.0, 1)
+    end_row.flags.writeable = False
+    return _TimeGrid.at(edges, basis), _TimeGrid.at(nodes.ravel(), basis), hw, end_row
 
 
 @dataclass(frozen=True)
@@ -59,7 +108,7 @@ class Trajectory:
     @cached_property
     def basis(self) -> BSplineBasis:
         p = self.config.problem
-        return BSplineBasis(p.intervals, p.order)
+        return shared_basis(p.intervals, p.order)
 
     @property
     def c(self) -> float:
@@ -72,25 +121,32 @@ class Trajectory:
         g = self.gamma_theta
         return (g @ B.T, g @ B1.T, g @ B2.T, B @ self.gamma_beta, B1 @ self.gamma_beta)
 
-    def _dt_dv(self, v: np.ndarray) -> np.ndarray:
-        s = v * (2.0 - v)
-        beta = self.basis.evaluate(s, 0) @ self.gamma_beta
-        one_minus = 1.0 - s
-        end_slope = -(self.basis.evaluate(1.0, 1) @ self.gamma_beta)[0]
-        ratio = np.where(one_minus > 1e-12, beta / np.maximum(one_minus, 1e-300), end_slope)
+    @cached_property
+    def _end_slope(self) -> float:
+        """-d beta~/d s~ at s~ = 1 [1/s^2], > 0 where beta~ vanishes linearly there."""
+        b = self.basis
+        return float(-(_time_grid(b.intervals, b.order)[3] @ self.gamma_beta)[0])
+
+    def _dt_dv(self, grid: _TimeGrid) -> np.ndarray:
+        """dt/dv = 2 / (c sqrt(beta~(s~) / (1 - s~))) at the grid's v (module docstring);
+        at s~ = 1 the limit 2 / (c sqrt(-beta~'(1)))."""
+        beta = grid.basis @ self.gamma_beta
+        ratio = np.where(grid.inner, beta / grid.one_minus, self._end_slope)
         with np.errstate(invalid="ignore", divide="ignore"):
             return 2.0 / (self.c * np.sqrt(ratio))
 
     @cached_property
     def _time_table(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """(v_k, t_k - t_start, dt/dv at v_k) on the cell edges."""
-        edges = np.linspace(0.0, 1.0, _TABLE_CELLS + 1)
-        x, w = gauss_legendre(_CELL_NODES, 0.0, 1.0)
-        h = edges[1] - edges[0]
-        nodes = edges[:-1, None] + h * x[None, :]
-        cell = (self._dt_dv(nodes.ravel()).reshape(nodes.shape) * (h * w)[None, :]).sum(axis=1)
+        b = self.basis
+        edges, nodes, hw, _ = _time_grid(b.intervals, b.order)
+        weighted = self._dt_dv(nodes).reshape(-1, len(hw)) * hw[None, :]
+        # each cell's sum left to right: the numbers of weighted.sum(axis=1), 5x faster
+        cell = weighted[:, 0].copy()
+        for k in range(1, len(hw)):
+            cell += weighted[:, k]
         times = np.concatenate([[0.0], np.cumsum(cell)])
-        return edges, times, self._dt_dv(edges)
+        return edges.v, times, self._dt_dv(edges)
 
     @property
     def duration(self) -> float:
@@ -130,12 +186,19 @@ class Trajectory:
         qdd = c * c * (d2 * beta + 0.5 * d1 * dbeta)
         return th, qd, qdd
 
+    def joint_samples(self, t: np.ndarray | float, mass: float
+                      ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """theta [rad], thetadot [rad/s], thetaddot [rad/s^2] and the inverse-dynamics torque
+        tau = tau0 + m tau1 [N m] of (4.30)-(4.64) for payload ``mass`` [kg] at t, each (3, N):
+        the part of :meth:`sample` a joint trajectory needs."""
+        th, qd, qdd = self.kinematic_state(t)
+        tau0, tau1 = torque_split(self.config.robot, th, qd, qdd)
+        return th, qd, qdd, tau0 + mass * tau1
+
     def sample(self, t: np.ndarray | float, mass: float) -> dict[str, np.ndarray]:
         """State, torque [N m], voltage [V] and TCP position [m] / velocity [m/s] at t."""
         robot = self.config.robot
-        th, qd, qdd = self.kinematic_state(t)
-        tau0, tau1 = torque_split(robot, th, qd, qdd)
-        tau = tau0 + mass * tau1
+        th, qd, qdd, tau = self.joint_samples(t, mass)
         return {
             "t": np.atleast_1d(np.asarray(t, dtype=float)),
             "theta": th,

@@ -18,10 +18,13 @@ expressions as the NumPy path (:func:`~aostp_planner.model.dynamics.torque_split
 * ``quadrature``: dt and dt E[sum u^2] at a quadrature node.
 
 Each is written out as one C loop over the points of a block (structure of arrays), which the
-compiler vectorises; the trigonometric functions are computed between ``state`` and the rest
-in a scalar loop (glibc's sincos). One C function runs every block of the check grid and of
-the quadrature nodes (the basis rows come from the verifier at run time, see :class:`Plan`)
-and returns :data:`OUTPUTS`.
+compiler vectorises (``#pragma GCC ivdep``: the rows of a point are distinct array entries, so
+no run-time alias checks are needed, which GCC gives up on beyond ten pairs); the
+trigonometric functions are computed between ``state`` and the rest by :data:`SINCOS`, a
+branch-free sine and cosine that vectorises as well (glibc's scalar sincos took 70 % of the
+kernel's time). One C function runs every block of the check grid and of the quadrature nodes
+(the basis rows come from the verifier at run time, see :class:`Plan`) and returns
+:data:`OUTPUTS`.
 
 The C code is generated from the SX instructions, compiled with the system C compiler and
 cached on disk like the solver (:mod:`aostp_planner.codegen.cache`: ``$AOSTP_CACHE_DIR`` or
@@ -60,7 +63,7 @@ if TYPE_CHECKING:
 T = TypeVar("T")
 
 LOG = logging.getLogger(__name__)
-FORMAT_VERSION = "1"
+FORMAT_VERSION = "2"
 NAME = "aostp_fast_verify"
 #: -O3 vectorises the point loops; no FMA contraction and IEEE division/sqrt (no fast-math),
 #: so every operation rounds as in the NumPy path; -fno-math-errno lets sqrt be one instruction.
@@ -88,6 +91,71 @@ _STATE = 11   # theta (3), thetadot (3), thetaddot (3), beta, theta_2 + theta_3
 _TRIG = 6     # sin/cos of theta_2, theta_3, theta_2 + theta_3 (the order of dynamics._trig)
 _LIMITS = 4   # outputs of the limits function
 _GRID, _QUAD = 0, 1  # chunk kinds of the plan
+
+#: C: sine and cosine of x, branch-free (integer bit operations select the quadrant), so the
+#: loop over the points vectorises. Reduction x = n pi/2 + y by the two Cody-Waite rounds of
+#: fdlibm's e_rem_pio2.c (pi/2 in three parts, good to 118 bits; n pi/2 part 1 is exact for
+#: |n| < 2^20), then the kernels of fdlibm's k_sin.c / k_cos.c with the tail of y (FreeBSD
+#: msun). Measured against sinl/cosl on 3e6 random x each in [-4, 4] and [-8, 8]: max error
+#: 0.78 ulp (glibc: 0.52); about 3 % of results differ from glibc's by one ulp. |x| > 2^19
+#: (the reduction is no longer exact) and non-finite x give NaN: the check then falls back to
+#: the NumPy path. The constants and kernel formulas are fdlibm's, under its notice (below).
+SINCOS = r"""
+/* Constants and kernel formulas from fdlibm (e_rem_pio2.c, k_sin.c, k_cos.c):
+ * Copyright (C) 1993 by Sun Microsystems, Inc. All rights reserved.
+ * Developed at SunPro, a Sun Microsystems, Inc. business.
+ * Permission to use, copy, modify, and distribute this software is freely granted,
+ * provided that this notice is preserved. */
+static inline void fv_sincos(double x, double* s, double* c) {
+  const double toint = 6755399441055744.0, invpio2 = 6.36619772367581382433e-01;
+  const double pio2_1 = 1.57079632673412561417e+00, pio2_2 = 6.07710050630396597660e-11;
+  const double pio2_2t = 2.02226624879595063154e-21;
+  const double S1 = -1.66666666666666324348e-01, S2 = 8.33333333332248946124e-03,
+               S3 = -1.98412698298579493134e-04, S4 = 2.75573137070700676789e-06,
+               S5 = -2.50507602534068634195e-08, S6 = 1.58969099521155010221e-10;
+  const double C1 = 4.16666666666666019037e-02, C2 = -1.38888888888741095749e-03,
+               C3 = 2.48015872894767294178e-05, C4 = -2.75573143513906633035e-07,
+               C5 = 2.08757232129817482790e-09, C6 = -1.13596475577881948265e-11;
+  const uint64_t nan_bits = 0x7ff8000000000000ULL;
+  /* n = rint(x 2/pi) by the 1.5 2^52 shift: t holds n mod 2^51 in its low mantissa bits */
+  double t = x * invpio2 + toint, fn = t - toint;
+  double r = x - fn * pio2_1, w = fn * pio2_2, u = r;
+  double y0, y1, z, zz, v, rs, ks, rc, hz, one_hz, kc;
+  uint64_t q, bs, bc, odd, sin_bits, cos_bits, big;
+  r = u - w;
+  w = fn * pio2_2t - ((u - r) - w);
+  y0 = r - w;
+  y1 = (r - y0) - w;
+  z = y0 * y0;
+  zz = z * z;
+  v = z * y0;
+  rs = S2 + z * (S3 + z * S4) + z * zz * (S5 + z * S6);
+  ks = y0 - ((z * (0.5 * y1 - v * rs) - y1) - v * S1);
+  rc = z * (C1 + z * (C2 + z * C3)) + zz * zz * (C4 + z * (C5 + z * C6));
+  hz = 0.5 * z;
+  one_hz = 1.0 - hz;
+  kc = one_hz + (((1.0 - one_hz) - hz) + (z * rc - y0 * y1));
+  /* quadrant n mod 4: odd swaps sin and cos; sin < 0 in 2, 3, cos < 0 in 1, 2 */
+  memcpy(&q, &t, 8);
+  memcpy(&bs, &ks, 8);
+  memcpy(&bc, &kc, 8);
+  odd = (uint64_t)0 - (q & 1);
+  sin_bits = ((bs & ~odd) | (bc & odd)) ^ ((q & 2) << 62);
+  cos_bits = ((bc & ~odd) | (bs & odd)) ^ (((q + 1) & 2) << 62);
+  big = fabs(x) > 524288.0 ? ~(uint64_t)0 : 0;  /* !(|x| <= 2^19), NaN included */
+  sin_bits |= big & nan_bits;
+  cos_bits |= big & nan_bits;
+  memcpy(s, &sin_bits, 8);
+  memcpy(c, &cos_bits, 8);
+}
+
+/* one angle per call: the outputs are separate restrict arrays (no alias checks) */
+FV_LOOP void fv_sincos_loop(long n, const double* restrict x, double* restrict s,
+                           double* restrict c) {
+  long k;
+  for (k=0; k<n; ++k) fv_sincos(x[k], s+k, c+k);
+}
+"""
 
 
 def parameter_layout(K: int) -> dict[str, slice]:
@@ -184,7 +252,8 @@ def emit_loop(name: str, f: ca.Function, mapped: tuple[bool, ...]) -> str:
             raise ValueError(f"{name}: SX operation {_OP_NAMES.get(op, op)} not supported")
     work = ", ".join(f"w{i}" for i in range(max(f.sz_w(), 1)))
     body = "\n    ".join(lines)
-    return (f"FV_LOOP void {name}({', '.join(args)}) {{\n  long k;\n  for (k=0; k<n; ++k) {{\n"
+    return (f"FV_LOOP void {name}({', '.join(args)}) {{\n  long k;\n#pragma GCC ivdep\n"
+            f"  for (k=0; k<n; ++k) {{\n"
             f"    double {work};\n    {body}\n  }}\n}}\n")
 
 
@@ -202,24 +271,22 @@ def generate_source(config: AostpConfig) -> str:
     n_lim = n_par - lim_at  # theta_max, thetadot_max, tau_max: the inputs of limits after lo, hi
     b = BLOCK
     return f"""/* FastVerifier kernel by aostp_planner.codegen, format {FORMAT_VERSION}. */
-#define _GNU_SOURCE
 #include <math.h>
+#include <stdint.h>
+#include <string.h>
 #ifdef AOSTP_FV_CLONES
 #define FV_LOOP __attribute__((target_clones("avx2", "default"))) static
 #else
 #define FV_LOOP static
 #endif
-
+{SINCOS}
 {emit_loop("fv_state", state, (True, False, False))}
 {emit_loop("fv_limits", limits, (True, True, False))}
 {emit_loop("fv_quadrature", quadrature, (True, True, True, False))}
-static void fv_trig(long n, const double* restrict x, double* restrict t) {{
-  long k;
-  for (k=0; k<n; ++k) {{
-    sincos(x[1*n+k], t+0*n+k, t+1*n+k);
-    sincos(x[2*n+k], t+2*n+k, t+3*n+k);
-    sincos(x[{_STATE - 1}*n+k], t+4*n+k, t+5*n+k);
-  }}
+static void fv_trig(long n, const double* x, double* t) {{
+  fv_sincos_loop(n, x + 1*n, t + 0*n, t + 1*n);
+  fv_sincos_loop(n, x + 2*n, t + 2*n, t + 3*n);
+  fv_sincos_loop(n, x + {_STATE - 1}*n, t + 4*n, t + 5*n);
 }}
 
 /* p[{n_par}]: the parameters; out[{len(OUTPUTS)}]; plan: n_chunks, then per chunk kind (0 grid,
@@ -367,7 +434,8 @@ def compiled_library(source: str, compiler: str) -> Path:
 
 class Kernel:
     """The compiled kernel bound to one verifier's plan: ``kernel(p) -> outputs`` (7 floats).
-    Reentrant (its work arrays are on the C stack); ctypes releases the GIL during the call."""
+    Thread-safe: the C work arrays are on the C stack, the input and output buffers are per
+    thread (ctypes releases the GIL during the call)."""
 
     def __init__(self, path: Path, library: ctypes.CDLL, plan: Plan, n_parameters: int) -> None:
         """Bind the function of the loaded ``library`` (from ``path``) to ``plan``."""
@@ -379,15 +447,32 @@ class Kernel:
         self._data = plan.data.ctypes.data
         self._chunks = plan.chunks.ctypes.data
         self.n_parameters = n_parameters
+        self._local = threading.local()
 
-    def __call__(self, p: np.ndarray) -> list[float]:
-        """The kernel's :data:`OUTPUTS` for the input vector ``p`` (see :data:`PARAMETERS`)."""
+    def _buffers(self) -> tuple[np.ndarray, int, ctypes.Array, int]:
+        """This thread's input buffer (as an array and its address) and output buffer: made
+        once per thread, so a call creates no array (numpy's ``.ctypes`` costs 3 us)."""
+        buffers = getattr(self._local, "buffers", None)
+        if buffers is None:
+            p_buf = (ctypes.c_double * self.n_parameters)()
+            out = (ctypes.c_double * len(OUTPUTS))()
+            buffers = (np.frombuffer(p_buf), ctypes.addressof(p_buf), out, ctypes.addressof(out))
+            self._local.buffers = buffers
+        return buffers
+
+    def __call__(self, p: np.ndarray, index: np.ndarray | None = None,
+                 values: np.ndarray | None = None) -> list[float]:
+        """The kernel's :data:`OUTPUTS` for the input vector ``p`` (see :data:`PARAMETERS`),
+        with ``values`` in place of its entries at ``index`` if given (``p`` is not changed)."""
         if p.shape != (self.n_parameters,) or p.dtype != np.float64 or not p.flags.c_contiguous:
             raise ValueError(f"kernel parameters must be {self.n_parameters} contiguous floats")
-        out = np.empty(len(OUTPUTS))
-        if self._function(p.ctypes.data, out.ctypes.data, self._data, self._chunks) != 0:
+        view, p_at, out, out_at = self._buffers()
+        view[:] = p
+        if index is not None:
+            view[index] = values
+        if self._function(p_at, out_at, self._data, self._chunks) != 0:
             raise RuntimeError("fast verifier kernel: invalid plan")
-        return out.tolist()
+        return out[:]
 
 
 _SOURCES: dict[str, str] = {}

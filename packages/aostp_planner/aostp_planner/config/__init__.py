@@ -110,7 +110,7 @@ class Nominal:
 
 @dataclass(frozen=True)
 class SolverSettings:
-    """IPOPT settings."""
+    """IPOPT settings, the cold-solve method and the stage-1 start from the previous stage."""
 
     tol: float = setting("1", POSITIVE)
     acceptable_tol: float = setting("1", POSITIVE)
@@ -118,6 +118,12 @@ class SolverSettings:
     max_iter: int = setting("", at_least(1))
     print_level: int = setting("", Range(0, 12))
     linear_solver: str = setting()
+    cold_method: str = setting(choices=("ipopt", "condensed_ipm"))
+    ipm_mu_init: float = setting("1", POSITIVE)
+    ipm_max_iter: int = setting("", at_least(1))
+    stage1_mu_init: float = setting("1", POSITIVE)
+    stage1_bound_push: float = setting("1", POSITIVE)
+    tightening_newton: bool = setting()
 
 
 @dataclass(frozen=True)

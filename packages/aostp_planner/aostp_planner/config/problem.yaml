@@ -31,3 +31,19 @@ solver:
   max_iter: 400
   print_level: 0
   linear_solver: mumps
+  # Cold solves (no warm start): "ipopt", or "condensed_ipm" (the 21 x 21 primal-dual method
+  # of condensed_ipm.py, IPOPT as its fallback). condensed_ipm costs about 11 ms CPU per
+  # iteration against IPOPT's 20 ms and needs 30-40 iterations from the default guess, but on
+  # some inputs (robust stage 0, stage 1) it reaches another local optimum than IPOPT, and
+  # one stage-1 case measured did not converge: opt-in.
+  cold_method: ipopt
+  ipm_mu_init: 1.0e-5        # initial barrier parameter of condensed_ipm
+  ipm_max_iter: 100          # then IPOPT (converged runs measured: 26-70 iterations)
+  # Stage 1 from the previous stage's solution (solve(..., previous=...)): the remainder of its
+  # trajectory from t_1 fitted in the stage-1 coefficients, its multipliers moved to the nearest
+  # stage-1 collocation points, then IPOPT warm with this barrier parameter and bound push.
+  stage1_mu_init: 1.0e-6
+  stage1_bound_push: 1.0e-5
+  # Verification tightening rounds (solve.py): Newton on the active set of the round before
+  # (with its full optimality test) instead of a warm IPOPT run; IPOPT if Newton fails.
+  tightening_newton: true
