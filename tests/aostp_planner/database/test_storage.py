@@ -68,3 +68,59 @@ def test_grid_change_invalidates(tiny, tiny_file: Path, tmp_path: Path) -> None:
     shutil.copy(tiny_file, copy)
     with pytest.raises(DatabaseError, match="another problem definition"):
         load_database(copy, shifted(spec), default_config())
+
+
+def _rewrite_manifest(source: Path, target: Path, edit) -> None:
+    import json
+
+    with np.load(source) as data:
+        arrays = {k: data[k] for k in data.files}
+    manifest = json.loads(bytes(arrays["manifest"]).decode())
+    edit(manifest)
+    arrays["manifest"] = np.frombuffer(json.dumps(manifest).encode(), dtype=np.uint8)
+    np.savez_compressed(target, **arrays)
+
+
+def test_a_file_from_before_the_build_settings_left_the_hash_still_loads(
+        tiny, tiny_file: Path, tmp_path: Path) -> None:
+    """Files written when the hash covered the build settings (the committed databases):
+    valid while their problem hash and grid are the current ones, refused otherwise."""
+    spec, _, _ = tiny
+
+    def legacy(manifest):
+        manifest["hash"] = "0" * 64
+        del manifest["build_settings"]
+
+    old = tmp_path / "legacy.npz"
+    _rewrite_manifest(tiny_file, old, legacy)
+    assert load_database(old, spec, default_config()).x.shape == (spec.size, 21)
+    with pytest.raises(DatabaseError, match="another problem definition"):
+        load_database(old, spec, default_config().with_problem(k_t=0.99, k_e=0.01))
+    with pytest.raises(DatabaseError, match="another problem definition"):
+        load_database(old, shifted(spec), default_config())
+
+    def other_hash(manifest):  # a current file with a wrong hash is refused as before
+        manifest["hash"] = "0" * 64
+
+    new = tmp_path / "wrong_hash.npz"
+    _rewrite_manifest(tiny_file, new, other_hash)
+    with pytest.raises(DatabaseError, match="another problem definition"):
+        load_database(new, spec, default_config())
+
+
+def test_inner_points_round_trip_and_old_files_have_none(tiny, tiny_file: Path,
+                                                         tmp_path: Path) -> None:
+    from aostp_planner.database.storage import InnerPoints, write_inner_points
+
+    spec, records, _ = tiny
+    assert len(load_database(tiny_file, spec, default_config()).inner) == 0
+    inner = InnerPoints.empty(21, 1)
+    inner.append(1, 0.5, records[1].x + 1e-3, records[1].jacobian, records[1].objective)
+    out = tmp_path / "inner.npz"
+    write_inner_points(tiny_file, out, inner)
+    got = load_database(out, spec, default_config())
+    assert len(got.inner) == 1 and got.inner.left.tolist() == [1]
+    np.testing.assert_array_equal(got.inner.x, inner.x)
+    np.testing.assert_array_equal(got.inner.jacobian, inner.jacobian)
+    np.testing.assert_array_equal(got.x, load_database(tiny_file, spec, default_config()).x)
+    assert read_manifest(out)["inner_points"] == 1

@@ -30,6 +30,8 @@ def register(subparsers: Any) -> None:
                        help="checkpoint folder (default: build/db-checkpoints/<hash>)")
     build.add_argument("--fresh", action="store_true", help="ignore an existing checkpoint")
     build.add_argument("--quiet", action="store_true", help="no progress bar")
+    build.add_argument("--no-inner", action="store_true",
+                       help="store no optima inside intervals after the build")
     build.set_defaults(func=run_build)
 
     for name, helptext in (("info", "show a database's manifest and counts"),
@@ -103,11 +105,30 @@ def run_build(args: argparse.Namespace) -> int:
     n_rows = len(AostpProblem(config).row_layout)
     out = args.output or default_path(spec.scenario)
     manifest = save_database(out, spec, config, records, reference, n_rows, stats)
+    if spec.build.interval_checks and spec.build.inner_per_interval and not args.no_inner:
+        manifest = _complete_intervals(out, spec, config, started)
     print(json.dumps({"path": str(out), "points": manifest["points"],
                       "failed": manifest["failed"], "workers": workers,
-                      "wall_seconds": round(stats["wall_seconds"], 1),
-                      "best_of_changed": stats["best_of_changed"]}))
+                      "wall_seconds": round(manifest["wall_seconds"], 1),
+                      "best_of_changed": stats["best_of_changed"],
+                      "inner_points": manifest.get("inner_points", 0)}))
     return 0 if manifest["failed"] == 0 else 1
+
+
+def _complete_intervals(path: Path, spec, config, started: float) -> dict[str, Any]:
+    """Store optima inside the intervals the lookup cannot answer (``jumps.py``), in this
+    process, and rewrite the file with them; the wall time includes this step."""
+    from aostp_planner.database.jumps import complete_intervals
+    from aostp_planner.database.lookup import TrajectoryDatabase
+    from aostp_planner.database.storage import load_database, write_inner_points
+
+    db = TrajectoryDatabase(spec, config, load_database(path, spec, config))
+    t0 = time.perf_counter()
+    counts = complete_intervals(db, spec.build.interval_checks, spec.build.inner_per_interval)
+    counts["seconds"] = round(time.perf_counter() - t0, 2)
+    return write_inner_points(path, path, db.contents.inner,
+                              {"interval_check": counts,
+                               "wall_seconds": time.perf_counter() - started})
 
 
 def run_info(args: argparse.Namespace) -> int:
@@ -119,8 +140,8 @@ def run_info(args: argparse.Namespace) -> int:
     if args.json:
         print(json.dumps(manifest, indent=2))
     else:
-        for key in ("scenario", "stage", "points", "failed", "workers", "wall_seconds",
-                    "best_of_changed", "built_at", "hash", "file_bytes"):
+        for key in ("scenario", "stage", "points", "inner_points", "failed", "workers",
+                    "wall_seconds", "best_of_changed", "built_at", "hash", "file_bytes"):
             print(f"{key:>16}: {manifest.get(key)}")
     return 0
 

@@ -11,10 +11,15 @@
 # reference (theta_0R, the stage-0 robust trajectory the stage-1 databases start from at t_1):
 # the category prior and t_1_s of cell_constants.yaml, not repeated here.
 build:               # defaults; a scenario may override any of them under its own build:
-  chunk: 40           # grid points per work unit along a line (continuation inside a unit)
-  anchor_spacing: 40  # a multistart anchor every this many points along a line ...
+  chunk: 200          # grid points per work unit along a line (continuation inside a unit)
+  anchor_spacing: 200 # a multistart anchor every this many points along a line ...
   anchor_lines: 1     # ... on every this-many-th grid line in each cross direction
-  best_of_rounds: 3   # passes re-solving every point from its neighbours, keeping the best
+  best_of_rounds: 3   # rounds of propagation across the units' boundaries, at most
+  switch_multistart: 1  # 1: a multistart where the sweep's coefficients jump (8.7)
+  backward_pass: 0    # 1: every point also re-solved once from its right neighbour
+  interval_checks: 3  # lookups per interval after the build (1/4, 1/2, 3/4 of the step) ...
+  inner_per_interval: 3  # ... and at most this many optima stored inside an interval where
+                         # neither node's prediction verifies (0: none stored)
 scenarios:
   2:
     stage: 0
@@ -24,6 +29,9 @@ scenarios:
     direction: mass
     sensitivities: [mass]
     fallback: solve
+    # 4 segments; many nearby optima: a backward pass; the multistarts at (8.7) jumps found
+    # nothing better than continuation here (same objective at every point), so none
+    build: {chunk: 374, anchor_spacing: 374, backward_pass: 1, switch_multistart: 0}
   4:
     stage: 0
     axes:
@@ -43,7 +51,7 @@ scenarios:
     direction: mass_mean
     sensitivities: [mass_mean, mass_sigma]
     fallback: reference
-    build: {anchor_lines: 2}
+    build: {chunk: 248, anchor_spacing: 248, anchor_lines: 4}
   6:
     stage: 1
     axes:
@@ -54,7 +62,7 @@ scenarios:
     direction: theta_f3
     sensitivities: [theta_f1, theta_f2, theta_f3]
     fallback: approximate
-    build: {anchor_lines: 5}
+    build: {anchor_lines: 10}
   7:
     stage: 0
     axes:
@@ -65,4 +73,4 @@ scenarios:
     direction: theta_f3
     sensitivities: [theta_f1, theta_f2, theta_f3]
     fallback: none
-    build: {anchor_lines: 5}
+    build: {anchor_lines: 10}

@@ -22,11 +22,14 @@ from aostp_planner.config import AostpConfig
 from aostp_planner.database.build import PointRecord
 from aostp_planner.database.pipeline import (
     BuildPlan,
+    boundary_seeds,
     plan_units,
-    reference_for,
+    reference_from_guesses,
+    reference_guesses,
     unit_anchor,
     unit_best_of,
     unit_chunk,
+    unit_reference_guess,
 )
 from aostp_planner.database.spec import GridSpec
 
@@ -114,12 +117,19 @@ def _run_units(client: Any, fn: Callable, keyed_args: Iterable[tuple[str, tuple]
 def build_with_dask(spec: GridSpec, config: AostpConfig, client: Any, checkpoint: Checkpoint,
                     progress: Progress) -> tuple[list[PointRecord], dict[str, Any]]:
     """Run the three phases on ``client``; returns the records in grid order and stats."""
+    started = time.perf_counter()
     reference = checkpoint.get("reference")
     if reference is None and spec.stage == 1:
-        reference = reference_for(spec, config)
+        # theta_0R's multistart, one task per guess
+        guesses = _run_units(
+            client, unit_reference_guess,
+            ((f"refguess-{k}", (spec, config, k)) for k in range(reference_guesses(spec,
+                                                                                   config))),
+            checkpoint, progress, "reference", lambda _: 0)
+        reference = reference_from_guesses(
+            spec, config, [guesses[f"refguess-{k}"] for k in range(len(guesses))])
         checkpoint.put("reference", reference)
     plan: BuildPlan = plan_units(spec)
-    started = time.perf_counter()
     anchors = _run_units(
         client, unit_anchor,
         ((f"anchor-{a}", (spec, config, reference, a)) for a in plan.anchors),
@@ -131,10 +141,12 @@ def build_with_dask(spec: GridSpec, config: AostpConfig, client: Any, checkpoint
         checkpoint, progress, "continuation", len)
     records: dict[int, PointRecord] = {r.flat: r for recs in chunks.values() for r in recs}
     changed_per_round = []
-    for rnd in range(spec.build.best_of_rounds):
+    lines = [(i, line, boundary_seeds(spec, line)) for i, line in enumerate(plan.lines)]
+    lines = [item for item in lines if item[2]]
+    for rnd in range(spec.build.best_of_rounds if lines else 0):
         args = [(f"bestline{rnd}-{i}", (spec, config, reference, line,
-                                         [records[f] for f in line], None, None))
-                for i, line in enumerate(plan.lines)]
+                                         [records[f] for f in line], None, None, seeds))
+                for i, line, seeds in lines]
         out = _run_units(client, unit_best_of, args, checkpoint, progress, f"best_of {rnd + 1}",
                          lambda v: len(v[0]))
         changed = 0
@@ -147,7 +159,9 @@ def build_with_dask(spec: GridSpec, config: AostpConfig, client: Any, checkpoint
             break
     stats = {"anchors": len(plan.anchors), "chunks": len(plan.chunks),
              "best_of_changed": changed_per_round,
-             "build_seconds": time.perf_counter() - started}
+             "build_seconds": time.perf_counter() - started,
+             "cpu_seconds": {"anchors": sum(r.cpu_s for r in anchors.values()),
+                             "points": sum(r.cpu_s for r in records.values())}}
     return [records[i] for i in range(spec.size)], stats
 
 

@@ -157,3 +157,92 @@ def jump_report(db: TrajectoryDatabase, offgrid_points: int = 20, seed: int = 0,
         "inside": inside.as_dict(),
         "offgrid": offgrid.as_dict(),
     }
+
+
+#: Lookup methods that are a fallback, not an answer from the database's own optima.
+FALLBACK_METHODS = ("solve", "reference", "keep_previous")
+
+
+def _answered(db: TrajectoryDatabase, values: dict[str, float]) -> bool:
+    result = db.lookup(values, allow_solve=False)
+    return bool(result.verified and result.method not in FALLBACK_METHODS)
+
+
+#: Extra relative tightening of every limit, tried in turn, for an interval optimum whose
+#: time-grid verification passes but whose quick check on the path grid (the lookup's test,
+#: tolerance 1e-6) does not: the two grids differ by up to ~1e-6 at an active limit.
+_INNER_TIGHTENING = (0.0, 2e-6, 1e-5)
+
+
+def _checked_solution(db: TrajectoryDatabase, values: dict[str, float],
+                      seeds: list[int]) -> Solution | None:
+    """The best verified optimum at a query that also passes the lookup's quick check,
+    tightening every limit a little more if it does not; None if none does."""
+    import dataclasses
+
+    from aostp_planner.database.build import MARGIN_KEYS
+
+    truth = _true_solution(db, values, seeds)
+    if truth is None:
+        return None
+    inp = db.input_for(values)
+    for extra in _INNER_TIGHTENING:
+        sol = truth
+        if extra:
+            margins = {k: truth.margins.get(k, 0.0) + extra for k in MARGIN_KEYS}
+            sol = db.solver.solve(inp, warm=dataclasses.replace(truth, margins=margins))
+        if sol.verified and db._candidate(inp, sol.x).ok:
+            return sol
+    return None
+
+
+def complete_intervals(db: TrajectoryDatabase, checks: int = 3, per_interval: int = 3,
+                       only: set[int] | None = None) -> dict[str, int]:
+    """Store optima inside the intervals where the lookup needs its fallback.
+
+    Every interval between two solved nodes along the direction axis is queried at
+    ``checks`` equally spaced interior fractions (1/2 for 1, 1/4, 1/2, 3/4 for 3); where a
+    query is not answered from the database, the best verified optimum there (warm from
+    both nodes) is stored with its sensitivities (8.36) in ``db.contents.inner``, which the
+    lookup consults when neither node verifies; then the interval is checked again, up to
+    ``per_interval`` stored optima. ``only``: left nodes of the intervals to check (None:
+    all). Edge cases: a query no warm solve verifies stays
+    unanswered (counted in ``unsolved``); queries off the grid in the cross axes are not
+    checked here (they use the nearest cross node's interval). Returns counts."""
+    from aostp_planner.sensitivity import sensitivities
+
+    c = db.contents
+    names = db.spec.axis_names
+    fractions = [(k + 1) / (checks + 1) for k in range(checks)]
+    # the midpoint first: it is the figure jump_report counts
+    fractions.sort(key=lambda f: abs(f - 0.5))
+    added = unsolved = intervals = 0
+    for line in _line_nodes(db):
+        for k in range(len(line) - 1):
+            left, right = int(line[k]), int(line[k + 1])
+            if c.status[left] != 0 or c.status[right] != 0 or (only is not None
+                                                                and left not in only):
+                continue
+            intervals += 1
+            stored = 0
+            for frac in fractions:
+                values = {n: float(a + frac * (b - a)) for n, a, b in
+                          zip(names, c.inputs[left], c.inputs[right], strict=True)}
+                if _answered(db, values):
+                    continue
+                if stored >= per_interval:
+                    break
+                truth = _checked_solution(db, values, [left, right])
+                if truth is None:
+                    unsolved += 1
+                    continue
+                jac = sensitivities(db.solver, truth, db.spec.sensitivities).matrix(
+                    db.spec.sensitivities)
+                c.inner.append(left, frac, truth.x, jac, truth.objective)
+                if hasattr(db, "_inner_by_left"):
+                    del db._inner_by_left
+                stored += 1
+                added += 1
+                if not _answered(db, values):
+                    unsolved += 1
+    return {"intervals": intervals, "inner_points": added, "unsolved": unsolved}

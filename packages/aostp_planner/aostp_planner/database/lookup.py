@@ -56,6 +56,9 @@ EXTRAPOLATE_STEPS = 1.5
 #: dissertation's grid (0.02-0.06 kg).
 EXTRAPOLATE_STEPS_BY_AXIS = {(5, "mass_sigma"): 6.0}
 
+#: ``LookupResult.reason`` of an answer expanded from an optimum stored inside the interval.
+INNER_REASON = "expanded from a stored optimum inside the interval"
+
 METHODS = ("order0", "order1", "neighbour", "solve", "keep_previous", "reference",
            "approximate_in_singularity", "out_of_range")
 
@@ -111,6 +114,19 @@ class LookupResult:
             solve_time_s=self.latency_s, x=self.x, lam_g=lam, lam_x=np.zeros(len(self.x)),
             objective=self.check.objective, duration=self.check.duration,
             energy=self.check.energy, trajectory=traj, verification=ver, margins=margins)
+
+
+@dataclass(frozen=True)
+class _HotPath:
+    """Per database, for the lookup's hot path: the sensitivity axes' names, the nodes'
+    inputs on them (N, S) and dx/dp columns (N, 21, S), the C-order strides of the grid and
+    the extrapolation reach of each axis [grid steps]."""
+
+    sens_names: tuple[str, ...]
+    inputs: np.ndarray
+    jacobian: np.ndarray
+    strides: tuple[int, ...]
+    reach: tuple[float, ...]
 
 
 _BASES: dict[int, object] = {}
@@ -239,16 +255,30 @@ class TrajectoryDatabase:
         return self.spec.planning_input(merged, start or self.start_state(), nominal.theta_f,
                                         self._distribution, self._alpha)
 
+    @cached_property
+    def _hot(self) -> _HotPath:
+        """What :meth:`lookup` and :meth:`predict` read per query, arranged once."""
+        c, shape = self.contents, self.spec.shape
+        strides = tuple(int(np.prod(shape[k + 1:], dtype=np.int64)) for k in range(len(shape)))
+        return _HotPath(
+            sens_names=tuple(self._axes[k][0] for k in self._sens_pos),
+            inputs=np.ascontiguousarray(c.inputs[:, self._sens_pos]),
+            jacobian=np.ascontiguousarray(c.jacobian[:, :, self._sens_cols]),
+            strides=strides,
+            reach=tuple(EXTRAPOLATE_STEPS_BY_AXIS.get((self.spec.scenario, name),
+                                                      EXTRAPOLATE_STEPS)
+                        for name, *_ in self._axes))
+
     def _locate(self, values: dict[str, float]) -> tuple[list[int], float] | str:
         """Grid indices of the interval's left node (nearest in cross axes) and the fraction."""
         idx: list[int] = []
         frac = 0.0
-        for k, (name, start, step, size) in enumerate(self._axes):
+        for k, ((name, start, step, size), reach) in enumerate(
+                zip(self._axes, self._hot.reach, strict=True)):
             v = values.get(name)
             if v is None or not math.isfinite(v):
                 return f"{name} missing or not finite: {v}"
             pos = (v - start) / step
-            reach = EXTRAPOLATE_STEPS_BY_AXIS.get((self.spec.scenario, name), EXTRAPOLATE_STEPS)
             if pos < -reach - 1e-9 or pos > size - 1 + reach + 1e-9:
                 return (f"{name} = {v} lies outside the database range "
                         f"[{start}, {start + step * (size - 1):.6g}]")
@@ -268,18 +298,23 @@ class TrajectoryDatabase:
         return (*cross, idx[self._d])
 
     def predict(self, node: int, values: dict[str, float], flags: np.ndarray) -> np.ndarray:
-        """x at the query by (8.49)-(8.54) from a node: first order where flags says so."""
-        c = self.contents
-        query = np.array([values[self._axes[k][0]] for k in self._sens_pos])
-        dp = query - c.inputs[node, self._sens_pos]
-        correction = c.jacobian[node][:, self._sens_cols] @ dp
-        return c.x[node] + np.where(flags, correction, 0.0)
+        """x at the query by (8.49)-(8.54) from a node: first order where flags says so.
 
-    def _candidate(self, inp: PlanningInput, x: np.ndarray) -> QuickCheck:
-        p = inp.parameter_vector(*self._k)
-        gb, gt = coefficients(self.verifier.basis, x, p)
-        m = inp.mass
-        return self.verifier.check(gb, gt, inp.start.s, m.interval, m.mean, m.sigma)
+        The node's inputs and Jacobian columns of the sensitivity axes come from
+        :attr:`_hot` (contiguous copies, the same numbers and the same product as indexing
+        the database per call)."""
+        hot = self._hot
+        dp = np.array([values[name] for name in hot.sens_names]) - hot.inputs[node]
+        correction = hot.jacobian[node] @ dp
+        return self.contents.x[node] + np.where(flags, correction, 0.0)
+
+    def _candidate(self, inp: PlanningInput, x: np.ndarray,
+                   prepared: np.ndarray | None = None) -> QuickCheck:
+        """The quick check of the free coefficients x at ``inp``; ``prepared`` =
+        ``self.verifier.prepare(inp)`` if the caller has it (one per query)."""
+        if prepared is None:
+            prepared = self.verifier.prepare(inp)
+        return self.verifier.check_free(x, prepared, inp)
 
     def lookup(self, values: dict[str, float], start: StartState | None = None,
                previous: Solution | None = None, allow_solve: bool = True) -> LookupResult:
@@ -292,18 +327,18 @@ class TrajectoryDatabase:
                                 _config=self.config)
         idx, frac = located
         inp = self.input_for(values, start)
+        prepared = self.verifier.prepare(inp)
         key = self._interval_key(idx)
         singular = bool(self.singular[key])
-        left = self._flat(idx)
-        right_idx = list(idx)
-        right_idx[self._d] += 1
-        right = self._flat(right_idx)
+        strides = self._hot.strides
+        left = sum(i * n for i, n in zip(idx, strides, strict=True))  # C order, as _flat
+        right = left + strides[self._d]
         fl, fr = self.first_left[key], self.first_right[key]
         if not singular:
             order = [(left, fl), (right, fr)] if frac <= 0.5 else [(right, fr), (left, fl)]
             for n_try, (node, flags) in enumerate(order):
                 x = self.predict(node, values, flags)
-                check = self._candidate(inp, x)
+                check = self._candidate(inp, x, prepared)
                 if check.ok:
                     method = ("order1" if flags.any() else "order0") if n_try == 0 else "neighbour"
                     return LookupResult(method, inp, x, check, True,
@@ -314,7 +349,7 @@ class TrajectoryDatabase:
             for node, flags in ((left, fl), (right, fr)):
                 for use in (flags, np.zeros_like(flags)):
                     x = self.predict(node, values, use)
-                    check = self._candidate(inp, x)
+                    check = self._candidate(inp, x, prepared)
                     if check.ok and (best is None or check.objective < best[0]):
                         best = (check.objective, x, check, node)
             if best is not None:
@@ -323,8 +358,47 @@ class TrajectoryDatabase:
                 return LookupResult(method, inp, best[1], best[2], True,
                                     time.perf_counter() - started, True, _config=self.config,
                                     _node=(self.contents, best[3]))
+        if len(self.contents.inner):
+            inner = self._inner_answer(left, values, inp, frac, singular, started)
+            if inner is not None:
+                return inner
         return self._fallback(inp, values, left if frac <= 0.5 else right, previous,
                               singular, started, allow_solve)
+
+    def _inner_answer(self, left: int, values: dict[str, float], inp: PlanningInput,
+                      frac: float, singular: bool, started: float) -> LookupResult | None:
+        """Consulted only when neither node's prediction verifies: the optima stored inside
+        this interval by the build (nearest first), each expanded to first order (8.49) and
+        to zeroth order, verified like every candidate. None if none verifies or the
+        interval has none."""
+        inner = self.contents.inner
+        if not hasattr(self, "_inner_by_left"):
+            by_left: dict[int, list[int]] = {}
+            for m, node in enumerate(inner.left.tolist()):
+                by_left.setdefault(int(node), []).append(m)
+            self._inner_by_left = by_left
+        members = self._inner_by_left.get(left)
+        if not members:
+            return None
+        c = self.contents
+        query = np.array([values[self._axes[k][0]] for k in self._sens_pos])
+        base = c.inputs[left, self._sens_pos].astype(float)
+        step = self._axes[self._d][2]
+        d_pos = np.flatnonzero(self._sens_pos == self._d)
+        for m in sorted(members, key=lambda m: abs(inner.frac[m] - frac)):
+            at = base.copy()
+            at[d_pos] += inner.frac[m] * step
+            correction = inner.jacobian[m][:, self._sens_cols] @ (query - at)
+            for x in (inner.x[m] + correction, inner.x[m]):
+                check = self._candidate(inp, x)
+                if check.ok:
+                    node = left if inner.frac[m] <= 0.5 else left + int(np.prod(
+                        self.spec.shape[self._d + 1:]))
+                    return LookupResult("neighbour", inp, x, check, True,
+                                        time.perf_counter() - started, singular,
+                                        reason=INNER_REASON, _config=self.config,
+                                        _node=(self.contents, node))
+        return None
 
     def _fallback(self, inp: PlanningInput, values: dict[str, float], node: int,
                   previous: Solution | None, singular: bool, started: float,

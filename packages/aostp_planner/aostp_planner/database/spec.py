@@ -69,10 +69,16 @@ class ReferenceSpec:
 
 @dataclass(frozen=True)
 class BuildSettings:
+    """How a grid is built (``build.py``); not part of what a database is valid for."""
+
     chunk: int = setting("", at_least(1))
     anchor_spacing: int = setting("", at_least(1))
     anchor_lines: int = setting("", at_least(1))
     best_of_rounds: int = setting("", at_least(0))
+    switch_multistart: int = setting("", at_least(0))
+    backward_pass: int = setting("", at_least(0))
+    interval_checks: int = setting("", at_least(0))
+    inner_per_interval: int = setting("", at_least(0))
 
 
 @dataclass(frozen=True)
@@ -137,11 +143,16 @@ class GridSpec:
         return PlanningInput(start, theta_f, self.mass_model(values, distribution, alpha))
 
     def fingerprint(self) -> str:
-        text = json.dumps(asdict(self), sort_keys=True, default=str)
+        """Hash of what the database holds: the grid, its inputs and the reference; the build
+        settings are left out (they change how the optimum is found, not what it is)."""
+        what = asdict(self)
+        what.pop("build")
+        text = json.dumps(what, sort_keys=True, default=str)
         return hashlib.sha256(text.encode()).hexdigest()
 
 
-_BUILD_KEYS = ("chunk", "anchor_spacing", "anchor_lines", "best_of_rounds")
+_BUILD_KEYS = ("chunk", "anchor_spacing", "anchor_lines", "best_of_rounds",
+               "switch_multistart", "backward_pass", "interval_checks", "inner_per_interval")
 _MASS_PRIOR = {"mass_mean": "prior_mean_kg", "mass_sigma": "prior_sigma_kg"}
 
 

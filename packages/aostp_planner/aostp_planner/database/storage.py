@@ -16,7 +16,7 @@ import os
 import time
 import zipfile
 import zlib
-from dataclasses import dataclass
+from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -58,6 +58,36 @@ def default_path(scenario: int, directory: Path | str | None = None) -> Path:
 
 
 @dataclass
+class InnerPoints:
+    """Optima stored inside grid intervals where neither node's prediction verifies: point
+    m lies on the interval right of grid node ``left[m]`` along the direction axis, at the
+    fraction ``frac[m]`` of the step; ``x`` (M, 21), ``jacobian`` (M, 21, n_sens) as at the
+    nodes. Files without them load with M = 0."""
+
+    left: np.ndarray
+    frac: np.ndarray
+    x: np.ndarray
+    jacobian: np.ndarray
+    objective: np.ndarray
+
+    @classmethod
+    def empty(cls, n_x: int, n_sens: int) -> InnerPoints:
+        return cls(np.zeros(0, dtype=np.int64), np.zeros(0), np.zeros((0, n_x)),
+                   np.zeros((0, n_x, n_sens)), np.zeros(0))
+
+    def __len__(self) -> int:
+        return len(self.left)
+
+    def append(self, left: int, frac: float, x: np.ndarray, jacobian: np.ndarray,
+               objective: float) -> None:
+        self.left = np.append(self.left, left)
+        self.frac = np.append(self.frac, frac)
+        self.x = np.vstack([self.x, x[None]])
+        self.jacobian = np.concatenate([self.jacobian, jacobian[None]])
+        self.objective = np.append(self.objective, objective)
+
+
+@dataclass
 class DatabaseContents:
     """The arrays of one database, in grid order (flat index = row)."""
 
@@ -74,6 +104,7 @@ class DatabaseContents:
     active_lam: np.ndarray      # (N, n_rows) multipliers of the active rows (0 elsewhere)
     margins: np.ndarray         # (N, 15)
     reference: ReferenceTrajectory | None
+    inner: InnerPoints = field(default_factory=lambda: InnerPoints.empty(21, 1))
 
     def record(self, flat: int) -> PointRecord:
         rows = np.where(self.active[flat])[0].astype(np.int32)
@@ -86,8 +117,10 @@ class DatabaseContents:
 
 def save_database(path: Path | str, spec: GridSpec, config: AostpConfig,
                   records: list[PointRecord], reference: ReferenceTrajectory | None,
-                  n_rows: int, build_info: dict[str, Any]) -> dict[str, Any]:
-    """Write the database file atomically; returns the manifest."""
+                  n_rows: int, build_info: dict[str, Any],
+                  inner: InnerPoints | None = None) -> dict[str, Any]:
+    """Write the database file atomically; returns the manifest. ``inner``: optima inside
+    intervals (optional arrays ``inner_*``)."""
     path = Path(path)
     n = len(records)
     active = np.zeros((n, n_rows), dtype=bool)
@@ -102,9 +135,7 @@ def save_database(path: Path | str, spec: GridSpec, config: AostpConfig,
         "stage": spec.stage,
         "hash": database_hash(config, spec),
         "problem_hash": config.problem_hash(),
-        "grid": {"axes": [a.__dict__ for a in spec.axes], "fixed": dict(spec.fixed),
-                 "direction": spec.direction, "sensitivities": list(spec.sensitivities),
-                 "fallback": spec.fallback, "shape": list(spec.shape)},
+        "grid": _grid_description(spec),
         "software": {"aostp_planner": __version__, "casadi": ca.__version__,
                      "numpy": np.__version__},
         "solver": {"tol": config.problem.solver.tol,
@@ -112,8 +143,10 @@ def save_database(path: Path | str, spec: GridSpec, config: AostpConfig,
                    "linear_solver": config.problem.solver.linear_solver},
         "built_at": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
         "points": n,
+        "inner_points": 0 if inner is None else len(inner),
         "failed": int(sum(r.status != STATUS_OK for r in records)),
         "n_rows": n_rows,
+        "build_settings": dict(asdict(spec.build)),
         **build_info,
     }
     arrays: dict[str, np.ndarray] = {
@@ -130,6 +163,10 @@ def save_database(path: Path | str, spec: GridSpec, config: AostpConfig,
         "active_lam": lam[:, active_rows_used],
         "margins": np.stack([r.margins for r in records]),
     }
+    if inner is not None and len(inner):
+        arrays.update(inner_left=inner.left.astype(np.int64), inner_frac=inner.frac,
+                      inner_x=inner.x, inner_jacobian=inner.jacobian,
+                      inner_objective=inner.objective)
     if reference is not None:
         st = reference.start
         arrays["reference_x"] = reference.x
@@ -141,6 +178,23 @@ def save_database(path: Path | str, spec: GridSpec, config: AostpConfig,
     np.savez_compressed(tmp, **arrays)
     os.replace(tmp, path)
     return manifest
+
+
+def _grid_description(spec: GridSpec) -> dict[str, Any]:
+    return {"axes": [a.__dict__ for a in spec.axes], "fixed": dict(spec.fixed),
+            "direction": spec.direction, "sensitivities": list(spec.sensitivities),
+            "fallback": spec.fallback, "shape": list(spec.shape)}
+
+
+def _legacy_match(manifest: dict[str, Any], config: AostpConfig, spec: GridSpec) -> bool:
+    """A file written before the build settings left the hash (no ``build_settings`` in its
+    manifest) is valid when its problem hash and its grid equal the current ones. Edge case:
+    such a file does not record the theta_0R spec it was built with; its stored reference is
+    what a stage-1 lookup uses."""
+    if "build_settings" in manifest:
+        return False
+    grid = json.loads(json.dumps(_grid_description(spec)))
+    return manifest.get("problem_hash") == config.problem_hash() and manifest.get("grid") == grid
 
 
 def read_manifest(path: Path | str) -> dict[str, Any]:
@@ -161,7 +215,7 @@ def load_database(path: Path | str, spec: GridSpec, config: AostpConfig) -> Data
         raise DatabaseError(f"database {path} has format {manifest.get('format')!r}, "
                             f"expected {FORMAT!r}")
     expected = database_hash(config, spec)
-    if manifest.get("hash") != expected:
+    if manifest.get("hash") != expected and not _legacy_match(manifest, config, spec):
         raise DatabaseError(
             f"database {path} was built for another problem definition (hash "
             f"{str(manifest.get('hash'))[:12]} != {expected[:12]}); rebuild it: "
@@ -179,12 +233,17 @@ def load_database(path: Path | str, spec: GridSpec, config: AostpConfig) -> Data
                 start = StartState(theta=tuple(r[0:3]), thetadot=tuple(r[3:6]), s=float(r[6]),
                                    beta=float(r[7]), t=float(r[8]), stage=1)
                 reference = ReferenceTrajectory(data["reference_x"].copy(), start, float(r[9]))
+            jac = data["jacobian"]
+            inner = InnerPoints.empty(21, jac.shape[2] if jac.ndim == 3 else 1)
+            if "inner_left" in data:
+                inner = InnerPoints(data["inner_left"], data["inner_frac"], data["inner_x"],
+                                    data["inner_jacobian"], data["inner_objective"])
             contents = DatabaseContents(
                 manifest=manifest, inputs=data["inputs"], x=data["x"],
                 jacobian=data["jacobian"], objective=data["objective"],
                 duration=data["duration"], energy=data["energy"],
                 max_violation=data["max_violation"], status=data["status"], active=active,
-                active_lam=lam, margins=data["margins"], reference=reference)
+                active_lam=lam, margins=data["margins"], reference=reference, inner=inner)
     except _CORRUPT as exc:
         raise DatabaseError(f"database {path} is corrupt or truncated: {exc}") from exc
     if contents.x.shape != (n, 21) or contents.inputs.shape[0] != n:
@@ -196,3 +255,28 @@ def load_database(path: Path | str, spec: GridSpec, config: AostpConfig) -> Data
     if not np.all(np.isfinite(contents.x[contents.status == STATUS_OK])):
         raise DatabaseError(f"database {path} has non-finite coefficients")
     return contents
+
+
+def write_inner_points(source: Path | str, target: Path | str, inner: InnerPoints,
+                       extra: dict[str, Any] | None = None) -> dict[str, Any]:
+    """Copy a database file with ``inner`` as its optima inside intervals (replacing any it
+    had), every other array unchanged; ``extra`` goes into the manifest. Returns it."""
+    target = Path(target)
+    try:
+        with np.load(source, allow_pickle=False) as data:
+            arrays = {k: data[k] for k in data.files if not k.startswith("inner_")}
+    except _CORRUPT as exc:
+        raise DatabaseError(f"database {source} is corrupt or truncated: {exc}") from exc
+    manifest = json.loads(bytes(arrays["manifest"]).decode())
+    manifest["inner_points"] = len(inner)
+    manifest.update(extra or {})
+    if len(inner):
+        arrays.update(inner_left=inner.left.astype(np.int64), inner_frac=inner.frac,
+                      inner_x=inner.x, inner_jacobian=inner.jacobian,
+                      inner_objective=inner.objective)
+    arrays["manifest"] = np.frombuffer(json.dumps(manifest).encode(), dtype=np.uint8)
+    tmp = target.with_suffix(".tmp.npz")
+    target.parent.mkdir(parents=True, exist_ok=True)
+    np.savez_compressed(tmp, **arrays)
+    os.replace(tmp, target)
+    return manifest
