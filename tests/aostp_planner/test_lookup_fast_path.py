@@ -149,8 +149,10 @@ def compare_lookups(db: TrajectoryDatabase, qs: list[dict[str, float]]) -> dict[
         method, node, x, check = previous_lookup(db, q)
         result = db.lookup(q, allow_solve=False)
         methods[result.method] = methods.get(result.method, 0) + 1
-        if method == "fallback" and INNER is not None and result.reason == INNER:
-            assert result.verified  # an optimum stored inside the interval answered instead
+        if INNER is not None and result.reason == INNER:
+            # an optimum stored inside the interval, nearer than the nodes or where neither
+            # node's prediction verifies, answered instead (database/lookup.py _inner_answer)
+            assert result.verified and result.method == "neighbour"
             continue
         if method in ("out_of_range", "fallback"):
             assert not result.verified and result.x is None, (q, result.method)

@@ -39,6 +39,7 @@ class PlannerParameters:
     solve_time_limit_s: float
     lockstep: bool
     lockstep_input_timeout_s: float
+    solved_cache_file: str
 
 
 def _finite(v: Any) -> bool:
@@ -91,6 +92,8 @@ PARAMETERS: tuple[Parameter, ...] = (
               "event (AT_PICKUP in scenario 7, PICKED in 5 and 6) before an owed input is given "
               "up (INPUT_MISSING, docs/lockstep.md)", _number_in(0.1, 600.0),
               "a number in [0.1, 600] s"),
+    Parameter("solved_cache_file", "", "file the verified online solves are written to at "
+              "shutdown, for aostp db merge (empty: none)"),
 )
 """The parameter table, in declaration order (the fields of :class:`PlannerParameters`)."""
 

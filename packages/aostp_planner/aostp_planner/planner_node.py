@@ -257,6 +257,16 @@ class PlannerNode(Node):
             self.flush_deferred()
         except Exception as exc:  # noqa: BLE001 - a shutdown goes on whatever failed here
             self.get_logger().warning(f"deferred publications lost at shutdown: {exc}")
+        if self.params.solved_cache_file:
+            try:
+                from aostp_planner.solved_cache import write_solved
+
+                n = write_solved(self.params.solved_cache_file, self.config,
+                                 self.service.verified_solutions())
+                self.get_logger().info(f"{n} verified solves written to "
+                                       f"{self.params.solved_cache_file}")
+            except Exception as exc:  # noqa: BLE001 - a shutdown goes on whatever failed here
+                self.get_logger().warning(f"verified solves not written at shutdown: {exc}")
         super().destroy_node()
 
     def _now(self) -> float:

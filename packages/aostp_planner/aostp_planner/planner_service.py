@@ -526,6 +526,16 @@ class PlannerService:
         self.stage1_seeds.append(sol)
         del self.stage1_seeds[:-STAGE1_SEEDS_KEPT]
 
+    def verified_solutions(self) -> list[tuple[str, Solution]]:
+        """(kind, solution) of every verified solve held: ``deterministic`` (the known-mass
+        cache), ``robust`` (theta_0R and the robust cache), ``stage1_seed``; for
+        :mod:`aostp_planner.solved_cache` and ``aostp db merge``."""
+        with self._lock:
+            held = ([("deterministic", s) for s in self._det_cache.values()]
+                    + [("robust", s) for s in self._robust_cache.values()]
+                    + [("stage1_seed", s) for s in self.stage1_seeds])
+        return [(kind, s) for kind, s in held if s.verified]
+
     @staticmethod
     def _nearest(cache: dict, key: Any, distance) -> list[Solution]:
         return [cache[k] for k in sorted(cache, key=lambda k: distance(k, key))]

@@ -15,8 +15,8 @@ from aostp_planner.errors import InputError
 
 def register(subparsers: Any) -> None:
     """Add the ``db`` subcommand with its own subcommands."""
-    db = subparsers.add_parser("db", help="trajectory databases (build, info, check, lookup, "
-                               "jumps)")
+    db = subparsers.add_parser("db", help="trajectory databases (build, info, check, merge, "
+                               "lookup, jumps)")
     sub = db.add_subparsers(title="db commands", metavar="DBCOMMAND")
 
     build = sub.add_parser("build", help="build a scenario database on Dask")
@@ -41,6 +41,17 @@ def register(subparsers: Any) -> None:
         p.add_argument("--path", type=Path, default=None)
         p.add_argument("--json", action="store_true")
         p.set_defaults(func=run_info if name == "info" else run_check)
+    merge = sub.add_parser("merge", help="merge the planner's verified online solves "
+                           "(solved_cache_file) into a database as optima inside intervals")
+    merge.add_argument("--scenario", type=int, required=True, choices=database_scenarios())
+    merge.add_argument("--from", dest="source", type=Path, required=True, metavar="FILE",
+                       help="solved-cache file the planner wrote at shutdown")
+    merge.add_argument("--path", type=Path, default=None,
+                       help="database to merge into (default: the scenario's)")
+    merge.add_argument("--output", type=Path, default=None, metavar="OUT",
+                       help="merged database to write (default: --path, in place)")
+    merge.add_argument("--json", action="store_true")
+    merge.set_defaults(func=run_merge)
     db.set_defaults(func=lambda args: db.print_help())
     _register_query(sub)
 
@@ -129,6 +140,44 @@ def _complete_intervals(path: Path, spec, config, started: float) -> dict[str, A
     return write_inner_points(path, path, db.contents.inner,
                               {"interval_check": counts,
                                "wall_seconds": time.perf_counter() - started})
+
+
+def run_merge(args: argparse.Namespace) -> int:
+    """Re-verify the cached solves inside the database's grid, store those that improve it
+    (with sensitivities) as inner points and write the merged file; the others are listed
+    with the reason they were skipped. InputError (exit 2) for a file of another problem."""
+    from aostp_planner.config import default_config
+    from aostp_planner.database.lookup import TrajectoryDatabase
+    from aostp_planner.database.merge import merge_solved
+    from aostp_planner.database.storage import default_path, load_database, write_inner_points
+    from aostp_planner.solved_cache import read_solved
+
+    config = default_config()
+    spec = _spec(args.scenario)
+    path = args.path or default_path(args.scenario)
+    out = args.output or path
+    solves = read_solved(args.source, config)
+    db = TrajectoryDatabase(spec, config, load_database(path, spec, config))
+    before = len(db.contents.inner)
+    entries = merge_solved(db, solves)
+    added = sum(e.added for e in entries)
+    if added or out != path:
+        write_inner_points(path, out, db.contents.inner,
+                           {"merged_solves": int(db.contents.manifest.get("merged_solves", 0))
+                            + added})
+    result = {"path": str(out), "scenario": args.scenario, "solves": len(entries),
+              "added": added, "inner_points": before + added,
+              "entries": [e.as_dict() for e in entries]}
+    if args.json:
+        print(json.dumps(result))
+    else:
+        print(f"{out}: {added} of {len(entries)} cached solves merged "
+              f"({before + added} inner points)")
+        for e in entries:
+            where = ", ".join(f"{k} {v:g}" for k, v in e.values.items())
+            print(f"  #{e.index} {e.kind} {where or '-'}: "
+                  f"{'added' if e.added else 'skipped: ' + e.reason}")
+    return 0
 
 
 def run_info(args: argparse.Namespace) -> int:

@@ -334,6 +334,11 @@ class TrajectoryDatabase:
         left = sum(i * n for i, n in zip(idx, strides, strict=True))  # C order, as _flat
         right = left + strides[self._d]
         fl, fr = self.first_left[key], self.first_right[key]
+        if len(self.contents.inner) and self._inner_nearer(left, frac):
+            # an optimum stored inside the interval lies nearer the query than either node
+            inner = self._inner_answer(left, values, inp, frac, singular, started)
+            if inner is not None:
+                return inner
         if not singular:
             order = [(left, fl), (right, fr)] if frac <= 0.5 else [(right, fr), (left, fl)]
             for n_try, (node, flags) in enumerate(order):
@@ -365,19 +370,34 @@ class TrajectoryDatabase:
         return self._fallback(inp, values, left if frac <= 0.5 else right, previous,
                               singular, started, allow_solve)
 
-    def _inner_answer(self, left: int, values: dict[str, float], inp: PlanningInput,
-                      frac: float, singular: bool, started: float) -> LookupResult | None:
-        """Consulted only when neither node's prediction verifies: the optima stored inside
-        this interval by the build (nearest first), each expanded to first order (8.49) and
-        to zeroth order, verified like every candidate. None if none verifies or the
-        interval has none."""
-        inner = self.contents.inner
+    def _inner_members(self, left: int) -> list[int]:
+        """Indices of the optima stored inside the interval right of node ``left``."""
         if not hasattr(self, "_inner_by_left"):
             by_left: dict[int, list[int]] = {}
-            for m, node in enumerate(inner.left.tolist()):
+            for m, node in enumerate(self.contents.inner.left.tolist()):
                 by_left.setdefault(int(node), []).append(m)
             self._inner_by_left = by_left
-        members = self._inner_by_left.get(left)
+        return self._inner_by_left.get(left, [])
+
+    def _inner_nearer(self, left: int, frac: float) -> bool:
+        """Whether an optimum stored inside this interval lies nearer the query (fraction
+        ``frac`` of the step) than the nearer node; such optima (merged solves, ``aostp db
+        merge``) are tried before the nodes' predictions."""
+        members = self._inner_members(left)
+        if not members:
+            return False
+        gap = min(abs(float(self.contents.inner.frac[m]) - frac) for m in members)
+        return gap < min(frac, 1.0 - frac)
+
+    def _inner_answer(self, left: int, values: dict[str, float], inp: PlanningInput,
+                      frac: float, singular: bool, started: float) -> LookupResult | None:
+        """Consulted when neither node's prediction verifies, and first when a stored optimum
+        lies nearer the query than the nearer node: the optima stored inside this interval
+        (by the build or ``aostp db merge``; nearest first), each expanded to first order
+        (8.49) and to zeroth order, verified like every candidate. None if none verifies or
+        the interval has none."""
+        inner = self.contents.inner
+        members = self._inner_members(left)
         if not members:
             return None
         c = self.contents

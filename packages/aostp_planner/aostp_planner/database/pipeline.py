@@ -16,6 +16,7 @@ import numpy as np
 from aostp_planner.config import AostpConfig
 from aostp_planner.database.build import GridBuilder, PointRecord, ReferenceTrajectory
 from aostp_planner.database.spec import GridSpec
+from aostp_planner.database.worker_memory import keep_freed_memory
 from aostp_planner.problem import PlanningInput
 from aostp_planner.solve import AostpSolver, Solution
 
@@ -25,6 +26,7 @@ _BUILDERS: dict[tuple[str, str], GridBuilder] = {}
 def builder_for(spec: GridSpec, config: AostpConfig,
                 reference: ReferenceTrajectory | None) -> GridBuilder:
     """This process's builder for (spec, config), created once."""
+    keep_freed_memory()     # a Dask worker's malloc settings (database/worker_memory.py)
     key = (spec.fingerprint(), repr(spec.build), config.problem_hash())
     builder = _BUILDERS.get(key)
     if builder is None:
@@ -169,6 +171,7 @@ _SOLVERS: dict[str, AostpSolver] = {}
 def _reference_input(spec: GridSpec, config: AostpConfig) -> tuple[AostpSolver, PlanningInput]:
     key = config.problem_hash()
     if key not in _SOLVERS:
+        keep_freed_memory()
         _SOLVERS[key] = AostpSolver(config)
     solver = _SOLVERS[key]
     ref = spec.reference
