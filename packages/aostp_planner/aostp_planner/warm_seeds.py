@@ -32,7 +32,6 @@ import numpy as np
 
 from aostp_planner.problem import PlanningInput
 from aostp_planner.solve import AostpSolver, Solution
-from aostp_planner.trajectory import Verification
 
 _FIXED_TOL = 1e-9
 """Largest difference [rad, rad/s, kg, 1/s^2] of a non-axis component of p_E that still
@@ -143,21 +142,5 @@ class WarmSeeds:
                 or np.max(np.abs(p_node[fixed] - p_inp[fixed])) > _FIXED_TOL):
             return None
         # the same start state (p_E has no start time): the seed starts when the input does
-        node_inp = PlanningInput(inp.start, node_inp.theta_f, node_inp.mass)
-        active = c.active[node]
-        lam = np.where(active, c.active_lam[node], 0.0)
-        x = c.x[node].copy()
-        verification = Verification(float(c.max_violation[node]), {}, {}, math.nan, 0, 0.0)
-        return Solution(
-            input=node_inp, status=f"database {db.spec.scenario} point {node}", success=True,
-            iterations=0, solve_time_s=0.0, x=x, lam_g=lam, lam_x=np.zeros(len(x)),
-            objective=float(c.objective[node]), duration=float(c.duration[node]),
-            energy=float(c.energy[node]), trajectory=self.solver.trajectory(node_inp, x),
-            verification=verification, margins=_margins(db, node))
-
-
-def _margins(db: Any, node: int) -> dict[tuple[str, int], float]:
-    """The tightening margins of a grid point as the solver's dict."""
-    from aostp_planner.database.build import margins_dict
-
-    return margins_dict(db.contents.margins[node])
+        return db._stored_solution(node, inp, verify=False,
+                                   status=f"database {db.spec.scenario} point {node}")

@@ -19,7 +19,7 @@ import numpy as np
 
 from aostp_planner.database.lookup import TrajectoryDatabase
 from aostp_planner.model.kinematics import tcp_position, tcp_velocity
-from aostp_planner.problem import coefficients
+from aostp_planner.problem import PlanningInput, coefficients
 from aostp_planner.solve import Solution
 from aostp_planner.trajectory import Trajectory
 
@@ -174,26 +174,31 @@ def _answered(db: TrajectoryDatabase, values: dict[str, float]) -> bool:
 _INNER_TIGHTENING = (0.0, 2e-6, 1e-5)
 
 
-def _checked_solution(db: TrajectoryDatabase, values: dict[str, float],
-                      seeds: list[int]) -> Solution | None:
-    """The best verified optimum at a query that also passes the lookup's quick check,
-    tightening every limit a little more if it does not; None if none does."""
+def quick_checked(db: TrajectoryDatabase, inp: PlanningInput, sol: Solution
+                  ) -> Solution | None:
+    """``sol`` (an optimum at ``inp``) if it also passes the lookup's quick check, else the
+    re-solve with every limit tightened by the next step of ``_INNER_TIGHTENING`` that does;
+    None if none does. Used for every optimum stored inside an interval (build, merge)."""
     import dataclasses
 
     from aostp_planner.database.build import MARGIN_KEYS
 
-    truth = _true_solution(db, values, seeds)
-    if truth is None:
-        return None
-    inp = db.input_for(values)
     for extra in _INNER_TIGHTENING:
-        sol = truth
+        cand = sol
         if extra:
-            margins = {k: truth.margins.get(k, 0.0) + extra for k in MARGIN_KEYS}
-            sol = db.solver.solve(inp, warm=dataclasses.replace(truth, margins=margins))
-        if sol.verified and db._candidate(inp, sol.x).ok:
-            return sol
+            margins = {k: sol.margins.get(k, 0.0) + extra for k in MARGIN_KEYS}
+            cand = db.solver.solve(inp, warm=dataclasses.replace(sol, margins=margins))
+        if cand.verified and db._candidate(inp, cand.x).ok:
+            return cand
     return None
+
+
+def _checked_solution(db: TrajectoryDatabase, values: dict[str, float],
+                      seeds: list[int]) -> Solution | None:
+    """The best verified optimum at a query that also passes the lookup's quick check
+    (:func:`quick_checked`); None if none does."""
+    truth = _true_solution(db, values, seeds)
+    return None if truth is None else quick_checked(db, db.input_for(values), truth)
 
 
 def complete_intervals(db: TrajectoryDatabase, checks: int = 3, per_interval: int = 3,
@@ -239,8 +244,6 @@ def complete_intervals(db: TrajectoryDatabase, checks: int = 3, per_interval: in
                 jac = sensitivities(db.solver, truth, db.spec.sensitivities).matrix(
                     db.spec.sensitivities)
                 c.inner.append(left, frac, truth.x, jac, truth.objective)
-                if hasattr(db, "_inner_by_left"):
-                    del db._inner_by_left
                 stored += 1
                 added += 1
                 if not _answered(db, values):

@@ -371,13 +371,19 @@ class TrajectoryDatabase:
                               singular, started, allow_solve)
 
     def _inner_members(self, left: int) -> list[int]:
-        """Indices of the optima stored inside the interval right of node ``left``."""
-        if not hasattr(self, "_inner_by_left"):
+        """Indices of the optima stored inside the interval right of node ``left``.
+
+        The index is rebuilt whenever the stored optima changed (another array object, e.g.
+        after ``InnerPoints.append`` or ``truncate``), so callers never invalidate it."""
+        lefts = self.contents.inner.left
+        cached = getattr(self, "_inner_by_left", None)
+        if cached is None or cached[0] is not lefts:
             by_left: dict[int, list[int]] = {}
-            for m, node in enumerate(self.contents.inner.left.tolist()):
+            for m, node in enumerate(lefts.tolist()):
                 by_left.setdefault(int(node), []).append(m)
-            self._inner_by_left = by_left
-        return self._inner_by_left.get(left, [])
+            cached = (lefts, by_left)
+            self._inner_by_left = cached
+        return cached[1].get(left, [])
 
     def _inner_nearer(self, left: int, frac: float) -> bool:
         """Whether an optimum stored inside this interval lies nearer the query (fraction
@@ -447,8 +453,15 @@ class TrajectoryDatabase:
                             reason="" if sol.verified else f"solve failed: {sol.status}",
                             _solution=sol, _config=self.config)
 
-    def _stored_solution(self, node: int, inp: PlanningInput) -> Solution | None:
-        """The stored optimum of a node as a warm start for the query's input."""
+    def _stored_solution(self, node: int, inp: PlanningInput, *, verify: bool = True,
+                         status: str = "stored") -> Solution | None:
+        """The stored optimum of a node as a warm start for the query's input (its own
+        input, started where ``inp`` starts); None for a node whose solve failed.
+
+        verify: verify it on the time grid again (about 3 ms); False: its verification is
+        the one recorded when the database was built (``max_violation``), as for the warm
+        seeds of online solves (:mod:`aostp_planner.warm_seeds`), which Newton verifies anyway.
+        """
         c = self.contents
         if c.status[node] != STATUS_OK:
             return None
@@ -458,11 +471,13 @@ class TrajectoryDatabase:
         lam = np.zeros(c.active.shape[1])
         lam[c.active[node]] = c.active_lam[node, c.active[node]]
         traj = self.solver.trajectory(node_inp, c.x[node])
+        verification = traj.verify(node_inp.mass.interval) if verify else Verification(
+            float(c.max_violation[node]), {}, {}, math.nan, 0, 0.0)
         return Solution(
-            input=node_inp, status="stored", success=True, iterations=0, solve_time_s=0.0,
+            input=node_inp, status=status, success=True, iterations=0, solve_time_s=0.0,
             x=c.x[node].copy(), lam_g=lam, lam_x=np.zeros(21), objective=float(c.objective[node]),
             duration=float(c.duration[node]), energy=float(c.energy[node]), trajectory=traj,
-            verification=traj.verify(node_inp.mass.interval), margins=margins_dict(c.margins[node]))
+            verification=verification, margins=margins_dict(c.margins[node]))
 
     # -- reporting -------------------------------------------------------------------------------
     def singularity_counts(self) -> dict[str, object]:

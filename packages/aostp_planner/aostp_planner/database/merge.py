@@ -19,8 +19,7 @@ from typing import Any
 
 import numpy as np
 
-from aostp_planner.database.build import MARGIN_KEYS
-from aostp_planner.database.jumps import _INNER_TIGHTENING, FALLBACK_METHODS
+from aostp_planner.database.jumps import FALLBACK_METHODS, quick_checked
 from aostp_planner.database.lookup import INNER_REASON, TrajectoryDatabase
 from aostp_planner.problem import PlanningInput
 from aostp_planner.solve import Solution
@@ -122,14 +121,10 @@ def _reverified(db: TrajectoryDatabase, inp: PlanningInput, cached: CachedSolve
                    x=cached.x.copy(), lam_g=cached.lam_g.copy(), lam_x=cached.lam_x.copy(),
                    objective=f, duration=duration, energy=energy, trajectory=traj,
                    verification=verification, margins=dict(cached.margins))
-    for extra in _INNER_TIGHTENING:
-        cand = sol
-        if extra:
-            margins = {k: sol.margins.get(k, 0.0) + extra for k in MARGIN_KEYS}
-            cand = solver.solve(inp, warm=dataclasses.replace(sol, margins=margins))
-        if cand.verified and db._candidate(inp, cand.x).ok:
-            return cand
-    return "verifies on the time grid but fails the lookup's quick check"
+    checked = quick_checked(db, inp, sol)
+    if checked is None:
+        return "verifies on the time grid but fails the lookup's quick check"
+    return checked
 
 
 def merge_solved(db: TrajectoryDatabase, solves: list[CachedSolve]) -> list[MergeEntry]:
@@ -176,17 +171,11 @@ def merge_solved(db: TrajectoryDatabase, solves: list[CachedSolve]) -> list[Merg
                                 f"{answer.method})")
                 continue
         jac = sensitivities(db.solver, sol, spec.sensitivities).matrix(spec.sensitivities)
-        db.contents.inner.append(left, frac, sol.x, jac, sol.objective)
-        if hasattr(db, "_inner_by_left"):
-            del db._inner_by_left
+        inner = db.contents.inner
+        inner.append(left, frac, sol.x, jac, sol.objective)
         again = db.lookup(values, allow_solve=False)
         if not (again.verified and again.reason == INNER_REASON):
-            inner = db.contents.inner
-            keep = np.arange(len(inner)) != len(inner) - 1
-            db.contents.inner = type(inner)(inner.left[keep], inner.frac[keep], inner.x[keep],
-                                            inner.jacobian[keep], inner.objective[keep])
-            if hasattr(db, "_inner_by_left"):
-                del db._inner_by_left
+            inner.truncate(len(inner) - 1)
             entry.reason = "stored, but the lookup did not answer from it: not merged"
             continue
         entry.added = True

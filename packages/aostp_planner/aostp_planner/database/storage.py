@@ -86,6 +86,11 @@ class InnerPoints:
         self.jacobian = np.concatenate([self.jacobian, jacobian[None]])
         self.objective = np.append(self.objective, objective)
 
+    def truncate(self, n: int) -> None:
+        """Keep the first ``n`` optima (undo later :meth:`append` calls)."""
+        self.left, self.frac, self.x = self.left[:n], self.frac[:n], self.x[:n]
+        self.jacobian, self.objective = self.jacobian[:n], self.objective[:n]
+
 
 @dataclass
 class DatabaseContents:
@@ -163,20 +168,14 @@ def save_database(path: Path | str, spec: GridSpec, config: AostpConfig,
         "active_lam": lam[:, active_rows_used],
         "margins": np.stack([r.margins for r in records]),
     }
-    if inner is not None and len(inner):
-        arrays.update(inner_left=inner.left.astype(np.int64), inner_frac=inner.frac,
-                      inner_x=inner.x, inner_jacobian=inner.jacobian,
-                      inner_objective=inner.objective)
+    if inner is not None:
+        arrays.update(_inner_arrays(inner))
     if reference is not None:
         st = reference.start
         arrays["reference_x"] = reference.x
         arrays["reference_start"] = np.array([*st.theta, *st.thetadot, st.s, st.beta, st.t,
                                               reference.objective])
-    arrays["manifest"] = np.frombuffer(json.dumps(manifest).encode(), dtype=np.uint8)
-    tmp = path.with_suffix(".tmp.npz")
-    path.parent.mkdir(parents=True, exist_ok=True)
-    np.savez_compressed(tmp, **arrays)
-    os.replace(tmp, path)
+    _save_atomic(path, arrays, manifest)
     return manifest
 
 
@@ -270,13 +269,25 @@ def write_inner_points(source: Path | str, target: Path | str, inner: InnerPoint
     manifest = json.loads(bytes(arrays["manifest"]).decode())
     manifest["inner_points"] = len(inner)
     manifest.update(extra or {})
-    if len(inner):
-        arrays.update(inner_left=inner.left.astype(np.int64), inner_frac=inner.frac,
-                      inner_x=inner.x, inner_jacobian=inner.jacobian,
-                      inner_objective=inner.objective)
-    arrays["manifest"] = np.frombuffer(json.dumps(manifest).encode(), dtype=np.uint8)
-    tmp = target.with_suffix(".tmp.npz")
-    target.parent.mkdir(parents=True, exist_ok=True)
-    np.savez_compressed(tmp, **arrays)
-    os.replace(tmp, target)
+    arrays.update(_inner_arrays(inner))
+    _save_atomic(target, arrays, manifest)
     return manifest
+
+
+def _inner_arrays(inner: InnerPoints) -> dict[str, np.ndarray]:
+    """The optional ``inner_*`` arrays of a database file (none for no inner optima)."""
+    if not len(inner):
+        return {}
+    return {"inner_left": inner.left.astype(np.int64), "inner_frac": inner.frac,
+            "inner_x": inner.x, "inner_jacobian": inner.jacobian,
+            "inner_objective": inner.objective}
+
+
+def _save_atomic(path: Path, arrays: dict[str, np.ndarray], manifest: dict[str, Any]) -> None:
+    """Write ``arrays`` and the JSON ``manifest`` to ``path`` (compressed npz) atomically."""
+    arrays = {**arrays, "manifest": np.frombuffer(json.dumps(manifest).encode(),
+                                                  dtype=np.uint8)}
+    tmp = path.with_suffix(".tmp.npz")
+    path.parent.mkdir(parents=True, exist_ok=True)
+    np.savez_compressed(tmp, **arrays)
+    os.replace(tmp, path)
