@@ -13,10 +13,7 @@ from __future__ import annotations
 
 import hashlib
 import json
-import os
 import time
-import zipfile
-import zlib
 from collections.abc import Iterable
 from dataclasses import dataclass
 from pathlib import Path
@@ -27,16 +24,13 @@ import numpy as np
 from aostp_planner import __version__
 from aostp_planner.config import AostpConfig
 from aostp_planner.database.build import margins_dict, margins_vector
+from aostp_planner.database.storage import CORRUPT_NPZ_ERRORS, write_npz_atomic
 from aostp_planner.errors import InputError
 from aostp_planner.mass_model import MassModel
 from aostp_planner.problem import PlanningInput, StartState
 from aostp_planner.solve import Solution
 
 FORMAT = "aostp-solved/1"
-_CORRUPT = (zipfile.BadZipFile, KeyError, ValueError, OSError, EOFError, NotImplementedError,
-            zlib.error)
-
-
 class SolvedCacheError(InputError):
     """A solved-cache file is missing, corrupt or written for another problem definition."""
 
@@ -95,12 +89,8 @@ def write_solved(path: Path | str, config: AostpConfig,
         "margins": np.array([margins_vector(s.margins) for _, s in kept]).reshape(-1, 15),
         "figures": np.array([[s.objective, s.duration, s.energy] for _, s in kept]
                             ).reshape(-1, 3),
-        "manifest": np.frombuffer(json.dumps(manifest).encode(), dtype=np.uint8),
     }
-    tmp = path.with_suffix(".tmp.npz")
-    path.parent.mkdir(parents=True, exist_ok=True)
-    np.savez_compressed(tmp, **arrays)
-    os.replace(tmp, path)
+    write_npz_atomic(path, arrays, manifest)
     return len(kept)
 
 
@@ -121,7 +111,7 @@ def read_solved(path: Path | str, config: AostpConfig) -> list[CachedSolve]:
             arrays = {k: data[k] for k in data.files if k != "manifest"}
     except FileNotFoundError as exc:
         raise SolvedCacheError(f"solved-cache file {path} is missing") from exc
-    except _CORRUPT as exc:
+    except CORRUPT_NPZ_ERRORS as exc:
         raise SolvedCacheError(f"solved-cache file {path} is corrupt or truncated: {exc}"
                                ) from exc
     out = []

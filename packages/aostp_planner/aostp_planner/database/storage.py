@@ -33,8 +33,8 @@ from aostp_planner.problem import StartState
 DATA_DIR = Path(__file__).resolve().parent.parent / "data"
 FORMAT = "aostp-db/1"
 #: What a truncated or corrupted zip can raise while it is read.
-_CORRUPT = (zipfile.BadZipFile, KeyError, ValueError, OSError, EOFError, NotImplementedError,
-            zlib.error)
+CORRUPT_NPZ_ERRORS = (zipfile.BadZipFile, KeyError, ValueError, OSError, EOFError,
+                      NotImplementedError, zlib.error)
 
 
 class DatabaseError(InputError):
@@ -175,7 +175,7 @@ def save_database(path: Path | str, spec: GridSpec, config: AostpConfig,
         arrays["reference_x"] = reference.x
         arrays["reference_start"] = np.array([*st.theta, *st.thetadot, st.s, st.beta, st.t,
                                               reference.objective])
-    _save_atomic(path, arrays, manifest)
+    write_npz_atomic(path, arrays, manifest)
     return manifest
 
 
@@ -203,7 +203,7 @@ def read_manifest(path: Path | str) -> dict[str, Any]:
             return json.loads(bytes(data["manifest"]).decode())
     except FileNotFoundError as exc:
         raise DatabaseMissing(f"database {path} is missing (build it: aostp db build)") from exc
-    except _CORRUPT as exc:
+    except CORRUPT_NPZ_ERRORS as exc:
         raise DatabaseError(f"database {path} is corrupt or truncated: {exc}") from exc
 
 
@@ -243,7 +243,7 @@ def load_database(path: Path | str, spec: GridSpec, config: AostpConfig) -> Data
                 duration=data["duration"], energy=data["energy"],
                 max_violation=data["max_violation"], status=data["status"], active=active,
                 active_lam=lam, margins=data["margins"], reference=reference, inner=inner)
-    except _CORRUPT as exc:
+    except CORRUPT_NPZ_ERRORS as exc:
         raise DatabaseError(f"database {path} is corrupt or truncated: {exc}") from exc
     if contents.x.shape != (n, 21) or contents.inputs.shape[0] != n:
         raise DatabaseError(f"database {path} is inconsistent: {contents.x.shape} rows for "
@@ -264,13 +264,13 @@ def write_inner_points(source: Path | str, target: Path | str, inner: InnerPoint
     try:
         with np.load(source, allow_pickle=False) as data:
             arrays = {k: data[k] for k in data.files if not k.startswith("inner_")}
-    except _CORRUPT as exc:
+    except CORRUPT_NPZ_ERRORS as exc:
         raise DatabaseError(f"database {source} is corrupt or truncated: {exc}") from exc
     manifest = json.loads(bytes(arrays["manifest"]).decode())
     manifest["inner_points"] = len(inner)
     manifest.update(extra or {})
     arrays.update(_inner_arrays(inner))
-    _save_atomic(target, arrays, manifest)
+    write_npz_atomic(target, arrays, manifest)
     return manifest
 
 
@@ -283,7 +283,7 @@ def _inner_arrays(inner: InnerPoints) -> dict[str, np.ndarray]:
             "inner_objective": inner.objective}
 
 
-def _save_atomic(path: Path, arrays: dict[str, np.ndarray], manifest: dict[str, Any]) -> None:
+def write_npz_atomic(path: Path, arrays: dict[str, np.ndarray], manifest: dict[str, Any]) -> None:
     """Write ``arrays`` and the JSON ``manifest`` to ``path`` (compressed npz) atomically."""
     arrays = {**arrays, "manifest": np.frombuffer(json.dumps(manifest).encode(),
                                                   dtype=np.uint8)}
