@@ -30,6 +30,7 @@ from typing import Any
 
 import numpy as np
 
+from aostp_planner.database.spec import component_value
 from aostp_planner.problem import PlanningInput
 from aostp_planner.solve import AostpSolver, Solution
 
@@ -80,17 +81,10 @@ class WarmSeeds:
 
     def _query(self, db: Any, inp: PlanningInput) -> dict[str, float] | None:
         """The grid's axis values of ``inp`` (None: the grid's axes cannot describe it)."""
-        values: dict[str, float] = {}
-        for name in db.spec.axis_names:
-            if name == "mass":
-                if inp.mass.sigma != 0.0:
-                    return None
-                values[name] = float(inp.mass.mean)
-            elif name in _AXIS_INDEX:
-                values[name] = float(inp.parameter_vector(*self._k)[_AXIS_INDEX[name]])
-            else:
-                return None
-        return values
+        names = db.spec.axis_names
+        if ("mass" in names and inp.mass.sigma != 0.0) or not set(names) <= set(_AXIS_INDEX):
+            return None
+        return {name: component_value(name, inp) for name in names}
 
     def _near(self, db: Any, inp: PlanningInput) -> list[tuple[float, Solution]]:
         """(distance in grid steps, seed) of the nearest verified points (empty: none)."""

@@ -21,6 +21,7 @@ import numpy as np
 
 from aostp_planner.database.jumps import FALLBACK_METHODS, quick_checked
 from aostp_planner.database.lookup import INNER_REASON, TrajectoryDatabase
+from aostp_planner.database.spec import component_value
 from aostp_planner.problem import PlanningInput
 from aostp_planner.solve import Solution
 from aostp_planner.solved_cache import CachedSolve
@@ -44,14 +45,6 @@ class MergeEntry:
 
     def as_dict(self) -> dict[str, Any]:
         return dataclasses.asdict(self)
-
-
-def _axis_value(name: str, inp: PlanningInput) -> float:
-    if name in ("mass", "mass_mean"):
-        return float(inp.mass.mean)
-    if name == "mass_sigma":
-        return float(inp.mass.sigma)
-    return float(inp.theta_f[int(name[-1]) - 1])  # theta_f1..3
 
 
 def _mismatch(db: TrajectoryDatabase, inp: PlanningInput, expected: PlanningInput) -> str:
@@ -143,7 +136,7 @@ def merge_solved(db: TrajectoryDatabase, solves: list[CachedSolve]) -> list[Merg
             entry.reason = (f"robust solve (sigma {inp.mass.sigma:g} kg); database "
                             f"{spec.scenario} holds deterministic solves")
             continue
-        values = {name: _axis_value(name, inp) for name in spec.axis_names}
+        values = {name: component_value(name, inp) for name in spec.axis_names}
         entry.values = values
         placed = _place(db, values)
         if isinstance(placed, str):

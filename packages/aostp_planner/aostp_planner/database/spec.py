@@ -34,6 +34,18 @@ COMPONENT_NAMES = ("mass", "mass_mean", "mass_sigma", "theta_f1", "theta_f2", "t
 FALLBACKS = ("solve", "keep_previous", "reference", "approximate", "none")
 
 
+def component_value(name: str, inp: PlanningInput) -> float:
+    """The value of the input component ``name`` (one of COMPONENT_NAMES) of ``inp``
+    [kg or rad]: a grid axis's coordinate of the input."""
+    if name in ("mass", "mass_mean"):
+        return float(inp.mass.mean)
+    if name == "mass_sigma":
+        return float(inp.mass.sigma)
+    if name in ("theta_f1", "theta_f2", "theta_f3"):
+        return float(inp.theta_f[int(name[-1]) - 1])
+    raise ValueError(f"unknown input component {name!r} (one of {COMPONENT_NAMES})")
+
+
 @dataclass(frozen=True)
 class Axis:
     """One varying input component: start..stop (inclusive) in steps of step (kg or rad)."""
