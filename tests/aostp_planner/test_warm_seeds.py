@@ -11,7 +11,6 @@ import numpy as np
 import pytest
 
 from aostp_common.verdicts import Cause
-from aostp_planner.active_set_newton import RowBounds
 from aostp_planner.database.lookup import TrajectoryDatabase
 from aostp_planner.node_startup import SEED_DATABASES, load_seed_databases
 from aostp_planner.planner_service import STAGE0_SOLVE_SHARE, PlannerService, stage0_solve_budget
@@ -36,9 +35,31 @@ def seeds(solver, db2, db4) -> WarmSeeds:
 @pytest.mark.parametrize("margins", [{}, {("tau_lo", 1): 3e-3, ("tau_hi", 0): 2e-3,
                                           ("theta", 2): 1e-4, ("thetadot_sq", 0): 1e-2}])
 def test_row_bounds_equal_the_problems_bit_for_bit(solver, margins) -> None:
-    lbg, ubg = solver.problem.constraint_bounds(margins)
-    fast_lbg, fast_ubg = RowBounds(solver.problem)(margins)
+    lbg, ubg = _row_by_row_bounds(solver.problem, margins)
+    fast_lbg, fast_ubg = solver.problem.constraint_bounds(margins)
     assert np.array_equal(lbg, fast_lbg) and np.array_equal(ubg, fast_ubg)
+
+
+def _row_by_row_bounds(problem, margins):
+    """The bounds row by row, as the problem computed them before they were vectorised."""
+    lim = problem.config.limits
+    lbg, ubg = [], []
+    for kind, i, _ in problem.row_layout:
+        shrink = 1.0 - margins.get((kind, i), 0.0)
+        if kind in ("tau_lo", "tau_hi"):
+            bound = lim.tau_max[i] * (1.0 - problem.config.problem.torque_margin) * shrink
+            lbg.append(-bound)
+            ubg.append(bound)
+        elif kind == "theta":
+            lbg.append(-lim.theta_max[i] * shrink)
+            ubg.append(lim.theta_max[i] * shrink)
+        elif kind == "thetadot_sq":
+            lbg.append(-np.inf)
+            ubg.append((lim.thetadot_max[i] * shrink) ** 2)
+        else:
+            lbg.append(0.0)
+            ubg.append(np.inf)
+    return np.array(lbg), np.array(ubg)
 
 
 def test_a_known_mass_is_seeded_by_its_nearest_db2_points(solver, seeds) -> None:

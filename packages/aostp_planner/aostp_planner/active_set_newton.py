@@ -133,39 +133,3 @@ class ActiveSetNewton:
             return NewtonResult(x, lam, steps, False, "a row outside the active set is violated",
                                 g)
         return NewtonResult(x, lam, steps, True, "converged", g)
-
-
-class RowBounds:
-    """``AostpProblem.constraint_bounds`` vectorised over the constraint rows (the same
-    products in the same order, so bit for bit the same bounds), for margins that change
-    with every warm start (each database point has its own)."""
-
-    def __init__(self, problem) -> None:
-        lim = problem.config.limits
-        layout = problem.row_layout
-        self._keys = sorted({(kind, joint) for kind, joint, _ in layout})
-        self._row_key = np.array([self._keys.index((kind, joint)) for kind, joint, _ in layout])
-        kinds = np.array([kind for kind, _, _ in layout])
-        joints = np.array([joint for _, joint, _ in layout])
-        self._tau = np.isin(kinds, ("tau_lo", "tau_hi"))
-        self._theta = kinds == "theta"
-        self._thd = kinds == "thetadot_sq"
-        self._beta = kinds == "beta"
-        tau_base = np.array([lim.tau_max[i] * (1.0 - problem.config.problem.torque_margin)
-                             for i in range(3)])
-        self._base = np.zeros(len(layout))
-        self._base[self._tau] = tau_base[joints[self._tau]]
-        self._base[self._theta] = np.asarray(lim.theta_max, dtype=float)[joints[self._theta]]
-        self._base[self._thd] = np.asarray(lim.thetadot_max, dtype=float)[joints[self._thd]]
-
-    def __call__(self, margins: dict[tuple[str, int], float] | None = None
-                 ) -> tuple[np.ndarray, np.ndarray]:
-        """(lbg, ubg) with each limit shrunk by its relative margin (kind, joint) -> fraction."""
-        margins = margins or {}
-        per_key = np.array([1.0 - margins.get(key, 0.0) for key in self._keys])
-        bound = self._base * per_key[self._row_key]
-        lbg = np.where(self._thd, -np.inf, -bound)
-        ubg = np.where(self._thd, bound * bound, bound)
-        lbg[self._beta] = 0.0
-        ubg[self._beta] = np.inf
-        return lbg, ubg

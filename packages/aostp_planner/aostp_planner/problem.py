@@ -238,29 +238,49 @@ class AostpProblem:
         """Collocation index of every constraint row."""
         return np.array([J for _, _, J in self.row_layout])
 
+    @cached_property
+    def _bound_tables(self) -> tuple[list[tuple[str, int]], np.ndarray, np.ndarray,
+                                     np.ndarray, np.ndarray]:
+        """(margin keys, key index per row, unshrunk bound per row, thetadot_sq rows, beta
+        rows) of :meth:`constraint_bounds`, from the row layout and the limits."""
+        lim = self.config.limits
+        layout = self.row_layout
+        keys = sorted({(kind, joint) for kind, joint, _ in layout})
+        index = {key: k for k, key in enumerate(keys)}
+        row_key = np.array([index[(kind, joint)] for kind, joint, _ in layout])
+        base = np.zeros(len(layout))
+        thd = np.zeros(len(layout), dtype=bool)
+        beta = np.zeros(len(layout), dtype=bool)
+        for r, (kind, i, _) in enumerate(layout):
+            if kind in ("tau_lo", "tau_hi"):
+                base[r] = lim.tau_max[i] * (1.0 - self.config.problem.torque_margin)
+            elif kind == "theta":
+                base[r] = lim.theta_max[i]
+            elif kind == "thetadot_sq":
+                base[r], thd[r] = lim.thetadot_max[i], True
+            else:
+                beta[r] = True
+        return keys, row_key, base, thd, beta
+
     def constraint_bounds(
         self, margins: dict[tuple[str, int], float] | None = None
     ) -> tuple[np.ndarray, np.ndarray]:
-        """lbg, ubg with each limit shrunk by its relative margin (kind, joint) -> fraction."""
-        lim = self.config.limits
+        """lbg, ubg with each limit shrunk by its relative margin (kind, joint) -> fraction.
+
+        Torque and joint rows: -+ limit * (1 - margin); thetadot_sq rows: (-inf, (limit *
+        (1 - margin))^2]; beta rows: [0, inf). Vectorised over the rows (margins change with
+        every warm start: each database point has its own), the same products in the same
+        order as row by row.
+        """
+        keys, row_key, base, thd, beta = self._bound_tables
         margins = margins or {}
-        lbg, ubg = [], []
-        for kind, i, _ in self.row_layout:
-            shrink = 1.0 - margins.get((kind, i), 0.0)
-            if kind in ("tau_lo", "tau_hi"):
-                bound = lim.tau_max[i] * (1.0 - self.config.problem.torque_margin) * shrink
-                lbg.append(-bound)
-                ubg.append(bound)
-            elif kind == "theta":
-                lbg.append(-lim.theta_max[i] * shrink)
-                ubg.append(lim.theta_max[i] * shrink)
-            elif kind == "thetadot_sq":
-                lbg.append(-np.inf)
-                ubg.append((lim.thetadot_max[i] * shrink) ** 2)
-            else:
-                lbg.append(0.0)
-                ubg.append(np.inf)
-        return np.array(lbg), np.array(ubg)
+        per_key = np.array([1.0 - margins.get(key, 0.0) for key in keys])
+        bound = base * per_key[row_key]
+        lbg = np.where(thd, -np.inf, -bound)
+        ubg = np.where(thd, bound * bound, bound)
+        lbg[beta] = 0.0
+        ubg[beta] = np.inf
+        return lbg, ubg
 
     def variable_bounds(self) -> tuple[np.ndarray, np.ndarray]:
         """Box on x: beta coefficients in [-inf, beta_upper_bound] (never binding), paths free."""

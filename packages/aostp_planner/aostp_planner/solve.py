@@ -18,7 +18,7 @@ from typing import Any
 import casadi as ca
 import numpy as np
 
-from aostp_planner.active_set_newton import ActiveSetNewton, RowBounds
+from aostp_planner.active_set_newton import ActiveSetNewton
 from aostp_planner.codegen.solver import library_folder
 from aostp_planner.condensed_ipm import CondensedIpm
 from aostp_planner.config import AostpConfig, default_config
@@ -375,8 +375,7 @@ class AostpSolver:
     def _newton_from(self, inp: PlanningInput, warm: Solution) -> Solution | None:
         """Newton on the warm solution's active set; None if it does not pass every test.
 
-        The bounds of the warm margins are computed vectorised (``RowBounds``), the warm and
-        final active sets are classified on constraint values already at hand
+        The warm and final active sets are classified on constraint values already at hand
         (the final ones are Newton's last evaluation, at the returned x). The answer is
         verified on the time grid (``Trajectory.verify``) like every IPOPT answer.
         """
@@ -384,10 +383,7 @@ class AostpSolver:
         k = (self.config.problem.k_t, self.config.problem.k_e)
         p = inp.parameter_vector(*k)
         p_warm = warm.input.parameter_vector(*k)
-        bounds = self.__dict__.get("_row_bounds")
-        if bounds is None:
-            bounds = self.__dict__["_row_bounds"] = RowBounds(self.problem)
-        lbg, ubg = bounds(warm.margins)
+        lbg, ubg = self.problem.constraint_bounds(warm.margins)
         g_warm = np.asarray(self.constraint_function(warm.x, p_warm)).ravel()
         strict, _ = ActiveSetNewton.classify(g_warm, warm.lam_g, lbg, ubg)
         result = self._newton.solve(warm.x, warm.lam_g, strict, p, lbg, ubg)
@@ -524,14 +520,7 @@ class AostpSolver:
         """
         g = np.asarray(self.constraint_function(sol_x, p)).ravel()
         lbg, ubg = self.problem.constraint_bounds(margins)
-        bound = np.where(lam_g >= 0.0, ubg, lbg)
-        finite = np.isfinite(bound)
-        span = np.maximum(1.0, np.abs(np.where(finite, bound, 0.0)))
-        slack = np.where(finite, np.abs(g - np.where(finite, bound, 0.0)) / span, np.inf)
-        lam = np.abs(lam_g) / span
-        strict = finite & (lam > np.maximum(slack, 1e-12))
-        weak = finite & ~strict & (slack < 1e-7) & (lam < 1e-7)
-        return strict, weak
+        return ActiveSetNewton.classify(g, lam_g, lbg, ubg)
 
     def active_set(self, inp: PlanningInput, x: np.ndarray, lam_g: np.ndarray,
                    margins: dict[tuple[str, int], float]) -> list[tuple[str, int, int, float]]:
