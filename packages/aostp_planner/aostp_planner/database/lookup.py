@@ -39,7 +39,7 @@ from aostp_planner.database.storage import (
 from aostp_planner.fast_verify import FastVerifier, QuickCheck
 from aostp_planner.problem import PlanningInput, StartState, coefficients
 from aostp_planner.solve import AostpSolver, Solution
-from aostp_planner.trajectory import Trajectory, Verification
+from aostp_planner.trajectory import Trajectory, Verification, shared_basis
 
 __all__ = ["DatabaseError", "LookupResult", "TrajectoryDatabase"]
 
@@ -86,7 +86,8 @@ class LookupResult:
         if self.x is None or self.input is None:
             return None
         p = self.input.parameter_vector(self._config.problem.k_t, self._config.problem.k_e)
-        gb, gt = coefficients(_basis(self._config), self.x, p)
+        gb, gt = coefficients(shared_basis(self._config.problem.intervals,
+                                            self._config.problem.order), self.x, p)
         st = self.input.start
         return Trajectory(gb, gt, st.t, st.s, self._config)
 
@@ -127,18 +128,6 @@ class _HotPath:
     jacobian: np.ndarray
     strides: tuple[int, ...]
     reach: tuple[float, ...]
-
-
-_BASES: dict[int, object] = {}
-
-
-def _basis(config: AostpConfig):
-    from aostp_planner.spline import BSplineBasis
-
-    key = id(config)
-    if key not in _BASES:
-        _BASES[key] = BSplineBasis(config.problem.intervals, config.problem.order)
-    return _BASES[key]
 
 
 class TrajectoryDatabase:
