@@ -96,7 +96,9 @@ def write_tiny_run(folder) -> None:
                           known_mass_mean_kg=7.0 + bag, method=1, motion_time_s=traj.duration,
                           cycle_time_s=traj.duration + 2.0,
                           control_effort=[0.01, 0.02, 0.005], control_effort_total=0.035,
-                          peak_torque_ratio=0.4)
+                          peak_torque_ratio=0.4, stage0_mass_information=1 + bag,
+                          stage0_latency_s=0.003 + 0.001 * bag, mass_information=1 + bag,
+                          target_information=bag, knowledge="per bag")
         put("/cell/cycle_report", rep, t0 + traj.duration)
     manual = CycleReport(tag_number=MANUAL_TAG, scenario=5, true_mass_kg=5.0,
                          knowledge="none (manual handling)", cycle_time_s=1.5,
@@ -163,6 +165,17 @@ def test_summary_table_agrees_with_summary_json(tiny_run, tmp_path):
     run.summary["mean_cycle_time_s"] += 1.0
     bad = {r[0]: r[3] for r in summary_rows(run, bag_rows(run))}
     assert bad["mean cycle time of the moved bags [s]"] == "NO"
+
+
+def test_decisions_table_shows_the_typed_knowledge_per_bag(tiny_run, tmp_path):
+    from aostp_bench.report import run_report
+
+    rows = _table(run_report(tiny_run, tmp_path / "report").read_text(), "decisions")
+    assert rows[0][:4] == ["bag", "tag", "stage-0 mass information", "stage-0 latency [ms]"]
+    assert rows[1][1:6] == [TAGS[0], "BSM_EARLY", "3.00", "BSM_EARLY", "NOMINAL"]
+    assert rows[2][1:6] == [TAGS[1], "BSM_AT_PICKUP", "4.00", "BSM_AT_PICKUP",
+                            "VISION_BEFORE_T0"]
+    assert rows[3][1] == MANUAL_TAG and rows[3][6] == "manual handling"
 
 
 def test_report_renders_in_headless_chromium(tiny_run, tmp_path):

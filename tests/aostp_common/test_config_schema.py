@@ -213,6 +213,8 @@ def _loaders() -> dict[str, Callable[[Path], object]]:
     from aostp_estimator.config import load_estimator_config
     from aostp_planner.config import load_config
     from aostp_planner.database.spec import load_grids
+    from aostp_planner.measured_state import load_settings as load_measured_state
+    from aostp_planner.uniform_route import load_planner_settings
     from baggage_cell_sim.cycle import load_cell_config
     from baggage_cell_sim.flights import load_checkin_config
 
@@ -223,6 +225,8 @@ def _loaders() -> dict[str, Callable[[Path], object]]:
         "aostp_planner/aostp_planner/config/limits.yaml": planner,
         "aostp_planner/aostp_planner/config/problem.yaml": planner,
         "aostp_planner/aostp_planner/config/grids.yaml": load_grids,
+        "aostp_planner/aostp_planner/config/measured_state.yaml": load_measured_state,
+        "aostp_planner/aostp_planner/config/planner.yaml": load_planner_settings,
         "aostp_estimator/aostp_estimator/config/estimator.yaml": load_estimator_config,
         "baggage_cell_sim/baggage_cell_sim/config/cell.yaml": load_cell_config,
         "baggage_cell_sim/baggage_cell_sim/config/checkin.yaml": load_checkin_config,
@@ -247,6 +251,8 @@ def test_every_yaml_file_of_the_project_has_a_schema_loader_and_loads() -> None:
     "aostp_planner/aostp_planner/config/limits.yaml",
     "aostp_planner/aostp_planner/config/problem.yaml",
     "aostp_planner/aostp_planner/config/grids.yaml",
+    "aostp_planner/aostp_planner/config/measured_state.yaml",
+    "aostp_planner/aostp_planner/config/planner.yaml",
     "aostp_estimator/aostp_estimator/config/estimator.yaml",
     "baggage_cell_sim/baggage_cell_sim/config/cell.yaml",
     "baggage_cell_sim/baggage_cell_sim/config/checkin.yaml",

@@ -165,6 +165,52 @@ def test_flight_statistics_published_on_change(make_node, ros_context, ros_execu
         node.destroy_node()
 
 
+def test_scenario_8_statistics_after_every_usable_weight(make_node, ros_context, ros_executor):
+    """The mixed flight: one MassDistribution per usable weight, sample_count = the usable
+    weights so far (valid, weight known, first of its tag, finite, 0 < w <= 50 kg); unusable
+    BSMs publish nothing. Small steps (< change_threshold) are published too."""
+    from rclpy.parameter import Parameter
+
+    from aostp_estimator.estimator_node import EstimatorNode
+    from aostp_msgs.msg import BaggageSourceMessage, MassDistribution
+
+    probe = make_node("stats8_probe")
+    got: list = []
+    probe.create_subscription(MassDistribution, topics.FLIGHT_STATS, got.append,
+                              topics.flight_stats_qos())
+    bsm = probe.create_publisher(BaggageSourceMessage, topics.BSM, topics.bsm_qos())
+    node = EstimatorNode(context=ros_context,
+                         parameter_overrides=[Parameter("scenario", value=8)])
+    ros_executor.add_node(node)
+
+    def weighed(tag: int, w: float, valid: bool = True, known: bool = True):
+        return BaggageSourceMessage(tag_number=f"{220000000 + tag:010d}", valid=valid,
+                                    weight_known=known, weight_kg=w)
+
+    try:
+        assert spin_until(ros_executor, lambda: got and bsm.get_subscription_count() > 0, 5.0)
+        assert got[-1].sample_count == 0
+        usable = [weighed(1, 7.5), weighed(2, 7.5), weighed(3, 7.52), weighed(4, 15.0),
+                  weighed(5, 20.0), weighed(6, 50.0)]
+        unusable = [weighed(1, 9.0), weighed(7, 0.0), weighed(8, math.nan), weighed(9, 50.1),
+                    weighed(10, math.inf), weighed(11, -3.0), weighed(12, 8.0, valid=False),
+                    weighed(13, 8.0, known=False)]
+        for n, m in enumerate(usable, start=1):
+            bsm.publish(m)
+            assert spin_until(ros_executor, lambda n=n: got[-1].sample_count == n, 5.0), n
+        count = len(got)
+        for m in unusable:
+            bsm.publish(m)
+        spin_until(ros_executor, lambda: False, 0.3)
+        assert len(got) == count and node.stats.count == len(usable)
+        bsm.publish(weighed(14, 7.0))
+        assert spin_until(ros_executor, lambda: got[-1].sample_count == 7, 5.0)
+        assert got[-1].source == "flight_statistics"
+        assert abs(got[-1].mean_kg - (7.5 + 7.5 + 7.52 + 15 + 20 + 50 + 7) / 7) < 1e-9
+    finally:
+        node.destroy_node()
+
+
 def test_parameter_defaults_come_from_the_configuration(ros_context):
     """t_1 from cell_constants.yaml, delta and window_samples from estimator.yaml (node:)."""
     from aostp_common.config_schema import cell_constants

@@ -544,8 +544,10 @@ def test_missing_database_not_required_is_solve_only_mode(ros_context, ros_execu
 
     params = [Parameter("scenario", value=2), Parameter("database_dir", value=str(tmp_path)),
               Parameter("pickup_dwell_s", value=DWELL), Parameter("status_period_s", value=0.2)]
+    # lockstep: no wall-time budget for the online solve (a cold solve on a loaded machine
+    # may take longer than the dwell; the test is about solve-only mode, not about time)
     node = PlannerNode(context=ros_context, parameter_overrides=[
-        *params, Parameter("require_databases", value=False)])
+        *params, Parameter("require_databases", value=False), Parameter("lockstep", value=True)])
     ros_executor.add_node(node)
     try:
         assert node.service.mode == "solve" and node.service.database is None

@@ -72,7 +72,7 @@ class _FailingSolver:
 
 def test_unknown_scenario_refused(solver) -> None:
     with pytest.raises(InputError, match="scenario"):
-        PlannerService(solver.config, 8, {}, solver=solver)
+        PlannerService(solver.config, 9, {}, solver=solver)
 
 
 def test_theta_0r_is_robust_prior(services) -> None:

@@ -164,3 +164,49 @@ def test_wrong_type_exits_2_naming_the_parameter():
     assert proc.returncode == 2
     lines = proc.stderr.strip().splitlines()
     assert len(lines) == 1 and "bags" in lines[0] and "Traceback" not in proc.stderr
+
+
+def test_scenario_8_late_bsms_at_pickup_once_per_tag(make_node, ros_context, ros_executor):
+    """The mixed flight: every truth and the EARLY/NEVER BSMs at the start (weight per case),
+    a LATE bag's weighed BSM only at its AT_PICKUP; a re-sent AT_PICKUP re-publishes the same
+    message; a PICKED or an AT_PICKUP of a bag published at the start publishes nothing."""
+    from aostp_msgs.msg import BagEvent
+    from baggage_cell_sim.flights import default_checkin_config
+    from baggage_cell_sim.mixed_flight import WeightCase, mixed_flight
+
+    cases = mixed_flight(1, 12, default_checkin_config().mixed_flight)
+    late = [c.number for c in cases if c.weight is WeightCase.LATE]
+    start = [c for c in cases if c.weight is not WeightCase.LATE]
+    assert late and start
+    got = _probe(make_node)
+    probe = make_node("checkin_event_probe")
+    events = probe.create_publisher(BagEvent, topics.BAG_EVENT, topics.bag_event_qos())
+    node = _start(ros_context, ros_executor, scenario=8, bags=12, seed=1)
+    try:
+        assert spin_until(ros_executor, lambda: len(got["truth"]) == 12
+                          and len(got["bsm"]) == len(start)
+                          and events.get_subscription_count() > 0, 10.0)
+        spin_until(ros_executor, lambda: False, 0.3)               # nothing else comes
+        assert len(got["bsm"]) == len(start)
+        truth_tags = [t.tag_number for t in got["truth"]]
+        assert [m.tag_number for m in got["bsm"]] == [truth_tags[c.number - 1] for c in start]
+        assert [m.weight_known for m in got["bsm"]] == [
+            c.weight is WeightCase.EARLY for c in start]
+
+        def send(code: int, number: int) -> None:
+            events.publish(BagEvent(tag_number=truth_tags[number - 1], event=code))
+
+        send(BagEvent.AT_PICKUP, start[0].number)                   # published at the start
+        send(BagEvent.PICKED, late[0])
+        spin_until(ros_executor, lambda: False, 0.3)
+        assert len(got["bsm"]) == len(start)
+        send(BagEvent.AT_PICKUP, late[0])
+        assert spin_until(ros_executor, lambda: len(got["bsm"]) == len(start) + 1, 5.0)
+        first = got["bsm"][-1]
+        assert first.tag_number == truth_tags[late[0] - 1] and first.weight_known
+        assert math.isclose(first.weight_kg, round(got["truth"][late[0] - 1].true_mass_kg, 1))
+        send(BagEvent.AT_PICKUP, late[0])                           # re-sent
+        assert spin_until(ros_executor, lambda: len(got["bsm"]) == len(start) + 2, 5.0)
+        assert got["bsm"][-1] == first
+    finally:
+        node.destroy_node()

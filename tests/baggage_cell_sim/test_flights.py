@@ -38,7 +38,7 @@ def test_config_values_and_assumptions() -> None:
     assert cfg.max_mass_kg == 15.0
     assert {k: (c.mean_kg, c.sigma_kg) for k, c in cfg.categories.items()} == {
         1: (8.5, 2.0), 2: (6.5, 1.8), 3: (7.5, 2.5)}
-    assert [s for s, known in cfg.weight_in_bsm.items() if known] == [1, 2, 4]
+    assert [s for s, known in cfg.weight_in_bsm.items() if known] == [1, 2, 4, 8]
     assert cfg.airline_prefix == "220" and cfg.default_flight.flight == "LH400"
     assert "ASSUMPTION" in CHECKIN_CONFIG.read_text()
 
@@ -135,7 +135,7 @@ def test_scenario_decides_whether_the_bsm_has_the_weight(scenario: int) -> None:
 
 def test_invalid_arguments() -> None:
     with pytest.raises(ValueError, match="scenario"):
-        generate_flight(1, "LH400", 5, 3, scenario=8)
+        generate_flight(1, "LH400", 5, 3, scenario=9)
     with pytest.raises(ValueError, match="category"):
         generate_flight(1, "LH400", 5, 4)
     with pytest.raises(ValueError, match="n_bags"):

@@ -205,3 +205,67 @@ def test_scenario_6_correction_when_the_clock_already_stands_past_its_due_time(
         assert abs(stamp_to_s(got[0].header.stamp) - 100.1) < 1e-9
     finally:
         node.destroy_node()
+
+
+def test_scenario_8_every_bag_measured_twice_per_its_vision_case(
+        make_node, ros_context, ros_executor):
+    """The mixed flight: per bag a measurement at AT_PICKUP and one at t_0 + offset; the bag's
+    vision case (seed 6: none, before_t0, mid_motion) says which one corrects; confirmations
+    carry theta_f; re-sent events get the earlier messages again, with no new draw."""
+    from rosgraph_msgs.msg import Clock
+
+    from aostp_common.stamps import s_to_stamp, stamp_to_s
+    from aostp_msgs.msg import BagEvent, EndPositionCorrection
+    from baggage_cell_sim.flights import default_checkin_config
+    from baggage_cell_sim.mixed_flight import VisionCase, mixed_bag
+
+    E = EndPositionCorrection
+    shares = default_checkin_config().mixed_flight
+    cases = [mixed_bag(6, n, shares).vision for n in (1, 2, 3)]
+    assert cases == [VisionCase.NONE, VisionCase.BEFORE_T0, VisionCase.MID_MOTION]
+    node, got, _ = _setup(make_node, ros_context, ros_executor, scenario=8, seed=6,
+                          offset_s=0.1, use_sim_time=True)
+    try:
+        probe = make_node("vision_mixed_probe")
+        clock = probe.create_publisher(Clock, topics.CLOCK, topics.clock_qos())
+        events = probe.create_publisher(BagEvent, topics.BAG_EVENT, topics.bag_event_qos())
+        assert spin_until(ros_executor, lambda: clock.get_subscription_count() > 0
+                          and events.get_subscription_count() > 0, 5.0)
+        clock.publish(Clock(clock=s_to_stamp(500.0)))    # past every due time: at once
+        assert spin_until(ros_executor,
+                          lambda: node.get_clock().now().nanoseconds >= 500_000_000_000, 5.0)
+
+        def send(code: int, tag: str, t: float) -> None:
+            msg = BagEvent(tag_number=tag, event=code, stamp=s_to_stamp(t))
+            msg.header.stamp = msg.stamp
+            events.publish(msg)
+
+        tags = (TAG, TAG_2, TAG_3)
+        for k, tag in enumerate(tags):
+            send(BagEvent.AT_PICKUP, tag, 100.0 * (k + 1))
+            assert spin_until(ros_executor, lambda n=2 * k + 1: len(got) == n, 5.0)
+            send(BagEvent.PICKED, tag, 100.0 * (k + 1) + 1.0)
+            assert spin_until(ros_executor, lambda n=2 * k + 2: len(got) == n, 5.0)
+        assert [m.tag_number for m in got] == [t for t in tags for _ in (0, 1)]
+        assert [m.applies for m in got] == [
+            E.CONFIRMED_BEFORE_START, E.CONFIRMED_MID_MOTION,     # none
+            E.BEFORE_START, E.CONFIRMED_MID_MOTION,               # before_t0
+            E.CONFIRMED_BEFORE_START, E.MID_MOTION]               # mid_motion
+        assert all(m.reachable for m in got)
+        theta_f = np.asarray(default_config().problem.nominal.theta_f)
+        for m in got:
+            q = np.asarray(m.joint_target)
+            if m.applies in (E.CONFIRMED_BEFORE_START, E.CONFIRMED_MID_MOTION):
+                assert np.array_equal(q, theta_f)
+            else:
+                assert np.any(q != theta_f) and np.all(np.abs(q - theta_f) <= 0.005 + 1e-9)
+        # the mid-motion measurement is stamped with its due time t_0 + offset
+        assert abs(stamp_to_s(got[5].header.stamp) - 301.1) < 1e-9
+        draws = node.model.count
+        assert draws == 2                                  # one per correction
+        send(BagEvent.AT_PICKUP, TAG_2, 200.0)             # re-sent: the same answers again
+        send(BagEvent.PICKED, TAG_3, 301.0)
+        assert spin_until(ros_executor, lambda: len(got) == 8, 5.0)
+        assert [got[6], got[7]] == [got[2], got[5]] and node.model.count == draws
+    finally:
+        node.destroy_node()

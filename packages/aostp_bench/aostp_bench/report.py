@@ -27,6 +27,7 @@ import numpy as np
 
 from aostp_bench.report_data import (
     CYCLE_HEADER,
+    DECISION_HEADER,
     TOPICS,
     BagRow,
     JointSeries,
@@ -34,6 +35,7 @@ from aostp_bench.report_data import (
     bag_rows,
     coverage_rows,
     cycle_rows,
+    decision_rows,
     joint_series,
     load_run,
     summary_rows,
@@ -83,6 +85,8 @@ def run_report(run_dir: Path | str, out_dir: Path | str | None = None,
         fig_cycles(page, bags)
         fig_effort(page, run, bags)
         page.table("Cycle reports", CYCLE_HEADER, cycle_rows(bags, js), "cycles")
+        page.table("Per-bag decisions: what the planner knew (stage 0 and the final "
+                   "trajectory)", DECISION_HEADER, decision_rows(bags), "decisions")
     if run.topics["/estimator/mass"]:
         fig_mass(page, run, bags, cfg.problem.nominal.t_1)
     missing = [t for t in TOPICS[:6] if not run.topics[t]]

@@ -16,10 +16,12 @@ from aostp_common.stamps import stamp_to_s
 from aostp_common.verdicts import (
     LATE_MANUAL_CAUSES,
     LATE_STAGE1_OUTCOMES,
+    MassInformation,
     Stage1Outcome,
+    TargetInformation,
     method_name,
 )
-from aostp_tools.cell_monitor import UNKNOWN_CAUSE, outcome_flags
+from aostp_tools.cell_monitor import UNKNOWN_CAUSE, enum_name, outcome_flags
 
 STAGE_NAMES = {0: "stage 0", 1: "stage 1", 2: "return"}
 TOPICS = ("/r3/joint_states", "/planner/reference", "/cell/cycle_report", "/estimator/mass",
@@ -353,6 +355,32 @@ CYCLE_HEADER = ["bag", "tag", "true mass [kg]", "estimate at t_1 ± SE [kg]",
                 "stage 1 applied", "late", "motion [s]", "cycle [s]", "effort [V^2 s]",
                 "peak tau ratio [1]", "joint states in motion [%]", "anomalies",
                 "manual cause / stage-1 outcome"]
+
+
+def decision_rows(bags: list[BagRow]) -> list[list[Any]]:
+    """One row per bag: what the planner knew for its stage-0 answer and for the final
+    trajectory (CycleReport's typed fields), the stage-0 wall latency [ms], the final method
+    and the stage-1 outcome."""
+    rows = []
+    for b in bags:
+        r = b.report
+        if r is None:
+            rows.append([b.number, b.tag, None, None, None, None, b.final_method, None, ""])
+            continue
+        latency = float(r.stage0_latency_s)
+        rows.append([b.number, b.tag, enum_name(MassInformation, r.stage0_mass_information),
+                     f"{1e3 * latency:.2f}" if math.isfinite(latency) else None,
+                     None if b.manual else enum_name(MassInformation, r.mass_information),
+                     None if b.manual else enum_name(TargetInformation, r.target_information),
+                     b.final_method,
+                     None if b.manual else enum_name(Stage1Outcome, r.stage1_outcome),
+                     r.knowledge])
+    return rows
+
+
+DECISION_HEADER = ["bag", "tag", "stage-0 mass information", "stage-0 latency [ms]",
+                   "final mass information", "final target information", "final method",
+                   "stage-1 outcome", "knowledge"]
 
 
 # -- run report: figures --------------------------------------------------------------------------

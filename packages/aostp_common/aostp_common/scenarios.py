@@ -43,6 +43,8 @@ class MassKnowledge(Enum):
     FLIGHT_DISTRIBUTION = "mean and standard deviation of the flight (else the category prior)"
     RUNNING_FLIGHT_STATISTICS = "running mean and standard deviation from the check-in data"
     CATEGORY_PRIOR = "the categories' prior only (theta_0R, 7.5/2.5 kg)"
+    PER_BAG = ("per bag, what its BSM and the flight's check-in data say (weight early, at "
+               "the pick-up, running statistics, or nothing: the estimate at t_1)")
 
 
 class VisionCorrection(Enum):
@@ -51,6 +53,8 @@ class VisionCorrection(Enum):
     NONE = "no vision system: the nominal end point"
     BEFORE_T0 = "before the motion (at the pick-up, before t_0)"
     MID_MOTION = "during the motion (between t_0 and t_1)"
+    PER_BAG = ("every bag measured twice, at the pick-up and during the motion; each "
+               "measurement a correction or a confirmation")
 
 
 class Stage1Trigger(Enum):
@@ -59,6 +63,7 @@ class Stage1Trigger(Enum):
     NONE = "none"
     MASS_ESTIMATE = "the estimator's mass estimate at t_1"
     VISION_CORRECTION = "the vision system's mid-motion end-point correction"
+    PER_BAG = "per bag: the estimate (stage 0 on the prior) and the mid-motion measurement"
 
 
 class Fallback(Enum):
@@ -96,9 +101,17 @@ class Scenario:
     wait_for_all_bsms: bool
     report_knowledge: str
     report_knowledge_stage1: str = ""
+    #: Every database the scenario's planner loads (default: its one database, if any).
+    databases: tuple[int, ...] = ()
 
     def __post_init__(self) -> None:
-        if (self.stage1_trigger is Stage1Trigger.VISION_CORRECTION) != (
+        if not self.databases and self.database is not None:
+            object.__setattr__(self, "databases", (self.database,))
+        if self.per_bag != (self.stage1_trigger is Stage1Trigger.PER_BAG
+                            and self.vision is VisionCorrection.PER_BAG):
+            raise ValueError(f"scenario {self.number}: per-bag knowledge, vision and stage-1 "
+                             "trigger come together")
+        if not self.per_bag and (self.stage1_trigger is Stage1Trigger.VISION_CORRECTION) != (
                 self.vision is VisionCorrection.MID_MOTION):
             raise ValueError(f"scenario {self.number}: a mid-motion vision correction is the "
                              "stage-1 trigger, and only it")
@@ -108,6 +121,11 @@ class Scenario:
             raise ValueError(f"scenario {self.number}: one database per scenario")
 
     # -- derived ---------------------------------------------------------------------------------
+    @property
+    def per_bag(self) -> bool:
+        """Whether each bag is planned from what is known about it (the mixed flight)."""
+        return self.mass_knowledge is MassKnowledge.PER_BAG
+
     @property
     def has_stage1(self) -> bool:
         """Whether a stage-1 correction is planned at t_1 (the bag expects one)."""
@@ -127,23 +145,29 @@ class Scenario:
     @property
     def needs_mass_estimate(self) -> bool:
         """Whether the planner needs the estimator's per-bag mass estimates."""
-        return self.stage1_trigger is Stage1Trigger.MASS_ESTIMATE
+        return self.stage1_trigger in (Stage1Trigger.MASS_ESTIMATE, Stage1Trigger.PER_BAG)
 
     @property
     def stage0_waits_for_vision(self) -> bool:
-        """Whether stage 0 waits for the bag's vision correction (end point before t_0)."""
-        return self.vision is VisionCorrection.BEFORE_T0
+        """Whether stage 0 waits for the bag's vision measurement (end point before t_0)."""
+        return self.vision in (VisionCorrection.BEFORE_T0, VisionCorrection.PER_BAG)
+
+    @property
+    def stage1_waits_for_vision(self) -> bool:
+        """Whether stage 1 waits for the bag's mid-motion vision measurement."""
+        return self.vision in (VisionCorrection.MID_MOTION, VisionCorrection.PER_BAG)
 
     @property
     def uses_bsm_weight(self) -> bool:
-        """Whether stage 0 plans on the bag's own BSM weight."""
+        """Whether stage 0 plans on the bag's own BSM weight (where the BSM has one)."""
         return self.mass_knowledge in (MassKnowledge.BSM_WEIGHT_EARLY,
-                                       MassKnowledge.BSM_WEIGHT_AT_PICKUP)
+                                       MassKnowledge.BSM_WEIGHT_AT_PICKUP,
+                                       MassKnowledge.PER_BAG)
 
     @property
     def solves_at_bsm(self) -> bool:
-        """Whether the bag's stage 0 is solved when its BSM arrives (known early)."""
-        return self.mass_knowledge is MassKnowledge.BSM_WEIGHT_EARLY
+        """Whether a weighed bag is solved when its BSM arrives (known early)."""
+        return self.mass_knowledge in (MassKnowledge.BSM_WEIGHT_EARLY, MassKnowledge.PER_BAG)
 
     @property
     def solves_at_flight_stats(self) -> bool:
@@ -151,10 +175,11 @@ class Scenario:
         return self.mass_knowledge is MassKnowledge.FLIGHT_DISTRIBUTION
 
     @property
-    def stage1_input_role(self) -> str | None:
-        """The launcher role of the node whose input triggers stage 1 (None: no stage 1)."""
-        return {Stage1Trigger.MASS_ESTIMATE: "estimator",
-                Stage1Trigger.VISION_CORRECTION: "vision"}.get(self.stage1_trigger)
+    def stage1_input_roles(self) -> tuple[str, ...]:
+        """The launcher roles of the nodes whose inputs stage 1 needs (empty: no stage 1)."""
+        return {Stage1Trigger.MASS_ESTIMATE: ("estimator",),
+                Stage1Trigger.VISION_CORRECTION: ("vision",),
+                Stage1Trigger.PER_BAG: ("estimator", "vision")}.get(self.stage1_trigger, ())
 
 
 _TABLE = (
@@ -184,10 +209,18 @@ _TABLE = (
     Scenario(7, "end point corrected by vision before t_0", MassKnowledge.CATEGORY_PRIOR,
              VisionCorrection.BEFORE_T0, Stage1Trigger.NONE, 7, None, Fallback.SOLVE,
              wait_for_all_bsms=False, report_knowledge="vision correction before t_0"),
+    # The mixed flight (spec section 1.4: the scenarios compose): each bag from what is known
+    # about it at that moment - weight early (1), at the pick-up (2, DB 2), running flight
+    # statistics (4, DB 4), nothing (5, DB 5 at t_1); vision before t_0 (7, DB 7) and during
+    # the motion (6, DB 6) for any of them (aostp_planner/scenario_policies.py MixedFlight).
+    Scenario(8, "mixed flight: every bag from what is known about it", MassKnowledge.PER_BAG,
+             VisionCorrection.PER_BAG, Stage1Trigger.PER_BAG, None, None, Fallback.SOLVE,
+             wait_for_all_bsms=True, report_knowledge="per bag",
+             report_knowledge_stage1="per bag", databases=(2, 4, 5, 6, 7)),
 )
 
 SCENARIOS: dict[int, Scenario] = {s.number: s for s in _TABLE}
-"""Scenario number -> :class:`Scenario`, 1..7."""
+"""Scenario number -> :class:`Scenario`, 1..8."""
 
 SCENARIO_RANGE: tuple[int, int] = (min(SCENARIOS), max(SCENARIOS))
 """The first and last scenario number (node parameter ranges, CLI choices)."""

@@ -87,6 +87,50 @@ class Stage1Outcome(IntEnum):
     NODE_RESTARTED = 6
 
 
+class MassInformation(IntEnum):
+    """``PlannerVerdict.mass_information``: what an answer knew about the bag's mass
+    (dissertation section 2.3.4, Table 2.1: what is known when)."""
+
+    PRIOR = 0
+    BSM_EARLY = 1
+    BSM_AT_PICKUP = 2
+    FLIGHT_DISTRIBUTION = 3
+    FLIGHT_STATISTICS = 4
+    ESTIMATE = 5
+    SERVICE_REQUEST = 6
+
+
+class TargetInformation(IntEnum):
+    """``PlannerVerdict.target_information``: where an answer's end position came from
+    (section 2.3.4, Table 2.2)."""
+
+    NOMINAL = 0
+    VISION_BEFORE_T0 = 1
+    VISION_MID_MOTION = 2
+    REQUEST = 3
+
+
+class VisionApplies(IntEnum):
+    """``EndPositionCorrection.applies``: when the vision system measured and whether the
+    free place moved (CONFIRMED_*: measured, no correction)."""
+
+    BEFORE_START = 0
+    MID_MOTION = 1
+    CONFIRMED_BEFORE_START = 2
+    CONFIRMED_MID_MOTION = 3
+
+    @property
+    def corrects(self) -> bool:
+        """Whether the message carries a new end position."""
+        return self in (VisionApplies.BEFORE_START, VisionApplies.MID_MOTION)
+
+    @property
+    def stage(self) -> int:
+        """The stage the measurement belongs to: 0 before t_0, 1 between t_0 and t_1."""
+        return 0 if self in (VisionApplies.BEFORE_START,
+                             VisionApplies.CONFIRMED_BEFORE_START) else 1
+
+
 #: Outcomes that mean the *system* was late (a failure of the run unless a fault caused it).
 LATE_MANUAL_CAUSES = frozenset({ManualCause.NO_REFERENCE})
 LATE_STAGE1_OUTCOMES = frozenset({Stage1Outcome.LATE})
@@ -99,4 +143,7 @@ MESSAGE_CONSTANTS: dict[type[IntEnum], tuple[str, str]] = {
     NodeState: ("NodeReady", ""),
     ManualCause: ("CycleReport", "CAUSE_"),
     Stage1Outcome: ("CycleReport", "STAGE1_"),
+    MassInformation: ("PlannerVerdict", "MASS_"),
+    TargetInformation: ("PlannerVerdict", "TARGET_"),
+    VisionApplies: ("EndPositionCorrection", ""),
 }

@@ -1,4 +1,4 @@
-"""ROS 2 node: payload-mass estimator (scenario 5) and flight statistics (scenarios 3, 4).
+"""ROS 2 node: payload-mass estimator (scenarios 5, 8) and flight statistics (3, 4, 8).
 
 (a) Mass: on PICKED (stamp t_0) the :class:`PayloadMassEstimator` is reset and fed the
 controller's measured joint states (position = encoder angle, velocity = tachometer,
@@ -6,9 +6,20 @@ effort = commanded torque) with stamps >= t_0 - recent samples are buffered, so 
 state that overtakes the PICKED event is not lost; at the first sample stamped
 >= t_0 + t_1 - delta one MassEstimate is published (valid flag and reason from the
 estimator; NaN/inf samples are rejected by it and counted).
-(b) Flight statistics: valid BSM weights (each tag once) update :class:`FlightStatistics`;
-a MassDistribution is published (transient local) at start-up (the prior) and whenever it
-moved by more than the threshold.
+The mass is estimated for every bag in every scenario (the planner uses it where the scenario
+table says ``needs_mass_estimate``: 5, and 8 for the bags planned on the prior).
+(b) Flight statistics: BSM weights update :class:`FlightStatistics`; a MassDistribution is
+published (transient local) at start-up (the prior, sample_count 0) and whenever it moved by
+more than ``change_threshold``; in a per-bag scenario (8, the mixed flight: weights arrive
+at the start and at the pick-ups) after *every* usable weight, so its ``sample_count`` is
+always the number of usable weights received so far. A BSM's weight is *usable* (counted in
+``sample_count``) if and only if: the message is ``valid``, ``weight_known`` is true, it is
+the first such BSM of its tag (a later BSM of the same tag is ignored, whatever its weight,
+also when the first one's weight was unusable), and ``weight_kg`` is a finite number with
+0 < weight_kg <= ``flight_statistics.max_weight`` (estimator.yaml, 50 kg: the statistics'
+plausibility bound, not the cell's payload limit - a heavy bag above the payload limit still
+counts). Until ``min_samples`` weights are in, the published mean and stddev are the
+category prior (``source`` "category_prior") with the true count.
 
 Repeated events are answered idempotently (docs/lockstep.md: while the clock waits, and when a
 new instance becomes READY, the controller re-sends the bag's AT_PICKUP with its original
@@ -41,6 +52,7 @@ from aostp_common import topics
 from aostp_common.diagnostics import DiagnosticsPublisher
 from aostp_common.node_params import ParameterError, declare, declare_faults, run_node
 from aostp_common.readiness import ReadinessAnnouncer, unmatched_inputs
+from aostp_common.scenarios import SCENARIO_RANGE, SCENARIO_TEXT, SCENARIOS
 from aostp_common.stamps import s_to_stamp, stamp_to_s
 from aostp_estimator.config import default_estimator_config
 from aostp_estimator.flight_statistics import FlightStatistics
@@ -73,6 +85,9 @@ class EstimatorNode(Node):
         if self.delta >= self.t_1:
             raise ParameterError(f"parameter 'delta' must be < t_1 = {self.t_1}, "
                                  f"got {self.delta}")
+        scenario = declare(self, "scenario", 5, f"scenario {SCENARIO_TEXT} (8: flight "
+                           "statistics after every usable weight)", int_range=SCENARIO_RANGE)
+        self.publish_every_weight = SCENARIOS[scenario].per_bag
         self.faults = declare_faults(self, FAULT_KINDS)
         self.at_pickup = 0
         self.pickup_tags: set[str] = set()
@@ -200,7 +215,9 @@ class EstimatorNode(Node):
         if not (msg.valid and msg.weight_known) or msg.tag_number in self.seen_tags:
             return
         self.seen_tags.add(msg.tag_number)
-        if self.stats.update(msg.weight_kg):
+        counted = self.stats.count
+        moved = self.stats.update(msg.weight_kg)
+        if moved or (self.publish_every_weight and self.stats.count > counted):
             self._publish_stats("flight_statistics")
 
     def _publish_stats(self, source: str) -> None:

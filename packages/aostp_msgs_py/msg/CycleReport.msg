@@ -25,6 +25,10 @@ float64 true_mass_kg                   # true bag mass in the simulation, kg (Na
 float64 known_mass_mean_kg             # mass mean the final trajectory was planned for, kg
 float64 known_mass_stddev_kg           # mass standard deviation it was planned for, kg
 string knowledge                       # what the planner knew, e.g. "bsm weight", "estimate at t_1"
+uint8 mass_information                 # PlannerVerdict.MASS_* of the final trajectory (stage 0 or the applied stage 1)
+uint8 target_information               # PlannerVerdict.TARGET_* of the final trajectory
+uint8 stage0_mass_information          # PlannerVerdict.MASS_* of the stage-0 answer
+float64 stage0_latency_s               # wall time the planner took for the stage-0 decision, s (NaN: none)
 uint8 method                           # method of the final trajectory, SplineTrajectory.ORDER0..
 float64 motion_time_s                  # time of the loaded motion t_f - t_0, s
 float64 cycle_time_s                   # time of the whole cycle incl. drop-off and return, s

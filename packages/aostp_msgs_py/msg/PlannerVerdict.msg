@@ -18,6 +18,21 @@ uint8 CAUSE_INPUT_LATE=4          # the input was stamped after its deadline (es
 uint8 CAUSE_NO_VERIFIED_ANSWER=5  # neither lookup nor solve gave a verified answer: fallback
 uint8 CAUSE_NOT_FINISHED=6        # real time: planning had not finished by its deadline
 
+# mass_information: what the answer knew about the bag's mass (every scenario fills it)
+uint8 MASS_PRIOR=0                # nothing about this bag: the categories' prior (theta_0R)
+uint8 MASS_BSM_EARLY=1            # the bag's BSM weight, solved when the BSM arrived
+uint8 MASS_BSM_AT_PICKUP=2        # the bag's BSM weight, known only shortly before the pick-up
+uint8 MASS_FLIGHT_DISTRIBUTION=3  # the flight's distribution (mean and spread), known early
+uint8 MASS_FLIGHT_STATISTICS=4    # the flight's running statistics from the check-in weights
+uint8 MASS_ESTIMATE=5             # the online estimate at t_1 (stage 1)
+uint8 MASS_SERVICE_REQUEST=6      # the distribution a PlanTrajectory request named
+
+# target_information: where the answer's end position came from
+uint8 TARGET_NOMINAL=0            # the cell's nominal drop-off position
+uint8 TARGET_VISION_BEFORE_T0=1   # the vision system's correction before the motion
+uint8 TARGET_VISION_MID_MOTION=2  # the vision system's correction between t_0 and t_1
+uint8 TARGET_REQUEST=3            # the target a PlanTrajectory request named
+
 std_msgs/Header header                 # stamp: ROS time of the decision (sim time in sim-time runs)
 string tag_number                      # 10-digit bag tag number; empty for a refused request
 uint8 stage                            # SplineTrajectory.STAGE_0 or STAGE_1
@@ -28,6 +43,8 @@ uint64 trajectory_id                   # REFERENCE: id of the published SplineTr
 builtin_interfaces/Time start_time     # REFERENCE: start time t_j of the reference
 float64 mass_mean_kg                   # distribution the answer was planned for: mean, kg
 float64 mass_stddev_kg                 # and standard deviation, kg
+uint8 mass_information                 # one of MASS_*: what was known about the mass
+uint8 target_information               # one of TARGET_*: where the end position came from
 float64 wall_latency_s                 # wall time from receiving the triggering input to this decision, s
 float64 wall_budget_s                  # real-time budget of the decision (stage 0: the pick-up dwell; stage 1: t_0 + t_1 - input stamp), s; NaN: none
 bool deadline_missed                   # wall_latency_s > wall_budget_s: a real cell would not have had it in time

@@ -199,7 +199,7 @@ def status_msg(service: Any, scenario: int, message: str):
     msg = PlannerStatus()
     msg.scenario = scenario
     msg.mode = service.mode
-    msg.database_loaded = service.database is not None
+    msg.database_loaded = service.databases_loaded
     msg.lookups, msg.solves, msg.fallbacks = c.lookups, c.solves, c.fallbacks
     msg.latency_p50_s = c.percentile(50)
     msg.latency_p99_s = c.percentile(99)

@@ -26,6 +26,9 @@ class ServiceLimits:
     max_standard_error_kg: float = 0.5   # a mass estimate with a larger standard error is useless
     min_standard_error_kg: float = 0.02  # estimates are planned with at least this sigma
     solve_time_limit_s: float = 10.0     # wall-time limit of each online IPOPT run [s]
+    # mixed flight: running flight statistics describe an unweighed bag from this many
+    # weighed check-ins on (fewer: nothing is known, theta_0R and the estimate at t_1)
+    min_flight_bags: int = 10
 
 
 def finite(value: Any) -> bool:

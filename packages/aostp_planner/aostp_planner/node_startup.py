@@ -17,6 +17,17 @@ from aostp_common.config_schema import cell_constants
 from aostp_common.scenarios import SCENARIO_TEXT, SCENARIOS
 from aostp_planner.config import AostpConfig
 from aostp_planner.inputs import ServiceLimits
+from aostp_planner.measured_state import MEASURED, REFERENCE
+from aostp_planner.measured_state import settings as _measured_state_settings
+from aostp_planner.uniform_route import (
+    BSM_WEIGHT_MODELS,
+    BsmWeightSettings,
+    load_planner_settings,
+)
+
+_BSM_WEIGHT = load_planner_settings().bsm_weight
+
+_STAGE1_START = _measured_state_settings()
 
 
 class StartupError(Exception):
@@ -39,7 +50,17 @@ class PlannerParameters:
     solve_time_limit_s: float
     lockstep: bool
     lockstep_input_timeout_s: float
+    stage1_start: str
     solved_cache_file: str
+    bsm_weight_model: str
+    bsm_weight_resolution_kg: float
+    bsm_weight_tolerance_kg: float
+
+    @property
+    def bsm_weight(self) -> BsmWeightSettings:
+        """How a BSM weight is read (:class:`~aostp_planner.uniform_route.BsmWeightSettings`)."""
+        return BsmWeightSettings(self.bsm_weight_model, self.bsm_weight_resolution_kg,
+                                 self.bsm_weight_tolerance_kg)
 
 
 def _finite(v: Any) -> bool:
@@ -92,8 +113,22 @@ PARAMETERS: tuple[Parameter, ...] = (
               "event (AT_PICKUP in scenario 7, PICKED in 5 and 6) before an owed input is given "
               "up (INPUT_MISSING, docs/lockstep.md)", _number_in(0.1, 600.0),
               "a number in [0.1, 600] s"),
+    Parameter("stage1_start", _STAGE1_START.stage1_start, "where stage 1 starts at t_1: "
+              "'measured' (the arm's state from /r3/joint_states, (8.64)-(8.66)) or "
+              "'reference' (theta_0R(t_1)); default config/measured_state.yaml",
+              lambda v: v in (MEASURED, REFERENCE), f"one of {MEASURED}, {REFERENCE}"),
     Parameter("solved_cache_file", "", "file the verified online solves are written to at "
               "shutdown, for aostp db merge (empty: none)"),
+    Parameter("bsm_weight_model", _BSM_WEIGHT.model, "how a BSM weight is read in scenarios 1 "
+              "and 2: exact (deterministic at it) or uniform (robust for the scale's interval "
+              "w -+ (resolution/2 + tolerance)); default config/planner.yaml",
+              lambda v: v in BSM_WEIGHT_MODELS, "one of " + ", ".join(BSM_WEIGHT_MODELS)),
+    Parameter("bsm_weight_resolution_kg", _BSM_WEIGHT.resolution_kg, "resolution of the "
+              "check-in scale [kg], default config/planner.yaml", _number_in(1e-6, 15.0),
+              "a number in [1e-06, 15] kg"),
+    Parameter("bsm_weight_tolerance_kg", _BSM_WEIGHT.tolerance_kg, "error bound of the check-in "
+              "scale beyond its resolution [kg], default config/planner.yaml",
+              _number_in(0.0, 15.0), "a number in [0, 15] kg"),
 )
 """The parameter table, in declaration order (the fields of :class:`PlannerParameters`)."""
 
@@ -123,14 +158,32 @@ def read_parameters(node: Any) -> PlannerParameters:
     return PlannerParameters(**values)
 
 
-def load_database(scenario: int, config: AostpConfig, directory: str, require: bool
-                  ) -> tuple[Any | None, str]:
-    """(the scenario's TrajectoryDatabase or None, a note): None with the note when the
-    scenario has none, or (solve-only mode) when its file is missing and not required.
+def load_databases(scenario: int, config: AostpConfig, directory: str, require: bool
+                   ) -> tuple[dict[int, Any], str]:
+    """({DB id: TrajectoryDatabase} of every database the scenario loads (the scenario
+    table's ``databases``: one, or those of the mixed flight), the notes joined): a missing
+    one that is not required is left out with a note (solve-only mode for its answers).
 
     Raises StartupError for a corrupt/mismatching file, or a missing one while required.
     """
-    db_id = SCENARIOS[scenario].database
+    out: dict[int, Any] = {}
+    notes = []
+    for db_id in SCENARIOS[scenario].databases:
+        db, note = load_database(db_id, config, directory, require)
+        if db is not None:
+            out[db_id] = db
+        if note:
+            notes.append(note)
+    return out, "; ".join(notes)
+
+
+def load_database(db_id: int | None, config: AostpConfig, directory: str, require: bool
+                  ) -> tuple[Any | None, str]:
+    """(TrajectoryDatabase ``db_id`` or None, a note): None with the note when ``db_id`` is
+    None, or (solve-only mode) when its file is missing and not required.
+
+    Raises StartupError for a corrupt/mismatching file, or a missing one while required.
+    """
     if db_id is None:
         return None, ""
     try:

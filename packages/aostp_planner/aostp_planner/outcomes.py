@@ -11,7 +11,8 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 
 from aostp_common.scenarios import Fallback
-from aostp_common.verdicts import Cause, Verdict
+from aostp_common.verdicts import Cause, MassInformation, TargetInformation, Verdict
+from aostp_planner.problem import StartState
 from aostp_planner.solve import Solution
 from aostp_planner.trajectory import Trajectory
 
@@ -82,6 +83,10 @@ class PlanOutcome:
     manual_handling: bool = False
     theta_f: tuple[float, float, float] | None = None
     cause: Cause
+    #: What the answer knew (PlannerVerdict.mass_information / target_information); None:
+    #: the scenario's default, filled in by the service (:func:`information_defaults`).
+    mass_info: MassInformation | None = None
+    target_info: TargetInformation | None = None
 
     # -- named constructors --------------------------------------------------------------------
     @classmethod
@@ -171,11 +176,40 @@ class BagRecord:
     stage0: PlanOutcome | None = None
     stage1: PlanOutcome | None = None
     bsm_count: int = 0                         # BSMs seen for this tag (> 1: duplicates)
+    # stage 1 from the measured arm state at t_1 (8.64)-(8.66); None: theta_0R(t_1)
+    stage1_start: StartState | None = None
+    bsm_stamp_s: float | None = None           # ROS stamp of the first BSM of the tag, s
+    pickup_s: float | None = None              # ROS stamp of the bag's AT_PICKUP, s
+    vision_stages: set[int] = field(default_factory=set)  # stages a measurement came for
+    estimate: object | None = None             # the stage-1 mass estimate (MassEstimateInput)
 
     @property
     def correction_cause(self) -> Cause:
         """Why the bag has no usable correction of the kind asked: rejected, or none came."""
         return Cause.INPUT_REJECTED if self.correction_note else Cause.INPUT_MISSING
+
+
+def information_defaults(source: str, stage: int, solves_at_bsm: bool,
+                         running_statistics: bool) -> tuple[MassInformation, TargetInformation]:
+    """The typed information of a fixed scenario's answer from its ``source`` identifier
+    ("bsm", "estimate", "vision", "flight_statistics", "category_prior", "service", ...):
+    a BSM weight is early where the scenario solves at the BSM, a flight distribution is
+    running statistics in scenario 4; a vision answer plans on the prior to the measured
+    target of its stage."""
+    if source == "bsm":
+        return (MassInformation.BSM_EARLY if solves_at_bsm else MassInformation.BSM_AT_PICKUP,
+                TargetInformation.NOMINAL)
+    if source == "estimate":
+        return MassInformation.ESTIMATE, TargetInformation.NOMINAL
+    if source == "vision":
+        return MassInformation.PRIOR, (TargetInformation.VISION_MID_MOTION if stage == 1
+                                       else TargetInformation.VISION_BEFORE_T0)
+    if source in ("service", "database"):
+        return MassInformation.SERVICE_REQUEST, TargetInformation.REQUEST
+    if source in ("category_prior", ""):
+        return MassInformation.PRIOR, TargetInformation.NOMINAL
+    return (MassInformation.FLIGHT_STATISTICS if running_statistics
+            else MassInformation.FLIGHT_DISTRIBUTION, TargetInformation.NOMINAL)
 
 
 @dataclass(frozen=True)

@@ -1,7 +1,12 @@
 """The planner node: ROS plumbing around :class:`~aostp_planner.planner_service.PlannerService`.
 
-Subscribes /cell/bsm, /cell/bag_event, /cell/flight_stats, /estimator/mass and
-/vision/end_position; publishes /planner/reference (SplineTrajectory, one per tag and stage),
+Subscribes /cell/bsm, /cell/bag_event, /cell/flight_stats, /estimator/mass,
+/vision/end_position and (scenarios with a stage 1, ``stage1_start`` measured) /r3/joint_states
+(stage 1 starts at the measured arm state, :mod:`aostp_planner.measured_state`: the stage-1
+answer waits for the sample stamped t_0 + t_1 - ``lockstep_sample_lead_s``, so in lockstep it
+is planned from the same samples on every run; without a joint-state publisher, or with no
+sample near enough, it starts at theta_0R(t_1), said in the reason); publishes
+/planner/reference (SplineTrajectory, one per tag and stage),
 /planner/return_reference (the empty return motion, STAGE_RETURN, once at start-up:
 :mod:`aostp_planner.return_motion`),
 /planner/joint_trajectory (samples with positions, velocities, accelerations and feed-forward
@@ -70,6 +75,7 @@ from typing import Any
 from diagnostic_msgs.msg import DiagnosticStatus
 from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
+from sensor_msgs.msg import JointState
 from trajectory_msgs.msg import JointTrajectory
 
 from aostp_common import topics
@@ -91,9 +97,14 @@ from aostp_msgs.msg import (
 from aostp_msgs.srv import PlanTrajectory
 from aostp_planner import conversions as conv
 from aostp_planner.config import AostpConfig, ConfigError, default_config
+from aostp_planner.mass_model import distribution_name
+from aostp_planner.measured_state import MEASURED, JointStateBuffer, MeasuredState, StateMiss
+from aostp_planner.measured_state import reference_state as _reference_state
+from aostp_planner.measured_state import settings as _measured_state_settings
+from aostp_planner.measured_state import stage1_start as _stage1_start
 from aostp_planner.node_startup import (
     StartupError,
-    load_database,
+    load_databases,
     load_seed_databases,
     read_parameters,
 )
@@ -113,7 +124,8 @@ _SAME_STAMP_S = 1e-9
 _TERMINAL_EVENTS = (BagEvent.DROPPED, BagEvent.MANUAL_HANDLING, BagEvent.PROTECTIVE_STOP)
 """Bag events after which the planner forgets the bag."""
 _STAGE1_INPUT = {Stage1Trigger.MASS_ESTIMATE: "estimate",
-                 Stage1Trigger.VISION_CORRECTION: "vision correction"}
+                 Stage1Trigger.VISION_CORRECTION: "vision correction",
+                 Stage1Trigger.PER_BAG: "mid-motion vision measurement or estimate"}
 """How the stage-1 input is named in the prose."""
 
 
@@ -181,6 +193,16 @@ class PlannerNode(Node):
             self._inputs[topics.MASS_ESTIMATE] = estimates
         if self.spec.needs_vision:
             self._inputs[topics.END_POSITION] = vision
+        # stage 1 from the measured arm state (8.64)-(8.66): /r3/joint_states into a buffer;
+        # not a readiness input (without samples stage 1 starts at theta_0R(t_1))
+        self.start_settings = _measured_state_settings()
+        self.measured_start = self.spec.has_stage1 and p.stage1_start == MEASURED
+        self.joint_states = JointStateBuffer(self.start_settings.buffer_samples)
+        # tag -> (received_wall_s, input_stamp_s, estimate) of a stage 1 waiting for its sample
+        self._awaiting_sample: dict[str, tuple[float, float, Any]] = {}
+        if self.measured_start:
+            self.create_subscription(JointState, topics.JOINT_STATES, self._on_joint_state,
+                                     topics.joint_states_qos())
         self.create_service(PlanTrajectory, topics.PLAN_SERVICE, self._on_plan)
         self.create_timer(p.status_period_s, self._publish_status,
                           clock=Clock(clock_type=ClockType.STEADY_TIME))
@@ -207,17 +229,18 @@ class PlannerNode(Node):
     def _make_service(self) -> tuple[PlannerService, str]:
         """The service of the parameters: the scenario's database (or solve-only mode)."""
         p = self.params
-        db, note = load_database(p.scenario, self.config, p.database_dir, p.require_databases)
+        own, note = load_databases(p.scenario, self.config, p.database_dir,
+                                   p.require_databases)
         databases, seed_notes = load_seed_databases(p.scenario, self.config, p.database_dir)
-        if db is not None:
-            databases[self.spec.database] = db
+        databases.update(own)
         note = "; ".join(n for n in (note, *seed_notes) if n)
         limits = ServiceLimits(max_standard_error_kg=p.max_standard_error_kg,
                                solve_time_limit_s=p.solve_time_limit_s)
         try:
             service = PlannerService(
                 self.config, p.scenario, databases, t_1=p.t_1, limits=limits,
-                stage0_solve_budget_s=stage0_solve_budget(p.pickup_dwell_s, p.lockstep))
+                stage0_solve_budget_s=stage0_solve_budget(p.pickup_dwell_s, p.lockstep),
+                bsm_weight=p.bsm_weight)
         except Exception as exc:  # noqa: BLE001 - refuse with one line
             raise StartupError(f"planner service: {exc}") from exc
         service.warm_up()
@@ -301,14 +324,17 @@ class PlannerNode(Node):
 
     def _verdict(self, tag: str, stage: int, verdict: Verdict, cause: Cause, method: Method,
                  ref: Any | None, mass_mean_kg: float, mass_stddev_kg: float,
-                 received_wall_s: float, budget_s: float, reason: str) -> Any:
+                 received_wall_s: float, budget_s: float, reason: str,
+                 information: tuple[int, int] = (0, 0)) -> Any:
         """Publish one PlannerVerdict (after its reference, if any) and return it.
 
         received_wall_s: time.monotonic() [s] when the triggering input was received;
-        budget_s: the decision's real-time budget [s], NaN: none.
+        budget_s: the decision's real-time budget [s], NaN: none; information: its
+        (mass_information, target_information).
         """
         msg = conv.verdict_msg(tag, stage, verdict, cause, method, ref, mass_mean_kg,
                                mass_stddev_kg, budget_s, reason)
+        msg.mass_information, msg.target_information = (int(v) for v in information)
         msg.header.stamp = self._stamp()
         msg.wall_latency_s = time.monotonic() - received_wall_s
         msg.deadline_missed = bool(math.isfinite(budget_s) and msg.wall_latency_s > budget_s)
@@ -323,7 +349,8 @@ class PlannerNode(Node):
         ref = self._reference(out, start_time_s) if out.publishes else None
         text = out.status_text
         msg = self._verdict(out.tag, out.stage, out.verdict, out.cause, Method[out.method], ref,
-                            out.mass_mean, out.mass_sigma, received_wall_s, budget_s, text)
+                            out.mass_mean, out.mass_sigma, received_wall_s, budget_s, text,
+                            (out.mass_info or 0, out.target_info or 0))
         self._answers[(out.tag, out.stage)] = _Answer(msg, ref, out, start_time_s)
         self._last_message = text
         self._defer(lambda: self._report_after(out, start_time_s, budget_s, ref is not None,
@@ -363,7 +390,8 @@ class PlannerNode(Node):
             ref = self._reference(first.outcome, start_time_s)
             msg = self._verdict(tag, 0, Verdict(v.verdict), Cause(v.cause), Method(v.method),
                                 ref, v.mass_mean_kg, v.mass_stddev_kg, received_wall_s,
-                                self.params.pickup_dwell_s, v.reason)
+                                self.params.pickup_dwell_s, v.reason,
+                                (v.mass_information, v.target_information))
             self._answers[(tag, 0)] = _Answer(msg, ref, first.outcome, start_time_s)
             self.get_logger().info(f"tag {tag}: new pick-up dwell, stage-0 reference "
                                    f"re-timed to start {start_time_s:.3f} s")
@@ -378,7 +406,7 @@ class PlannerNode(Node):
 
     # -- callbacks --------------------------------------------------------------------------
     def _on_bsm(self, msg: Any) -> None:
-        note = self.service.record_bsm(conv.bsm_input(msg))
+        note = self.service.record_bsm(conv.bsm_input(msg), stamp_to_s(msg.header.stamp))
         if note.text and (self.spec.uses_bsm_weight or note.cause == Cause.OVER_LIMIT
                           or note.duplicate):
             self._diagnose(DiagnosticStatus.WARN, f"tag {msg.tag_number}: {note.text}",
@@ -388,10 +416,13 @@ class PlannerNode(Node):
 
     def _on_flight(self, msg: Any) -> None:
         note = self.service.on_flight_stats(msg.mean_kg, msg.stddev_kg, msg.sample_count,
-                                            msg.source or "flight_statistics")
+                                            msg.source or "flight_statistics",
+                                            distribution_name(msg.distribution))
         if note:
             self._diagnose(DiagnosticStatus.WARN, note)
             self.get_logger().warning(note)
+        for tag in self.timing.awaiting():  # a stage 0 owed these statistics (mixed flight)
+            self._plan_awaited(tag)
 
     def _on_bag_event(self, msg: Any) -> None:
         received = time.monotonic()
@@ -405,6 +436,7 @@ class PlannerNode(Node):
                 if self.timing.picked(tag, stamp, received):
                     self._watch()
         elif msg.event in _TERMINAL_EVENTS:
+            self._awaiting_sample.pop(tag, None)
             self.timing.forget(tag)
             self._answers.pop((tag, 0), None)
             self._answers.pop((tag, 1), None)
@@ -416,6 +448,7 @@ class PlannerNode(Node):
                                       "already handled")
             return
         start = self.timing.at_pickup(tag, stamp)
+        self.service.at_pickup(tag, stamp)
         if (tag, 0) in self._answers:
             self._answer_again(tag, start, received)
             return
@@ -431,8 +464,13 @@ class PlannerNode(Node):
         self._report(self.service.plan_stage0(tag), start, received, self.params.pickup_dwell_s)
 
     def _stage0_waits_for(self, tag: str) -> str:
-        return self.timing.stage0_waits_for(self.service.has_bsm(tag),
-                                            self.service.has_correction(tag))
+        service = self.service
+        owed = self.timing.stage0_waits_for(
+            service.has_bsm(tag),
+            service.has_correction(tag, 0 if self.spec.per_bag else None))
+        if not owed and self.params.lockstep and service.owes_flight_statistics(tag):
+            owed = "flight statistics"  # of every weighed BSM received (mixed flight)
+        return owed
 
     def _plan_awaited(self, tag: str) -> None:
         """Plan a waiting stage 0 once nothing it waits for is missing."""
@@ -458,10 +496,20 @@ class PlannerNode(Node):
             else:
                 self.get_logger().debug(f"tag {tag}: stage 1 already decided, input ignored")
             return
+        start, start_note = None, ""
+        if self.measured_start:
+            due = deadline - self.start_settings.lockstep_sample_lead_s
+            if not self.joint_states.has_sample_at_or_after(due) and \
+                    self.count_publishers(topics.JOINT_STATES) > 0:
+                # plan once the sample stamped t_1 - lead is in (_on_joint_state): the same
+                # samples on every run; bounded by the stage-1 input timeout (watchdog)
+                self._awaiting_sample[tag] = (received_wall_s, input_stamp_s, estimate)
+                return
+            start, start_note = self._measured_start(tag, deadline)
         if pend is not None:
             pend.in_progress = True
         try:
-            out = self.service.plan_stage1(tag, estimate)
+            out = self.service.plan_stage1(tag, estimate, start=start, start_note=start_note)
         finally:
             if pend is not None:
                 pend.in_progress = False
@@ -476,6 +524,41 @@ class PlannerNode(Node):
             pend.decided = True
         self._report(out, deadline, received_wall_s, deadline - input_stamp_s)
 
+    def _measured_start(self, tag: str, t_1_s: float) -> tuple[Any, str]:
+        """(the stage-1 StartState from the arm's state at ``t_1_s`` [ROS s], "") or (None,
+        why not): s_1, beta_1 of the bag's stage-0 reference, theta_1, thetadot_1 measured
+        (:mod:`aostp_planner.measured_state`; extrapolated from the newest sample along the
+        stage-0 reference's tracking error)."""
+        bag = self.service.bags.get(tag)
+        stage0 = bag.stage0.solution if bag is not None and bag.stage0 is not None else None
+        if stage0 is None:
+            return None, "no stage-0 reference to take s_1, beta_1 from"
+        t_1 = self.service.t_1
+        cfg = self.start_settings
+        state = self.joint_states.state_at(t_1_s, cfg.max_age_s, cfg.max_gap_s,
+                                           _reference_state(stage0.trajectory, t_1_s - t_1))
+        if isinstance(state, StateMiss):
+            return None, state.text
+        motion = MeasuredState(t_1, state.theta, state.thetadot, state.sample_t - (t_1_s - t_1),
+                               state.source)
+        return _stage1_start(stage0.trajectory, t_1, motion), ""
+
+    def _on_joint_state(self, msg: JointState) -> None:
+        """A /r3/joint_states sample into the buffer; plans a stage 1 that waited for it. The
+        sample is then the decision's last input: its wall latency counts from now and its
+        real-time budget is t_0 + t_1 - the sample's stamp (``lockstep_sample_lead_s``)."""
+        received = time.monotonic()
+        stamp = stamp_to_s(msg.header.stamp)
+        if not self.joint_states.add(stamp, list(msg.position), list(msg.velocity)):
+            return
+        for tag, (_, _, estimate) in list(self._awaiting_sample.items()):
+            deadline = self.timing.deadline(tag)
+            if deadline is None or self.joint_states.has_sample_at_or_after(
+                    deadline - self.start_settings.lockstep_sample_lead_s):
+                del self._awaiting_sample[tag]
+                if deadline is not None:
+                    self._stage1(tag, received, stamp, estimate)
+
     def _on_estimate(self, msg: Any) -> None:
         received = time.monotonic()
         if not self.spec.needs_mass_estimate:
@@ -488,8 +571,12 @@ class PlannerNode(Node):
             self._diagnose(DiagnosticStatus.WARN, text, tag=tag, stage=1)
             return
         stamp = stamp_to_s(msg.header.stamp)
-        self._stage1(tag, received, stamp,
-                     conv.estimate_input(msg, late=self.timing.is_late(tag, stamp)))
+        estimate = conv.estimate_input(msg, late=self.timing.is_late(tag, stamp))
+        if self.spec.per_bag:  # the mixed flight: stage 1 once every owed input came
+            self.service.record_estimate(tag, estimate)
+            self._stage1_when_complete(tag, received, stamp)
+            return
+        self._stage1(tag, received, stamp, estimate)
 
     def _on_vision(self, msg: Any) -> None:
         received = time.monotonic()
@@ -503,7 +590,19 @@ class PlannerNode(Node):
         if self.spec.stage1_trigger is Stage1Trigger.VISION_CORRECTION and \
                 msg.applies == EndPositionCorrection.MID_MOTION:
             self._stage1(tag, received, stamp_to_s(msg.header.stamp))
+        elif self.spec.per_bag and msg.applies in (EndPositionCorrection.MID_MOTION,
+                                                   EndPositionCorrection.CONFIRMED_MID_MOTION):
+            self._stage1_when_complete(tag, received, stamp_to_s(msg.header.stamp))
         self._plan_awaited(tag)
+
+    def _stage1_when_complete(self, tag: str, received_wall_s: float, stamp_s: float) -> None:
+        """Mixed flight: plan stage 1 once the bag's owed stage-1 inputs all came (its
+        mid-motion measurement; the estimate where stage 0 knew nothing about the mass),
+        timed from the last of them; otherwise the watchdog gives them up (NO_CORRECTION)."""
+        if self.timing.pending(tag) is None or self.service.stage1_owes(tag):
+            return
+        bag = self.service.bags.get(tag)
+        self._stage1(tag, received_wall_s, stamp_s, bag.estimate if bag is not None else None)
 
     def _watchdog(self) -> None:
         """Give up owed inputs: a stage 0's vision correction (planned on the nominal target)

@@ -67,8 +67,8 @@ from collections.abc import Mapping
 from dataclasses import replace
 from typing import Any
 
-from aostp_common.scenarios import SCENARIO_TEXT, SCENARIOS
-from aostp_common.verdicts import Cause
+from aostp_common.scenarios import SCENARIO_TEXT, SCENARIOS, MassKnowledge
+from aostp_common.verdicts import Cause, MassInformation, VisionApplies
 from aostp_planner.config import AostpConfig, default_config
 from aostp_planner.errors import AostpError, InputError
 from aostp_planner.inputs import (
@@ -93,6 +93,7 @@ from aostp_planner.outcomes import (
     BsmNote,
     Counters,
     PlanOutcome,
+    information_defaults,
     keep_text,
     status_text,
 )
@@ -105,6 +106,12 @@ from aostp_planner.request_checks import (
 )
 from aostp_planner.scenario_policies import LookupAnswer, policy_for
 from aostp_planner.solve import AostpSolver, Solution, validate_input, validate_target
+from aostp_planner.uniform_route import (
+    BsmWeightSettings,
+    WeighedBags,
+    as_uniform,
+    load_planner_settings,
+)
 from aostp_planner.warm_seeds import WarmSeeds
 
 __all__ = ["LOOKUP_METHODS", "METHODS", "PRINCIPLE_2", "VERDICT_MANUAL", "VERDICT_NO_CORRECTION",
@@ -148,10 +155,13 @@ class PlannerService:
                  databases: dict[int, Any] | None = None, *, t_1: float | None = None,
                  limits: ServiceLimits | None = None, solver: AostpSolver | None = None,
                  grids: dict[int, Any] | None = None,
-                 stage0_solve_budget_s: float | None = None) -> None:
+                 stage0_solve_budget_s: float | None = None,
+                 bsm_weight: BsmWeightSettings | None = None) -> None:
         if scenario not in tuple(SCENARIOS):
             raise InputError(f"scenario must be one of {SCENARIO_TEXT}, got {scenario!r}")
         self._bsms_processed = 0
+        # usable BSM weights received (the flight statistics' sample_count is owed them)
+        self.weights_received = 0
         self.config = config or default_config()
         self.scenario = scenario
         self.spec = SCENARIOS[scenario]
@@ -175,6 +185,8 @@ class PlannerService:
         # wall times [s] of the solves made when their input arrived (BSM, flight statistics)
         self.early_solve_s: deque[float] = deque(maxlen=EARLY_SOLVES_KEPT)
         self._out_of_time = False
+        # the measured stage-1 start of the bag being planned (plan_stage1), None: theta_0R(t_1)
+        self._stage1_start: StartState | None = None
         if grids is None:
             from aostp_planner.database.spec import default_grids
             grids = default_grids()
@@ -188,6 +200,9 @@ class PlannerService:
         self._det_cache: dict[float, Solution] = {}
         self.stage1_seeds: list[Solution] = []
         self.previous_stage0: Solution | None = None
+        # weighed bags: exact (deterministic) or uniform within the scale's resolution
+        # (config/planner.yaml bsm_weight; aostp_planner.uniform_route)
+        self.weighed_bags = WeighedBags(bsm_weight or load_planner_settings().bsm_weight)
         self.policy = policy_for(scenario, self)
         self.theta_0r = self._reference()
         self._robust_cache[self._key(self.prior.mean, self.prior.sigma)] = self.theta_0r
@@ -202,8 +217,14 @@ class PlannerService:
         return self.database is not None
 
     @property
+    def databases_loaded(self) -> bool:
+        """Whether every database of the scenario (the table's ``databases``) is held."""
+        return bool(self.spec.databases) and all(d in self.databases
+                                                 for d in self.spec.databases)
+
+    @property
     def mode(self) -> str:
-        return "database" if self.database is not None else "solve"
+        return "database" if self.databases_loaded else "solve"
 
     def mass(self, mean: float, sigma: float) -> MassModel:
         """The problem's mass model (distribution, alpha) for ``mean``/``sigma`` [kg]."""
@@ -215,9 +236,13 @@ class PlannerService:
         return (round(float(mean), 3), round(float(sigma), 3))
 
     def _reference(self) -> Solution:
-        """theta_0R: from the stage-1 database when it has it, else one solve (about 1 s)."""
-        db = self.database
-        if db is not None and self.spec.stage1_database is not None:
+        """theta_0R: from a stage-1 database of the scenario when it has it (its stage-1
+        points continue that theta_0R), else one solve (about 1 s)."""
+        for db_id in self.spec.databases:
+            db = self.databases.get(db_id)
+            spec = self.grids.get(db_id)
+            if db is None or spec is None or spec.stage != 1:
+                continue
             try:
                 sol = db.reference_solution()
             except Exception:  # noqa: BLE001 - a database without it: solve instead
@@ -247,11 +272,52 @@ class PlannerService:
             bag = self.bags.get(tag)
             return bag is not None and bag.bsm_count > 0
 
-    def has_correction(self, tag: str) -> bool:
-        """Whether a vision correction (usable or not) for the tag has arrived."""
+    def has_correction(self, tag: str, stage: int | None = None) -> bool:
+        """Whether a vision measurement (usable or not) for the tag has arrived (``stage``:
+        one for that stage, 0 before t_0, 1 during the motion; None: any)."""
         with self._lock:
             bag = self.bags.get(tag)
-            return bag is not None and bag.correction_applies is not None
+            if bag is None:
+                return False
+            return bag.correction_applies is not None if stage is None \
+                else stage in bag.vision_stages
+
+    def at_pickup(self, tag: str, stamp_s: float) -> None:
+        """The bag's AT_PICKUP stamp [s] (ROS time): a BSM stamped before it was known
+        early (the mixed flight's information policy)."""
+        with self._lock:
+            bag = self._bag(tag)
+            if bag.pickup_s is None:
+                bag.pickup_s = float(stamp_s)
+
+    def owes_flight_statistics(self, tag: str) -> bool:
+        """Mixed flight, lockstep: whether an unweighed bag's stage 0 still waits for the
+        flight statistics of every weighed BSM received (their ``sample_count``; the
+        estimator counts the same BSMs, aostp_estimator.flight_stats)."""
+        with self._lock:
+            bag = self.bags.get(tag)
+            return (self.spec.per_bag and bag is not None and bag.weight_kg is None
+                    and self.flight.n < self.weights_received)
+
+    def record_estimate(self, tag: str, estimate: MassEstimateInput) -> None:
+        """Keep a bag's stage-1 mass estimate until its other stage-1 inputs came."""
+        with self._lock:
+            self._bag(tag).estimate = estimate
+
+    def stage1_owes(self, tag: str) -> str:
+        """Mixed flight: what the bag's stage 1 still waits for ("" = nothing): the
+        mid-motion vision measurement of every bag, the estimate of a bag whose stage 0
+        knew nothing about its mass."""
+        with self._lock:
+            bag = self.bags.get(tag)
+            if bag is None:
+                return "stage 0"
+            if 1 not in bag.vision_stages:
+                return "mid-motion vision measurement"
+            if bag.estimate is None and bag.stage0 is not None and \
+                    bag.stage0.mass_info is MassInformation.PRIOR:
+                return "mass estimate"
+            return ""
 
     def _bag(self, tag: str) -> BagRecord:
         bag = self.bags.get(tag)
@@ -306,15 +372,18 @@ class PlannerService:
         """
         return self.record_bsm(bsm).text
 
-    def record_bsm(self, bsm: BsmInput | Mapping[str, Any]) -> BsmNote:
+    def record_bsm(self, bsm: BsmInput | Mapping[str, Any], stamp_s: float | None = None
+                   ) -> BsmNote:
         """:meth:`on_bsm` with the typed note (cause, duplicate); a mapping with the message's
-        field names is taken as :meth:`BsmInput.from_fields`."""
+        field names is taken as :meth:`BsmInput.from_fields`. ``stamp_s``: the BSM's ROS
+        stamp [s] (the mixed flight: early if before the bag's AT_PICKUP)."""
         try:
-            return self._on_bsm(bsm if isinstance(bsm, BsmInput) else BsmInput.from_fields(bsm))
+            return self._on_bsm(bsm if isinstance(bsm, BsmInput) else BsmInput.from_fields(bsm),
+                                stamp_s)
         finally:
             self._bsms_processed += 1
 
-    def _on_bsm(self, bsm: BsmInput) -> BsmNote:
+    def _on_bsm(self, bsm: BsmInput, stamp_s: float | None = None) -> BsmNote:
         tag = bsm.tag_number
         if not tag:
             return BsmNote("bsm without tag number ignored", Cause.INPUT_REJECTED)
@@ -327,6 +396,8 @@ class PlannerService:
                                "handled", Cause.INPUT_REJECTED, duplicate=True)
             bag = self._bag(tag)
             bag.bsm_count += 1
+            if bag.bsm_count == 1 and stamp_s is not None:
+                bag.bsm_stamp_s = float(stamp_s)
             if bag.bsm_count > 1:
                 # A repeated tag number: the first announcement stands (a later, possibly
                 # malformed, message must not erase what is known) - except that a heavy
@@ -357,20 +428,30 @@ class PlannerService:
                                    f"{self.limits.max_mass_kg:g} kg: manual handling")
             else:
                 bag.weight_kg, bag.weight_cause, bag.weight_note = float(weight), Cause.NONE, ""
-            if self.spec.solves_at_bsm and bag.weight_kg is not None and not bag.weight_note:
-                bag.cached = self.deterministic(tag, bag.weight_kg, "bsm weight (early)")
+                self.weights_received += 1
+            # the mixed flight solves a weighed bag at its BSM unless the bag is already at
+            # the pick-up (then the BSM came late: the policy looks it up, scenario 2)
+            if self.spec.solves_at_bsm and bag.weight_kg is not None and not bag.weight_note \
+                    and not (self.spec.per_bag and bag.pickup_s is not None):
+                bag.cached = self.weighed(tag, bag.weight_kg, "bsm weight (early)")
                 if bag.cached.method == "SOLVE" or bag.cached.fallback:
                     self.early_solve_s.append(bag.cached.latency_s)
             return BsmNote(bag.weight_note, bag.weight_cause)
 
-    def on_flight_stats(self, mean: float, std: float, n: int, source: str = "flight_statistics"
-                        ) -> str:
+    def on_flight_stats(self, mean: float, std: float, n: int, source: str = "flight_statistics",
+                        distribution: str = "normal") -> str:
         """Update the running flight distribution; returns a note ("" = accepted).
 
         Where the scenario plans on the flight's distribution (``solves_at_flight_stats``) the
         robust trajectory of a new distribution is solved (and cached) at once.
+        ``distribution``: the message's (MassDistribution); one other than the problem's
+        (config/problem.yaml ``chance.distribution``, that of database 4) is ignored with a
+        note, never planned as if it were the problem's.
         """
         lim = self.limits
+        if distribution != self.config.problem.distribution:
+            return (f"flight statistics ignored: a {distribution} flight distribution, the "
+                    f"flight policies plan {self.config.problem.distribution} ones")
         if not (finite(mean) and 0.0 < mean <= lim.max_mass_kg):
             return f"flight statistics ignored: mean {mean!r} kg not in (0, {lim.max_mass_kg:g}]"
         if not (finite(std) and 0.0 <= std <= lim.max_flight_sigma_kg):
@@ -390,9 +471,20 @@ class PlannerService:
         with self._lock:
             bag = self._bag(tag)
             bag.correction_applies = int(applies)
+            try:
+                kind = VisionApplies(int(applies))
+            except ValueError:
+                kind = None
+            if kind is not None:
+                bag.vision_stages.add(kind.stage)
             target = vec3(theta_f)
             note = ""
-            if not reachable:
+            if kind is None:
+                note = f"vision measurement with unknown 'applies' {applies!r}"
+            elif not kind.corrects:  # measured, the free place did not move
+                bag.correction, bag.correction_note = None, ""
+                return ""
+            elif not reachable:
                 note = f"vision correction unreachable ({reason or 'no reason given'})"
             elif target is None:
                 note = f"vision correction not 3 finite joint angles: {list(theta_f)!r}"
@@ -520,7 +612,10 @@ class PlannerService:
         return self.solver.stage0_input(mass, theta_f=theta_f)
 
     def stage1_input(self, previous: Solution, mass: MassModel, theta_f=None) -> PlanningInput:
-        return self.solver.stage1_input(previous.trajectory, self.t_1, mass, theta_f=theta_f)
+        """The stage-1 input from ``previous`` at t_1; during :meth:`plan_stage1` with a
+        measured start, from the bag's measured arm state (8.64)-(8.66)."""
+        return self.solver.stage1_input(previous.trajectory, self.t_1, mass, theta_f=theta_f,
+                                        start=self._stage1_start)
 
     def remember_stage1_seed(self, sol: Solution) -> None:
         self.stage1_seeds.append(sol)
@@ -581,6 +676,19 @@ class PlannerService:
                                   theta_f=self.theta_f_nominal, solved=method == "SOLVE",
                                   latency_s=time.perf_counter() - started)
 
+    @property
+    def weighs_uniform(self) -> bool:
+        """Whether a BSM weight is read as uniform within the scale's resolution."""
+        return self.weighed_bags.settings.uniform
+
+    def weighed(self, tag: str, weight: float, knowledge: str) -> PlanOutcome:
+        """The answer for a bag weighed at ``weight`` [kg]: :meth:`deterministic` (bsm_weight
+        model exact), or robust for the uniform interval of the scale (model uniform:
+        :meth:`WeighedBags.outcome <aostp_planner.uniform_route.WeighedBags.outcome>`)."""
+        if not self.weighs_uniform:
+            return self.deterministic(tag, weight, knowledge)
+        return self.weighed_bags.outcome(self, tag, weight, knowledge)
+
     def robust(self, mean: float, sigma: float) -> tuple[Solution | None, str]:
         """(the robust solution for ``mean``/``sigma`` [kg] or None, CACHED_SOLVE or SOLVE)."""
         key = self._key(mean, sigma)
@@ -595,13 +703,19 @@ class PlannerService:
         return sol, "SOLVE"
 
     def lookup(self, query: LookupQuery, previous: Solution | None = None,
-               start: StartState | None = None) -> LookupAnswer:
-        """The scenario's database on ``query``.
+               start: StartState | None = None, db: int | None = None) -> LookupAnswer:
+        """The scenario's database (``db``: that database of the held ones) on ``query``.
 
-        start: the stage's start state (default: the database's own, starting at t = 0 s).
+        start: the stage's start state (default: during :meth:`plan_stage1` the bag's measured
+        start, else the database's own, starting at t = 0 s).
         """
+        if start is None:
+            start = self._stage1_start
+        database = self.database if db is None else self.databases.get(db)
+        if database is None:
+            return LookupAnswer(None, None, False, f"database {db} not loaded")
         try:
-            result = self.database.lookup(query.values(), start=start, previous=previous)
+            result = database.lookup(query.values(), start=start, previous=previous)
         except Exception as exc:  # noqa: BLE001 - any lookup failure is a defined fallback
             return LookupAnswer(None, None, False, f"lookup failed: {exc}")
         method = LOOKUP_METHODS.get(str(result.method), "SOLVE")
@@ -612,9 +726,11 @@ class PlannerService:
             return LookupAnswer(method, None, False, reason or f"{result.method}: not verified")
         return LookupAnswer(method, result.solution, True)
 
-    def target_outside_grid(self, target: tuple[float, float, float]) -> str:
-        """Why ``target`` [rad] lies outside the scenario's database grid ("" = inside)."""
-        db = self.spec.database
+    def target_outside_grid(self, target: tuple[float, float, float], db: int | None = None
+                            ) -> str:
+        """Why ``target`` [rad] lies outside the scenario's (``db``: that) database grid
+        ("" = inside)."""
+        db = self.spec.database if db is None else db
         for i, v in enumerate(target):
             rng = self.grid_range(db, f"theta_f{i + 1}")
             if rng is not None and not (rng[0] - 1e-9 <= v <= rng[1] + 1e-9):
@@ -647,18 +763,26 @@ class PlannerService:
                 out = self.reference_outcome(tag, f"{out.method} answer did not verify: theta_0R",
                                              Cause.NO_VERIFIED_ANSWER)
                 out.latency_s = time.perf_counter() - started
+            self._fill_information(out, None)
             bag.stage0 = out
             if out.publishes:
                 self.previous_stage0 = out.solution
             return self.counters.record(out)
 
-    def plan_stage1(self, tag: str, estimate: MassEstimateInput | None = None
+    def plan_stage1(self, tag: str, estimate: MassEstimateInput | None = None,
+                    start: StartState | None = None, start_note: str = ""
                     ) -> PlanOutcome | None:
         """The stage-1 answer at t_1; None where the scenario has no stage-1 trigger.
 
         estimate: the mass estimate (a scenario triggered by it; None: none came); a vision
         correction is the one recorded by :meth:`on_vision`. A returned outcome without
         solution means "no stage 1, keep stage 0" with the reason.
+        start: the measured arm state at t_1 with s_1, beta_1 of the stage-0 reference
+        (:func:`aostp_planner.measured_state.stage1_start`), kept on the bag's record and used
+        by every stage-1 input and lookup of this call; None: theta_0R(t_1), with
+        ``start_note`` saying why (prose, appended to the reason). An answer that does not
+        start at the start within the tolerances of ``measured_state.yaml`` is refused (keep
+        stage 0, NO_VERIFIED_ANSWER).
         """
         if not self.spec.has_stage1:
             return None
@@ -671,14 +795,91 @@ class PlannerService:
                                 Cause.NO_VERIFIED_ANSWER)
                 out.latency_s = time.perf_counter() - started
                 return self.counters.record(out)
-            out = self.policy.stage1(bag, stage0.solution, estimate or MassEstimateInput())
+            bag.stage1_start, self._stage1_start = start, start
+            try:
+                out = self.policy.stage1(bag, stage0.solution, estimate or MassEstimateInput())
+            finally:
+                self._stage1_start = None
+            if start is not None and out.solution is None and \
+                    out.cause == Cause.NO_VERIFIED_ANSWER:
+                out, start, start_note = self._stage1_from_reference_start(
+                    bag, stage0.solution, estimate or MassEstimateInput(), start, out)
+                bag.stage1_start = start
             out.latency_s = time.perf_counter() - started
             if out.solution is not None and not out.verified:
                 out = self.keep(tag, f"{out.method} answer did not verify", out.knowledge,
                                 Cause.NO_VERIFIED_ANSWER, out.mass_mean, out.mass_sigma)
                 out.latency_s = time.perf_counter() - started
+            out = self._stage1_continuity(out, stage0.solution, start, start_note)
+            out.latency_s = time.perf_counter() - started
+            self._fill_information(out, stage0)
             bag.stage1 = out
             return self.counters.record(out)
+
+    def _stage1_from_reference_start(self, bag: BagRecord, stage0: Solution,
+                                     estimate: MassEstimateInput, start: StartState,
+                                     failed: PlanOutcome
+                                     ) -> tuple[PlanOutcome, StartState | None, str]:
+        """No verified answer from the measured ``start``: the scenario's answer from
+        theta_0R(t_1) (a database point's free coefficients fit the start they were computed
+        for; moved to another start the limits they touch at s_1 may break), then one
+        active-set Newton step from it to the measured start (tens of ms; section 8.3.6,
+        principle 1). Returns (outcome, the start it has, the note): the Newton answer from
+        ``start`` (SOLVE, ``lookup`` kept), else the theta_0R(t_1) answer, else ``failed``."""
+        ref = self.policy.stage1(bag, stage0, estimate)
+        if ref.solution is None or not ref.verified:
+            return failed, start, ""
+        sol = None
+        if isinstance(self.solver, AostpSolver):
+            try:
+                sol = self.solver._newton_from(replace(ref.solution.input, start=start),
+                                               ref.solution)
+            except (AostpError, RuntimeError, ValueError):
+                sol = None
+        if sol is not None and sol.verified:
+            note = f"{ref.method} from theta_0R(t_1), Newton to the measured state"
+            return replace(ref, method="SOLVE", solution=sol, solved=True,
+                           reason=f"{ref.reason}; {note}" if ref.reason else note), start, ""
+        return ref, None, (f"the measured start gave no verified answer "
+                           f"({failed.reason}); Newton from theta_0R(t_1) did not verify")
+
+    def _stage1_continuity(self, out: PlanOutcome, stage0: Solution,
+                           start: StartState | None, start_note: str) -> PlanOutcome:
+        """``out`` if its trajectory continues the arm (``start``) or theta_0R(t_1) at t_1 within
+        the tolerances of ``measured_state.yaml`` (theta(s_1) = theta_1, theta'(s_1)
+        sqrt(beta_1) = thetadot_1, (8.64)-(8.66)), the reason saying where stage 1 starts;
+        else keep stage 0 (NO_VERIFIED_ANSWER)."""
+        from aostp_planner.measured_state import continuity_gap, reference_start, settings
+
+        if out.solution is None:
+            return out
+        intended = start if start is not None else reference_start(stage0.trajectory, self.t_1)
+        gap, gap_v = continuity_gap(out.solution.trajectory, intended)
+        cfg = settings()
+        where = ("the measured arm state" if start is not None
+                 else "theta_0R(t_1)" + (f" ({start_note})" if start_note else ""))
+        if gap > cfg.tolerance_rad or gap_v > cfg.tolerance_rad_s:
+            return self.keep(out.tag, f"{out.method} answer starts {gap:.4f} rad / {gap_v:.4f} "
+                             f"rad/s away from {where} at t_1", out.knowledge,
+                             Cause.NO_VERIFIED_ANSWER, out.mass_mean, out.mass_sigma)
+        if start is not None or start_note:
+            note = f"stage 1 from {where}"
+            out.reason = f"{out.reason}; {note}" if out.reason else note
+        return out
+
+    def _fill_information(self, out: PlanOutcome, stage0: PlanOutcome | None) -> None:
+        """The typed information of an outcome whose policy left it to the scenario: a kept
+        stage 1 knows what its stage 0 knew; otherwise from its source
+        (:func:`aostp_planner.outcomes.information_defaults`)."""
+        if out.solution is None and stage0 is not None:
+            out.mass_info = out.mass_info or stage0.mass_info
+            out.target_info = out.target_info or stage0.target_info
+            return
+        mass, target = information_defaults(
+            out.source, out.stage, self.spec.solves_at_bsm,
+            self.spec.mass_knowledge is MassKnowledge.RUNNING_FLIGHT_STATISTICS)
+        out.mass_info = out.mass_info if out.mass_info is not None else mass
+        out.target_info = out.target_info if out.target_info is not None else target
 
     def warm_up(self) -> None:
         """Pre-compute a stage-1 seed (stage-1 scenarios without a database), seconds."""
@@ -737,7 +938,13 @@ class PlannerService:
                 with self._lock:
                     ans = self.lookup(query, None, start)
                 sol = ans.solution
-                if ans.usable and sol.verified:
+                if ans.usable and sol.verified and sol.input.mass.distribution != \
+                        mass.distribution and mass.sigma > 0.0:
+                    # a uniform at its equal-interval normal: verified on its own interval
+                    sol = as_uniform(self.solver, sol, mass)
+                    ans = ans if sol is not None else replace(
+                        ans, error="the answer does not verify on the uniform's interval")
+                if ans.usable and sol is not None and sol.verified:
                     if sol.input.mass != mass and mass.sigma == 0.0:
                         # deterministic: the distribution does not enter; report the request's
                         sol = replace(sol, input=replace(sol.input, mass=mass))

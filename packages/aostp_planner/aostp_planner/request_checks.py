@@ -16,7 +16,7 @@ from aostp_common.scenarios import SCENARIO_TEXT, SCENARIOS
 from aostp_planner.config import AostpConfig
 from aostp_planner.errors import InputError
 from aostp_planner.inputs import LookupQuery, ServiceLimits, finite, vec3
-from aostp_planner.mass_model import MassModel
+from aostp_planner.mass_model import MassModel, equal_interval_normal
 from aostp_planner.solve import validate_target
 
 Vec3 = tuple[float, float, float]
@@ -174,8 +174,16 @@ def database_query(db: Any, name: str, mass: MassModel, target: Vec3 | None,
 
     Components that are neither an axis nor fixed must take the value the database was
     built with: the nominal target theta_f [rad], the nominal start theta_0 [rad].
+
+    A uniform ``mass`` (sigma > 0) in a database of normal distributions is queried at the
+    normal with the same chance interval (:func:`aostp_planner.mass_model.
+    equal_interval_normal`: the same robust constraints, the objective differs by the
+    variance term); the caller verifies the answer on the uniform's interval and carries it
+    with the uniform's mass model (:func:`aostp_planner.uniform_route.as_uniform`).
     """
     spec = db.spec
+    if mass.sigma > 0.0 and mass.distribution == "uniform" and distribution == "normal":
+        mass = equal_interval_normal(mass)
     if spec.stage != 0:
         return f"{name} is a stage-1 database: stage-0 request solved online"
     if theta0 is not None and not np.allclose(theta0, db.start_state().theta, rtol=0.0,

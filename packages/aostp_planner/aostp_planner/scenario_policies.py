@@ -17,7 +17,7 @@ from dataclasses import dataclass
 from typing import ClassVar, Protocol
 
 from aostp_common.scenarios import SCENARIOS, Scenario
-from aostp_common.verdicts import Cause
+from aostp_common.verdicts import Cause, MassInformation, TargetInformation, VisionApplies
 from aostp_planner.inputs import (
     FlightDistribution,
     LookupQuery,
@@ -64,7 +64,7 @@ class PlanningContext(Protocol):
     def mass(self, mean: float, sigma: float) -> MassModel: ...
 
     def lookup(self, query: LookupQuery, previous: Solution | None = None,
-               start: StartState | None = None) -> LookupAnswer: ...
+               start: StartState | None = None, db: int | None = None) -> LookupAnswer: ...
 
     def solve(self, inp: PlanningInput, seeds: list[Solution]) -> Solution | None: ...
 
@@ -77,6 +77,11 @@ class PlanningContext(Protocol):
 
     def deterministic(self, tag: str, weight: float, knowledge: str) -> PlanOutcome: ...
 
+    @property
+    def weighs_uniform(self) -> bool: ...
+
+    def weighed(self, tag: str, weight: float, knowledge: str) -> PlanOutcome: ...
+
     def robust(self, mean: float, sigma: float) -> tuple[Solution | None, str]: ...
 
     def reference_outcome(self, tag: str, reason: str, cause: Cause, *,
@@ -86,7 +91,8 @@ class PlanningContext(Protocol):
              sigma: float = math.nan, *, source: str = "estimate", lookup: bool = False,
              solved: bool = False) -> PlanOutcome: ...
 
-    def target_outside_grid(self, target: tuple[float, float, float]) -> str: ...
+    def target_outside_grid(self, target: tuple[float, float, float], db: int | None = None
+                            ) -> str: ...
 
     def check_estimate(self, tag: str, mean: object, standard_error: object, valid: bool = True,
                        late: bool = False, estimate_tag: str | None = None
@@ -159,7 +165,7 @@ class BsmWeightEarly(ScenarioPolicy):
             out = bag.cached.from_cache(bag.tag)
             bag.cached = None
             return out
-        out = self.ctx.deterministic(bag.tag, bag.weight_kg, "bsm weight (early)")
+        out = self.ctx.weighed(bag.tag, bag.weight_kg, "bsm weight (early)")
         out.reason = out.reason or "not solved at bsm arrival: solved at pick-up"
         return out
 
@@ -174,6 +180,8 @@ class BsmWeightAtPickup(ScenarioPolicy):
             return self._prior_outcome(bag)
         ctx, w = self.ctx, bag.weight_kg
         knowledge = "bsm weight (at pick-up)"
+        if ctx.weighs_uniform:  # robust for the scale's interval (aostp_planner.uniform_route)
+            return ctx.weighed(bag.tag, w, knowledge)
         if ctx.has_database:
             ans = ctx.lookup(LookupQuery.known_mass(w))
             if ans.usable:
@@ -383,9 +391,252 @@ class VisionBeforeT0(ScenarioPolicy):
                                   cause=Cause.NO_VERIFIED_ANSWER if outside else Cause.NONE)
 
 
+class MixedFlight(ScenarioPolicy):
+    """Scenario 8, the mixed flight: every bag planned from what is known about it at that
+    moment (the scenarios of section 2.3.4 composed, spec section 1.4).
+
+    Stage 0, the mass (first that applies):
+
+    1. a BSM weight stamped before the bag's AT_PICKUP, solved when it arrived: that cached
+       solve (scenario 1; MASS_BSM_EARLY);
+    2. a BSM weight that came with or after the pick-up: database 2, else a warm solve
+       (scenario 2, principle 1; MASS_BSM_AT_PICKUP);
+    3. no usable weight, running flight statistics from at least ``limits.min_flight_bags``
+       weighed check-ins: database 4 on them, else the previous flight trajectory (scenario
+       4, principle 3; MASS_FLIGHT_STATISTICS);
+    4. nothing known: theta_0R (MASS_PRIOR); the estimate at t_1 corrects it.
+
+    Stage 0, the target: a vision correction before t_0 for a bag planned on the prior:
+    database 7, else a warm solve (scenario 7); for any other mass knowledge a warm solve of
+    that mass to the target, seeded by the mass plan and database 7's answer (no database
+    holds both). A failed solve keeps the mass plan to the nominal target, said as such.
+
+    Stage 1 (at t_1; the node waits for the mid-motion measurement of every bag and the
+    estimate of a bag planned on the prior): from theta_0R, the estimate alone -> database 5,
+    a mid-motion correction alone -> database 6 (principle 2 / keep stage 0 where they give no
+    verified answer); every other combination (an estimate and a correction, a correction of
+    a bag planned on its weight or the flight's statistics, an estimate after a stage 0 to a
+    corrected target) -> a warm stage-1 solve from the bag's stage 0 (no database describes
+    it), else keep stage 0. Nothing new at t_1 (weight known, place confirmed): no correction,
+    cause NONE. Databases 5 and 6 hold stage-1 continuations of theta_0R only, so they answer
+    only where stage 0 was theta_0R.
+    """
+
+    number = 8
+    DB_KNOWN_MASS, DB_FLIGHT, DB_ESTIMATE, DB_TARGET_MID, DB_TARGET_BEFORE = 2, 4, 5, 6, 7
+
+    def __init__(self, ctx: PlanningContext) -> None:
+        super().__init__(ctx)
+        self.previous_flight: Solution | None = None   # principle 3 of the flight plans
+
+    def stage1_seed_mass(self) -> MassModel:
+        """Solve-only mode: the stage-1 seed of scenario 5 (an estimate of the prior mean)."""
+        return self.ctx.mass(self.ctx.prior.mean, MassEstimateAtT1.SEED_SIGMA_KG)
+
+    # -- stage 0 -------------------------------------------------------------------------------
+    def stage0(self, bag: BagRecord) -> PlanOutcome:
+        out = self._mass_plan(bag)
+        out.target_info = TargetInformation.NOMINAL
+        if bag.correction_applies is None or \
+                bag.correction_applies == VisionApplies.CONFIRMED_BEFORE_START:
+            return out
+        if bag.correction is None or bag.correction_applies != VisionApplies.BEFORE_START:
+            note = bag.correction_note or "no vision measurement before t_0"
+            return self._with_reason(out, f"{note}: nominal target")
+        return self._to_target(bag, out, bag.correction)
+
+    def _mass_plan(self, bag: BagRecord) -> PlanOutcome:
+        """The stage-0 answer to the nominal target from what is known about the mass."""
+        ctx, tag = self.ctx, bag.tag
+        if bag.weight_kg is not None:
+            w = bag.weight_kg
+            early = (bag.bsm_stamp_s is not None and bag.pickup_s is not None
+                     and bag.bsm_stamp_s < bag.pickup_s)
+            if early and bag.cached is not None and bag.cached.solution is not None:
+                out = bag.cached.from_cache(tag)
+                bag.cached = None
+                out.mass_info = MassInformation.PRIOR if out.fallback \
+                    else MassInformation.BSM_EARLY
+                return out
+            knowledge = "bsm weight (at pick-up)"
+            if not ctx.weighs_uniform:
+                ans = ctx.lookup(LookupQuery.known_mass(w), db=self.DB_KNOWN_MASS)
+                if ans.usable:
+                    out = PlanOutcome.answer(tag, 0, ans.method, ans.solution, mean=w, sigma=0.0,
+                                             knowledge=knowledge, source="bsm",
+                                             theta_f=ctx.theta_f_nominal, lookup=True,
+                                             solved=ans.method == "SOLVE")
+                    out.mass_info = MassInformation.BSM_AT_PICKUP
+                    return out
+            out = ctx.weighed(tag, w, knowledge)
+            if out.cause == Cause.NONE and not ctx.weighs_uniform:
+                out.reason = (f"database {self.DB_KNOWN_MASS}: {ans.error or 'no verified '}"
+                              "answer; solved (principle 1)")
+                out.lookup, out.fallback, out.cause = True, True, Cause.NO_VERIFIED_ANSWER
+            out.mass_info = MassInformation.PRIOR if out.method == "FALLBACK_REFERENCE" \
+                else MassInformation.BSM_AT_PICKUP
+            return out
+        mean, std, n, source = ctx.flight
+        note = bag.weight_note or "no bsm weight"
+        if n >= ctx.limits.min_flight_bags and source != "category_prior":
+            return self._flight_plan(tag, note)
+        out = ctx.reference_outcome(
+            tag, f"{note}, flight statistics from {n} weighed bags (< "
+            f"{ctx.limits.min_flight_bags}): theta_0R, the estimate at t_1 corrects it",
+            Cause.NONE, fallback=False)
+        out.method = "CACHED_SOLVE"
+        out.knowledge = "nothing known (category prior)"
+        out.mass_info = MassInformation.PRIOR
+        return out
+
+    def _flight_plan(self, tag: str, note: str) -> PlanOutcome:
+        """Database 4 on the running flight statistics; principle 3 keeps the previous."""
+        ctx = self.ctx
+        mean, std, n, source = ctx.flight
+        ans = ctx.lookup(LookupQuery.distribution(mean, std), self.previous_flight,
+                         db=self.DB_FLIGHT)
+        if ans.usable and ans.method != "FALLBACK_KEEP_PREVIOUS":
+            self.previous_flight = ans.solution
+            out = PlanOutcome.answer(tag, 0, ans.method, ans.solution, mean=mean, sigma=std,
+                                     knowledge=f"running flight statistics (n={n})",
+                                     source=source, theta_f=ctx.theta_f_nominal, lookup=True,
+                                     solved=ans.method == "SOLVE", reason=note)
+            out.mass_info = MassInformation.FLIGHT_STATISTICS
+            return out
+        keep = ans.solution if ans.usable else (self.previous_flight or ctx.theta_0r)
+        why = ans.error or ans.method or "no verified answer"
+        out = PlanOutcome.answer(
+            tag, 0, "FALLBACK_KEEP_PREVIOUS", keep, mean=keep.input.mass.mean,
+            sigma=keep.input.mass.sigma, knowledge="previous flight distribution",
+            source="flight_statistics", theta_f=ctx.theta_f_nominal,
+            reason=f"database {self.DB_FLIGHT}: {why}; keeping the previous trajectory "
+            "(principle 3)", lookup=True, fallback=True, cause=Cause.NO_VERIFIED_ANSWER)
+        out.mass_info = MassInformation.PRIOR if keep is ctx.theta_0r \
+            else MassInformation.FLIGHT_STATISTICS
+        return out
+
+    def _to_target(self, bag: BagRecord, mass_out: PlanOutcome,
+                   target: tuple[float, float, float]) -> PlanOutcome:
+        """The mass plan moved to the vision system's target measured before t_0."""
+        ctx, tag = self.ctx, bag.tag
+        plan = mass_out.solution
+        on_prior = plan is ctx.theta_0r
+        knowledge = f"{mass_out.knowledge} + vision correction (before t_0)"
+        seeds = [plan] if plan is not None else [ctx.theta_0r]
+        outside = ctx.target_outside_grid(target, self.DB_TARGET_BEFORE)
+        if not outside:
+            ans = ctx.lookup(LookupQuery.target(target), db=self.DB_TARGET_BEFORE)
+            if ans.usable and on_prior:
+                out = PlanOutcome.answer(tag, 0, ans.method, ans.solution,
+                                         mean=ctx.prior.mean, sigma=ctx.prior.sigma,
+                                         knowledge=knowledge, source="vision", theta_f=target,
+                                         lookup=True, solved=ans.method == "SOLVE")
+                out.mass_info, out.target_info = mass_out.mass_info, \
+                    TargetInformation.VISION_BEFORE_T0
+                return out
+            if ans.usable:
+                seeds.append(ans.solution)
+        mass = plan.input.mass if plan is not None else ctx.prior
+        sol = ctx.solve(ctx.stage0_input(mass, theta_f=target), seeds)
+        if sol is None:
+            return self._with_reason(mass_out, "solve to the vision-corrected target failed: "
+                                     "nominal target", Cause.NO_VERIFIED_ANSWER)
+        out = PlanOutcome.answer(tag, 0, "SOLVE", sol, mean=mass.mean, sigma=mass.sigma,
+                                 knowledge=knowledge, source="vision", theta_f=target,
+                                 solved=True, reason=(f"{outside}; solved warm" if outside else
+                                                      "mass and target together: solved warm"))
+        out.mass_info, out.target_info = mass_out.mass_info, TargetInformation.VISION_BEFORE_T0
+        return out
+
+    @staticmethod
+    def _with_reason(out: PlanOutcome, reason: str, cause: Cause | None = None) -> PlanOutcome:
+        out.reason = f"{out.reason}; {reason}" if out.reason else reason
+        if cause is not None:
+            out.cause, out.fallback = cause, True
+        return out
+
+    # -- stage 1 -------------------------------------------------------------------------------
+    def stage1(self, bag: BagRecord, previous: Solution, estimate: MassEstimateInput
+               ) -> PlanOutcome:
+        ctx, tag = self.ctx, bag.tag
+        stage0 = bag.stage0
+        needs_estimate = stage0 is not None and stage0.mass_info is MassInformation.PRIOR
+        target = bag.correction if bag.correction_applies == VisionApplies.MID_MOTION else None
+        mass, est_why, est_cause = None, "", Cause.NONE
+        est = bag.estimate if isinstance(bag.estimate, MassEstimateInput) else estimate
+        if needs_estimate:
+            est_cause, est_why = ctx.check_estimate(tag, est.mean_kg, est.standard_error_kg,
+                                                    bool(est.valid), bool(est.late),
+                                                    est.tag_number)
+            if not est_why:
+                mass = ctx.mass(float(est.mean_kg),
+                                max(float(est.standard_error_kg),
+                                    ctx.limits.min_standard_error_kg))
+        parts = (["estimate at t_1"] if mass is not None else []) + \
+            (["vision correction (at t_1)"] if target is not None else [])
+        knowledge = " + ".join(parts) or "nothing new at t_1"
+        if target is None and mass is None:
+            if needs_estimate:
+                return ctx.keep(tag, est_why, "estimate at t_1", est_cause)
+            note = bag.correction_note if bag.correction_applies == VisionApplies.MID_MOTION \
+                else ""
+            out = ctx.keep(tag, note or "nothing new at t_1 (mass known, free place "
+                           "confirmed)", knowledge, Cause.INPUT_REJECTED if note else Cause.NONE,
+                           source="vision")
+            out.fallback = bool(note)
+            return out
+        if needs_estimate and est_why:
+            knowledge += f" (estimate not usable: {est_why})"
+        plan_mass = mass or previous.input.mass
+        theta_f = target or tuple(previous.input.theta_f)
+        from_theta_0r = previous is ctx.theta_0r
+        out = None
+        if from_theta_0r and target is None:
+            out = self._stage1_lookup(tag, LookupQuery.distribution(plan_mass.mean,
+                                                                    plan_mass.sigma),
+                                      previous, self.DB_ESTIMATE, plan_mass, theta_f, knowledge)
+        elif from_theta_0r and mass is None and not ctx.target_outside_grid(
+                target, self.DB_TARGET_MID):
+            out = self._stage1_lookup(tag, LookupQuery.target(target), previous,
+                                      self.DB_TARGET_MID, plan_mass, theta_f, knowledge)
+        if out is None:
+            sol = ctx.solve(ctx.stage1_input(previous, plan_mass, theta_f=theta_f),
+                            sorted(ctx.stage1_seeds,
+                                   key=lambda s: abs(s.input.mass.mean - plan_mass.mean))
+                            + [previous])
+            if sol is None:
+                return ctx.keep(tag, "stage-1 solve failed", knowledge, Cause.NO_VERIFIED_ANSWER,
+                                plan_mass.mean, plan_mass.sigma, solved=True)
+            ctx.remember_stage1_seed(sol)
+            out = PlanOutcome.answer(tag, 1, "SOLVE", sol, mean=plan_mass.mean,
+                                     sigma=plan_mass.sigma, knowledge=knowledge,
+                                     source="estimate" if mass is not None else "vision",
+                                     theta_f=theta_f, solved=True,
+                                     reason="no database holds this stage 1: solved warm")
+        out.mass_info = MassInformation.ESTIMATE if mass is not None else stage0.mass_info
+        out.target_info = TargetInformation.VISION_MID_MOTION if target is not None \
+            else stage0.target_info
+        return out
+
+    def _stage1_lookup(self, tag: str, query: LookupQuery, previous: Solution, db: int,
+                       mass: MassModel, theta_f: tuple[float, float, float], knowledge: str
+                       ) -> PlanOutcome:
+        """Database 5 or 6 from theta_0R: its verified answer, else keep stage 0."""
+        ctx = self.ctx
+        ans = ctx.lookup(query, previous, db=db)
+        if not ans.usable:
+            return ctx.keep(tag, f"database {db}: {ans.error or ans.method or 'no answer'}",
+                            knowledge, Cause.NO_VERIFIED_ANSWER, mass.mean, mass.sigma,
+                            lookup=True)
+        return PlanOutcome.answer(tag, 1, ans.method, ans.solution, mean=mass.mean,
+                                  sigma=mass.sigma, knowledge=knowledge,
+                                  source="estimate" if db == self.DB_ESTIMATE else "vision",
+                                  theta_f=theta_f, lookup=True, solved=ans.method == "SOLVE")
+
+
 POLICIES: dict[int, type[ScenarioPolicy]] = {p.number: p for p in (
     BsmWeightEarly, BsmWeightAtPickup, FlightDistributionEarly, RunningFlightStatistics,
-    MassEstimateAtT1, VisionAtT1, VisionBeforeT0)}
+    MassEstimateAtT1, VisionAtT1, VisionBeforeT0, MixedFlight)}
 """Scenario number -> its policy class (the keys are those of the scenario table)."""
 
 

@@ -222,8 +222,19 @@ class AostpSolver:
         return PlanningInput(start, tuple(theta_f or nominal.theta_f), mass)
 
     def stage1_input(self, previous: Trajectory, t_1: float, mass: MassModel,
-                     theta_f=None) -> PlanningInput:
-        """Stage 1 from the state of ``previous`` at t_1 (scenarios 5 and 6)."""
+                     theta_f=None, start: StartState | None = None) -> PlanningInput:
+        """Stage 1 from the state of ``previous`` at t_1 (scenarios 5 and 6).
+
+        start: the stage-1 start to use instead, e.g. the measured arm state at t_1 with s_1
+        and beta_1 of ``previous`` (8.64)-(8.66), :func:`aostp_planner.measured_state.
+        stage1_start`; its time must be t_1 [s].
+        """
+        if start is not None:
+            if start.stage != 1 or abs(start.t - t_1) > 1e-9:
+                raise InputError(f"a stage-1 start must be at t_1 = {t_1} s with stage 1, got "
+                                 f"t = {start.t} s, stage {start.stage}")
+            nominal = self.config.problem.nominal
+            return PlanningInput(start, tuple(theta_f or nominal.theta_f), mass)
         theta, thetadot, _ = previous.kinematic_state(t_1)
         start = StartState(
             theta=tuple(float(v) for v in theta[:, 0]),

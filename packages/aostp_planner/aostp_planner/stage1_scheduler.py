@@ -113,6 +113,10 @@ class Stage1Scheduler:
     def is_awaiting(self, tag: str) -> bool:
         return tag in self._awaiting
 
+    def awaiting(self) -> list[str]:
+        """The tags whose stage 0 waits for an input."""
+        return list(self._awaiting)
+
     def stop_awaiting(self, tag: str) -> Awaiting | None:
         """The bag's stage-0 wait, ended (None: it was not waiting)."""
         return self._awaiting.pop(tag, None)

@@ -11,14 +11,17 @@ from dataclasses import dataclass, field
 from enum import IntEnum
 from typing import Any
 
+from aostp_common.scenarios import SCENARIOS
 from aostp_common.stamps import stamp_to_s
 from aostp_common.verdicts import (
     LATE_MANUAL_CAUSES,
     LATE_STAGE1_OUTCOMES,
     Cause,
     ManualCause,
+    MassInformation,
     NodeState,
     Stage1Outcome,
+    TargetInformation,
     Verdict,
     method_name,
 )
@@ -64,11 +67,15 @@ class VerdictLine:
     wall_latency_ms: float | None
     wall_budget_ms: float | None  # None: the decision had no real-time budget
     deadline_missed: bool
+    mass_information: str = MassInformation.PRIOR.name       # MassInformation name
+    target_information: str = TargetInformation.NOMINAL.name  # TargetInformation name
 
     def as_dict(self) -> dict[str, Any]:
         return {"stage": self.stage, "verdict": self.verdict, "cause": self.cause,
                 "method": self.method, "wall_latency_ms": self.wall_latency_ms,
-                "wall_budget_ms": self.wall_budget_ms, "deadline_missed": self.deadline_missed}
+                "wall_budget_ms": self.wall_budget_ms, "deadline_missed": self.deadline_missed,
+                "mass_information": self.mass_information,
+                "target_information": self.target_information}
 
 
 @dataclass
@@ -175,7 +182,9 @@ class Monitor:
         line = VerdictLine(int(msg.stage), enum_name(Verdict, msg.verdict),
                            enum_name(Cause, msg.cause), method_name(msg.method),
                            _finite_ms(msg.wall_latency_s), _finite_ms(msg.wall_budget_s),
-                           bool(msg.deadline_missed))
+                           bool(msg.deadline_missed),
+                           enum_name(MassInformation, msg.mass_information),
+                           enum_name(TargetInformation, msg.target_information))
         self.verdicts.setdefault(msg.tag_number, []).append(line)
         if line.stage == STAGE_1 and msg.verdict == Verdict.NO_CORRECTION:
             self.no_correction.add(msg.tag_number)
@@ -349,7 +358,69 @@ def summary_lines(s: dict[str, Any]) -> list[str]:
     width = max(len(k) for k, _ in rows)
     rule = "-" * (width + 40)
     verdict = "OK" if s["exit_code"] == 0 else f"FAILED ({s['failure']})"
-    return [rule, *(f"{k:<{width}}  {v}" for k, v in rows), rule, f"cell: {verdict}"]
+    spec = SCENARIOS.get(s["scenario"])
+    cases = information_lines(s.get("information_cases") or []) \
+        if spec is not None and spec.per_bag else []
+    return [rule, *(f"{k:<{width}}  {v}" for k, v in rows), *cases, rule, f"cell: {verdict}"]
+
+
+def information_cases(bags: list[dict[str, Any]]) -> list[dict[str, Any]]:
+    """Per information case of the summary's per-bag records (``_report_dict``): the stage-0
+    mass information x the final trajectory's target information, in order of first
+    appearance - bags (with a CycleReport), moved, manual, methods of the moved bags, mean
+    motion time [s] and control effort [V^2 s] of the moved bags, the planner's stage-0
+    latency p50/max [ms] and the stage-1 outcomes. Bags without a report are not counted."""
+    cases: dict[tuple[str, str], list[dict[str, Any]]] = {}
+    for b in bags:
+        if b.get("report"):
+            key = (b.get("stage0_mass_information", MassInformation.PRIOR.name),
+                   b.get("target_information", TargetInformation.NOMINAL.name))
+            cases.setdefault(key, []).append(b)
+
+    def mean(values: list[float]) -> float | None:
+        vals = [v for v in values if v is not None and math.isfinite(v)]
+        return sum(vals) / len(vals) if vals else None
+
+    out = []
+    for (mass, target), group in cases.items():
+        moved = [b for b in group if not b["manual_handling"]]
+        latency = [b["stage0_latency_ms"] for b in group
+                   if b.get("stage0_latency_ms") is not None]
+        out.append({
+            "stage0_mass_information": mass, "target_information": target,
+            "bags": len(group), "moved": len(moved), "manual": len(group) - len(moved),
+            "methods": dict(Counter(b["method"] for b in moved)),
+            "mean_motion_time_s": mean([b["motion_time_s"] for b in moved]),
+            "mean_control_effort_V2s": mean([b["control_effort_total"] for b in moved]),
+            "stage0_latency_p50_ms": _percentile(latency, 50),
+            "stage0_latency_max_ms": max(latency) if latency else None,
+            "stage1_outcomes": dict(Counter(b["stage1_outcome"] for b in moved)),
+        })
+    return out
+
+
+def information_lines(cases: list[dict[str, Any]]) -> list[str]:
+    """The printed table of :func:`information_cases` (empty list for no cases)."""
+    if not cases:
+        return []
+
+    def fmt(v: Any, digits: int) -> str:
+        return "-" if v is None else f"{v:.{digits}f}"
+
+    def counts(d: dict[str, int]) -> str:
+        return ", ".join(f"{k} {v}" for k, v in d.items()) or "-"
+
+    header = ["stage-0 mass x target", "bags", "moved", "methods", "motion [s]",
+              "effort [V^2 s]", "stage-0 latency p50/max [ms]", "stage-1 outcomes"]
+    rows = [[f"{c['stage0_mass_information']} x {c['target_information']}", str(c["bags"]),
+             str(c["moved"]), counts(c["methods"]), fmt(c["mean_motion_time_s"], 3),
+             fmt(c["mean_control_effort_V2s"], 4),
+             f"{fmt(c['stage0_latency_p50_ms'], 2)} / {fmt(c['stage0_latency_max_ms'], 2)}",
+             counts(c["stage1_outcomes"])] for c in cases]
+    widths = [max(len(r[i]) for r in [header, *rows]) for i in range(len(header))]
+    return ["per information case:"] + ["  " + "  ".join(
+        cell.ljust(w) for cell, w in zip(r, widths, strict=True)).rstrip()
+        for r in [header, *rows]]
 
 
 def _percentile(values: list[float], q: float) -> float | None:
@@ -373,6 +444,10 @@ def _report_dict(b: BagLine, verdicts: list[VerdictLine]) -> dict[str, Any]:
         "tag": b.tag, "report": True, "true_mass_kg": r.true_mass_kg,
         "known_mass_mean_kg": r.known_mass_mean_kg,
         "known_mass_stddev_kg": r.known_mass_stddev_kg, "knowledge": r.knowledge,
+        "mass_information": enum_name(MassInformation, r.mass_information),
+        "target_information": enum_name(TargetInformation, r.target_information),
+        "stage0_mass_information": enum_name(MassInformation, r.stage0_mass_information),
+        "stage0_latency_ms": _finite_ms(r.stage0_latency_s),
         "method": method_name(r.method), "motion_time_s": r.motion_time_s,
         "cycle_time_s": r.cycle_time_s, "control_effort": list(r.control_effort),
         "control_effort_total": r.control_effort_total,

@@ -6,6 +6,27 @@ import argparse
 from pathlib import Path
 from typing import Any
 
+from aostp_common.scenarios import SCENARIO_RANGE, SCENARIOS
+
+SCENARIO_ALIASES = {"mixed": 8}
+"""Names ``--scenario`` accepts for a scenario number (8: the mixed flight)."""
+
+
+def scenario_number(text: str) -> int:
+    """A scenario number of the table, or an alias name (argparse type; ArgumentTypeError)."""
+    key = text.strip().lower()
+    if key in SCENARIO_ALIASES:
+        return SCENARIO_ALIASES[key]
+    try:
+        number = int(key)
+    except ValueError:
+        number = -1
+    if number not in SCENARIOS:
+        raise argparse.ArgumentTypeError(
+            f"must be {SCENARIO_RANGE[0]}..{SCENARIO_RANGE[1]} or one of "
+            f"{', '.join(SCENARIO_ALIASES)}, got {text!r}")
+    return number
+
 
 def register(subparsers: Any) -> None:
     """Add the ``cell`` subcommand to the ``aostp`` command."""
@@ -19,8 +40,9 @@ def register(subparsers: Any) -> None:
         "decision in time; reported, but not failed, when a kill fault or a dead node explains "
         "it); 1 otherwise; 2 on bad options; 130 on Ctrl-C.",
     )
-    p.add_argument("--scenario", type=int, required=True, choices=range(1, 8), metavar="N",
-                   help="scenario 1..7")
+    p.add_argument("--scenario", type=scenario_number, required=True, metavar="N",
+                   help=f"scenario {SCENARIO_RANGE[0]}..{SCENARIO_RANGE[1]}, or a name: "
+                   + ", ".join(f"{k} ({v})" for k, v in SCENARIO_ALIASES.items()))
     p.add_argument("--bags", type=int, required=True, metavar="K", help="number of bags")
     p.add_argument("--record", type=Path, metavar="DIR",
                    help="record every topic to this (new or empty) bag directory; the JSON "
@@ -54,9 +76,26 @@ def register(subparsers: Any) -> None:
                    "outside_range}, kill:BAG:{planner,estimator,vision}[@pickup] (SIGKILL "
                    "when bag BAG is picked, or at its pick-up; the node is restarted, and in "
                    "lockstep sim time waits there for its new instance to be READY)")
+    p.add_argument("--cell-config", type=Path, metavar="FILE",
+                   help="the simulated cell's configuration (a complete cell.yaml, e.g. the "
+                   "dissertation's printed controller gains) instead of the packaged one")
+    p.add_argument("--stage1-start", choices=("measured", "reference"),
+                   help="where the planner starts stage 1 at t_1: the measured arm state "
+                   "(/r3/joint_states, (8.64)-(8.66)) or theta_0R(t_1) (default: the planner's "
+                   "config/measured_state.yaml)")
     p.add_argument("--respawn", action="store_true",
                    help="restart a planner, estimator, vision or recorder process that died "
                    "(the run still fails if one died unexpectedly)")
+    p.add_argument("--bsm-weight-uniform", action="store_true",
+                   help="scenarios 1 and 2: plan a weighed bag robustly for its true mass "
+                   "uniform on [w - resolution/2 - tolerance, w + resolution/2 + tolerance] "
+                   "(the check-in scale's; planner config/planner.yaml bsm_weight) instead of "
+                   "deterministically at the BSM weight w")
+    p.add_argument("--bsm-weight-resolution", type=float, metavar="KG",
+                   help="with --bsm-weight-uniform: the scale's resolution, kg")
+    p.add_argument("--bsm-weight-tolerance", type=float, metavar="KG",
+                   help="with --bsm-weight-uniform: the scale's error bound beyond its "
+                   "resolution, kg")
     p.set_defaults(func=run)
 
 
@@ -72,12 +111,26 @@ def run(args: argparse.Namespace) -> int:
     if args.record is not None and args.record.exists() and (
             not args.record.is_dir() or any(args.record.iterdir())):
         raise UsageError(f"--record {args.record} exists and is not an empty directory")
+    scale = (args.bsm_weight_resolution, args.bsm_weight_tolerance)
+    if any(v is not None for v in scale) and not args.bsm_weight_uniform:
+        raise UsageError("--bsm-weight-resolution/--bsm-weight-tolerance need "
+                         "--bsm-weight-uniform")
+    if args.bsm_weight_resolution is not None and not 0.0 < args.bsm_weight_resolution <= 15.0:
+        raise UsageError(f"--bsm-weight-resolution must lie in (0, 15] kg, got "
+                         f"{args.bsm_weight_resolution}")
+    if args.bsm_weight_tolerance is not None and not 0.0 <= args.bsm_weight_tolerance <= 15.0:
+        raise UsageError(f"--bsm-weight-tolerance must lie in [0, 15] kg, got "
+                         f"{args.bsm_weight_tolerance}")
     options = Options(scenario=args.scenario, bags=args.bags, record=args.record,
                       sim_time=args.sim_time, seed=args.seed, lockstep=args.lockstep,
                       enforce_wall_deadlines=args.enforce_wall_deadlines,
+                      cell_config=args.cell_config, stage1_start=args.stage1_start,
                       json_out=args.json_out, timeout_s=args.timeout,
                       require_databases=not args.allow_missing_databases,
-                      faults=args.faults, respawn=args.respawn)
+                      faults=args.faults, respawn=args.respawn,
+                      bsm_weight_uniform=args.bsm_weight_uniform,
+                      bsm_weight_resolution_kg=args.bsm_weight_resolution,
+                      bsm_weight_tolerance_kg=args.bsm_weight_tolerance)
     try:
         return CellLauncher(options).run()
     except LaunchError as exc:

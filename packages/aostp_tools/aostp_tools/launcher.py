@@ -90,6 +90,7 @@ from aostp_tools.cell_monitor import (
     _report_dict,
     bags_per_hour,
     deadline_summary,
+    information_cases,
     judge_run,
     late_bags,
     latency_table,
@@ -137,7 +138,16 @@ class Options:
     quiet: bool = False
     faults: str = ""
     respawn: bool = False
+    # the controller's cell.yaml (e.g. other gains); None: the packaged one
+    cell_config: Path | None = None
+    # the planner's stage1_start ("measured" / "reference"); None: config/measured_state.yaml
+    stage1_start: str | None = None
     enforce_wall_deadlines: bool = False
+    # the planner reads a BSM weight as uniform within the scale's resolution (planner
+    # parameters bsm_weight_*; None: the planner's config/planner.yaml)
+    bsm_weight_uniform: bool = False
+    bsm_weight_resolution_kg: float | None = None
+    bsm_weight_tolerance_kg: float | None = None
 
     def __post_init__(self) -> None:
         lockstep = self.sim_time and (self.lockstep is None or bool(self.lockstep))
@@ -160,6 +170,36 @@ NODES = (
     NodeSpec("checkin", "baggage_cell_sim.checkin_node"),
     NodeSpec("controller", "baggage_cell_sim.controller_node"),
 )
+
+
+CHECKIN_NODE = "aostp_checkin"
+"""ROS node name of the check-in node (awaited by the controller in a per-bag scenario)."""
+CHECKIN_DEFAULT_SEED = 0
+"""The check-in node's ``seed`` when the run names none (its parameter default)."""
+
+
+def awaited_bsms(scenario: int, bags: int, seed: int | None) -> int:
+    """How many BSMs the planner must have read before the first bag (scenarios with
+    ``wait_for_all_bsms``): those check-in publishes at the start - every bag's, except in a
+    per-bag scenario (8, the mixed flight) where a LATE bag's BSM comes at its pick-up
+    (:func:`baggage_cell_sim.mixed_flight.bsms_at_start`, the check-in node's draw)."""
+    if not SCENARIOS[scenario].per_bag:
+        return bags
+    from baggage_cell_sim.flights import default_checkin_config
+    from baggage_cell_sim.mixed_flight import bsms_at_start
+
+    return bsms_at_start(CHECKIN_DEFAULT_SEED if seed is None else seed, bags,
+                         default_checkin_config().mixed_flight)
+
+
+def controller_waits_for(scenario: int, roles: list[str]) -> list[str]:
+    """The controller's ``wait_for_nodes``: every started role that listens to the bag events
+    and, in a per-bag scenario, the check-in node (it publishes a LATE bag's BSM at the bag's
+    AT_PICKUP, so it must hear the first one)."""
+    names = [NODE_NAMES[r] for r in roles if r in NODE_NAMES]
+    if SCENARIOS[scenario].per_bag and "checkin" in roles:
+        names.append(CHECKIN_NODE)
+    return names
 
 
 def console_script(module: str) -> Path:
@@ -223,9 +263,13 @@ class CellLauncher:
         self.respawn = set(RESPAWNABLE) if options.respawn else set()
         self.stopping = False
         self.sigkilled = False
+        from aostp_common.config_schema import ConfigError
         from baggage_cell_sim.cycle import load_cell_config
 
-        self.cell = load_cell_config()
+        try:
+            self.cell = load_cell_config(options.cell_config)
+        except ConfigError as exc:
+            raise LaunchError(f"--cell-config: {exc}") from exc
         self.timeout_s = options.timeout_s or 60.0 + 30.0 * options.bags
 
     # -- processes ------------------------------------------------------------------------------
@@ -238,6 +282,11 @@ class CellLauncher:
             params.update(pickup_dwell_s=float(self.cell.cycle.pickup_dwell_s),
                           t_1=float(self.cell.cycle.t_1_s),
                           require_databases=o.require_databases, lockstep=bool(o.lockstep))
+            if o.bsm_weight_uniform:
+                params["bsm_weight_model"] = "uniform"
+            for name in ("bsm_weight_resolution_kg", "bsm_weight_tolerance_kg"):
+                if getattr(o, name) is not None:
+                    params[name] = float(getattr(o, name))
         if role == "estimator":
             params["t_1"] = float(self.cell.cycle.t_1_s)
         if role == "checkin":
@@ -245,11 +294,14 @@ class CellLauncher:
         if role == "controller":
             params.update(sim_time=o.sim_time, lockstep=bool(o.lockstep), bags=o.bags,
                           enforce_wall_deadlines=o.enforce_wall_deadlines,
-                          wait_for_nodes=",".join(
-                              NODE_NAMES[r] for r in self.roles if r in NODE_NAMES))
+                          wait_for_nodes=",".join(controller_waits_for(o.scenario, self.roles)))
             barriers = fault_barriers(self.kills)
             if barriers:  # an empty string is no valid -p value
                 params["fault_barriers"] = barriers
+        if role == "planner" and o.stage1_start:
+            params["stage1_start"] = o.stage1_start
+        if role == "controller" and o.cell_config is not None:
+            params["cell_config"] = str(Path(o.cell_config).resolve())
         if o.seed is not None and role in ("checkin", "controller", "vision", "estimator"):
             params["seed"] = int(o.seed)
         if self.node_faults.get(role):
@@ -485,10 +537,11 @@ class CellLauncher:
                     # reaches the pickup, so what it knows at a pick-up does not depend on
                     # how fast the nodes started (docs/lockstep.md); a solve takes a few
                     # seconds on a busy machine
+                    awaited = awaited_bsms(o.scenario, o.bags, o.seed)
                     if not self._spin(executor, 60.0 + 30.0 * o.bags,
-                                      lambda: self.monitor.bsms_planned >= o.bags):
+                                      lambda n=awaited: self.monitor.bsms_planned >= n):
                         print(f"cell: warning: the planner planned {self.monitor.bsms_planned} "
-                              f"of {o.bags} BSMs before the first bag", file=sys.stderr,
+                              f"of {awaited} BSMs before the first bag", file=sys.stderr,
                               flush=True)
                 if role == "planner":
                     ok = self._spin(executor, 90.0, lambda c=child: self.monitor.planner_ready
@@ -598,6 +651,7 @@ class CellLauncher:
         anomalies = [f"{r.tag_number}: {a}" for r in reports for a in r.anomalies]
         late = late_bags(m)
         wall_latency = latency_table(m.latencies)
+        bag_dicts = [_report_dict(m.bags[t], m.verdicts.get(t, [])) for t in m.order]
         return {
             "scenario": self.o.scenario, "bags_requested": self.o.bags,
             "bags_finished": finished, "sim_time": self.o.sim_time, "lockstep": self.o.lockstep,
@@ -642,7 +696,8 @@ class CellLauncher:
                        for c in self.children if c.rss_first_mb is not None],
             "planner_wall_latency_by_method_ms": wall_latency,
             "planner_latency_by_method_ms": wall_latency,   # old name of the same figure
-            "bags": [_report_dict(m.bags[t], m.verdicts.get(t, [])) for t in m.order],
+            "bags": bag_dicts,
+            "information_cases": information_cases(bag_dicts),
             "record": str(self.o.record) if self.o.record else None,
         }
 

@@ -50,7 +50,14 @@ from typing import Any
 import numpy as np
 
 from aostp_common.scenarios import SCENARIOS
-from aostp_common.verdicts import Cause, ManualCause, Stage1Outcome, Verdict
+from aostp_common.verdicts import (
+    Cause,
+    ManualCause,
+    MassInformation,
+    Stage1Outcome,
+    TargetInformation,
+    Verdict,
+)
 from aostp_planner.config import AostpConfig
 from aostp_planner.trajectory import Trajectory
 from baggage_cell_sim.controller import JointController, ReferencePoint, ReferenceSchedule
@@ -60,6 +67,7 @@ from baggage_cell_sim.plant import Plant, resolve_torque_limit
 from baggage_cell_sim.reference_check import (
     CheckedReference,
     ReferenceRejected,
+    arm_state_at,
     check_reference,
 )
 
@@ -103,6 +111,10 @@ class BagReport:
     known_mass_mean_kg: float = math.nan
     known_mass_stddev_kg: float = math.nan
     knowledge: str = ""
+    mass_information: MassInformation = MassInformation.PRIOR     # of the final trajectory
+    target_information: TargetInformation = TargetInformation.NOMINAL
+    stage0_mass_information: MassInformation = MassInformation.PRIOR
+    stage0_latency_s: float = math.nan      # the stage-0 verdict's wall latency (NaN: none)
     method: int = 0
     motion_time_s: float = 0.0
     cycle_time_s: float = 0.0
@@ -121,6 +133,46 @@ class BagReport:
 
 
 
+@dataclass(frozen=True)
+class VerdictInfo:
+    """What a planner verdict said it knew (``PlannerVerdict``'s typed fields; latency s)."""
+
+    mass_information: MassInformation = MassInformation.PRIOR
+    target_information: TargetInformation = TargetInformation.NOMINAL
+    wall_latency_s: float = math.nan
+
+
+#: ``CycleReport.knowledge`` of a per-bag scenario (8), from the final answer's typed fields.
+MASS_KNOWLEDGE = {
+    MassInformation.PRIOR: "prior (robust theta_0R)",
+    MassInformation.BSM_EARLY: "bsm weight (early)",
+    MassInformation.BSM_AT_PICKUP: "bsm weight (late)",
+    MassInformation.FLIGHT_DISTRIBUTION: "flight statistics",
+    MassInformation.FLIGHT_STATISTICS: "running flight statistics",
+    MassInformation.ESTIMATE: "estimate at t_1",
+    MassInformation.SERVICE_REQUEST: "service request",
+}
+TARGET_KNOWLEDGE = {
+    TargetInformation.NOMINAL: "",
+    TargetInformation.VISION_BEFORE_T0: ", vision correction before t_0",
+    TargetInformation.VISION_MID_MOTION: ", vision correction at t_1",
+    TargetInformation.REQUEST: ", requested target",
+}
+
+
+def knowledge_text(info: VerdictInfo) -> str:
+    """The knowledge string of a per-bag answer, e.g. "bsm weight (late), vision correction
+    before t_0" (the scenario table's wording of scenarios 1..7)."""
+    return MASS_KNOWLEDGE[info.mass_information] + TARGET_KNOWLEDGE[info.target_information]
+
+
+def _enum_or(enum: type, value: int, default: Any) -> Any:
+    try:
+        return enum(int(value))
+    except ValueError:
+        return default
+
+
 @dataclass
 class _Bag:
     tag: str
@@ -131,11 +183,13 @@ class _Bag:
     stage0: CheckedReference | None = None
     stage0_rejection: str = ""
     stage0_verdict: Verdict | None = None
+    stage0_info: VerdictInfo | None = None
     stage0_deadline_missed: bool = False
     stage1: CheckedReference | None = None
     stage1_decided: bool = False   # stage 1 accepted, rejected, or NO_CORRECTION said
     stage1_outcome: Stage1Outcome = Stage1Outcome.NONE
     stage1_verdict: Verdict | None = None
+    stage1_info: VerdictInfo | None = None
     stage1_deadline_missed: bool = False
     manual_reason: str = ""        # why the bag must go to manual handling (decided)
     manual_cause: ManualCause = ManualCause.NONE
@@ -180,6 +234,8 @@ class CellRuntime:
         self.has_stage1 = spec is not None and spec.has_stage1
         self.knowledge = spec.report_knowledge if spec is not None else ""
         self.knowledge_stage1 = spec.report_knowledge_stage1 if spec is not None else ""
+        # per-bag scenario (8): the knowledge string from the planner's typed verdicts
+        self.per_bag = spec is not None and spec.per_bag
         self.dt = 1.0 / cell.controller.rate_hz
         self.grace_s = grace_s
         self.lockstep = lockstep
@@ -293,11 +349,15 @@ class CellRuntime:
                 return "stage 1 too late"
             assert bag.schedule is not None
             th, qd, _ = bag.stage0.trajectory.kinematic_state(bag.t1)  # type: ignore[union-attr]
+            # where the arm will be at t_1 (a stage 1 from the measured state starts there)
+            arm = arm_state_at(bag.stage0.trajectory, self.now,  # type: ignore[union-attr]
+                               self.plant.state.q, self.plant.state.qd, bag.t1)
             try:
                 bag.stage1 = check_reference(msg, config=self.config, tag_number=bag.tag,
                                              stage=1, theta_start=th[:, 0],
                                              thetadot_start=qd[:, 0], start_time_s=bag.t1,
-                                             not_before_s=self.now - 0.5 * self.dt)
+                                             not_before_s=self.now - 0.5 * self.dt,
+                                             arm_theta=arm[0], arm_thetadot=arm[1])
                 bag.stage1_decided = True
                 return "stage 1 accepted"
             except ReferenceRejected as exc:
@@ -308,18 +368,33 @@ class CellRuntime:
         return f"ignored: stage {stage} during {bag.phase}"
 
     def on_verdict(self, tag: str, stage: int, verdict: int, cause: int = Cause.NONE,
-                   deadline_missed: bool = False, reason: str = "") -> None:
+                   deadline_missed: bool = False, reason: str = "", *,
+                   mass_information: int = MassInformation.PRIOR,
+                   target_information: int = TargetInformation.NOMINAL,
+                   wall_latency_s: float = math.nan) -> None:
         """The planner's typed verdict (``PlannerVerdict``) for a tag and stage.
 
         Stage 0 MANUAL_HANDLING during the pick-up decides manual handling (cause OVER_LIMIT
         or PLANNER_REFUSED); stage 1 NO_CORRECTION during the motion before t_1 decides that
         stage 0 continues. ``deadline_missed`` is kept for :attr:`enforce_wall_deadlines`.
-        A verdict for another tag, or too late for its phase, is ignored.
+        A verdict for another tag, or too late for its phase, is ignored - except that the
+        first stage-0 verdict of the bag in hand is kept for its CycleReport's
+        ``stage0_mass_information`` / ``stage0_latency_s`` (and the final trajectory's
+        ``mass_information`` / ``target_information``: the applied stage-1 verdict's, else the
+        stage-0 verdict's) even when it arrives after the motion started. Unknown enum values
+        count as PRIOR / NOMINAL.
         """
         bag = self.bag
         if bag is None or bag.tag != tag:
             return
         verdict = Verdict(int(verdict))
+        info = VerdictInfo(_enum_or(MassInformation, mass_information, MassInformation.PRIOR),
+                           _enum_or(TargetInformation, target_information,
+                                    TargetInformation.NOMINAL), float(wall_latency_s))
+        if int(stage) == 0 and (bag.phase == "pickup" or bag.stage0_info is None):
+            bag.stage0_info = info
+        elif int(stage) == 1 and bag.phase == "motion" and not bag.switched:
+            bag.stage1_info = info
         if int(stage) == 0 and bag.phase == "pickup":
             bag.stage0_verdict = verdict
             bag.stage0_deadline_missed = bool(deadline_missed)
@@ -683,8 +758,23 @@ class CellRuntime:
         self._reset_arm()           # simulated operator recovery: arm back at theta_0, at rest
         self._start_phase(self._hold_schedule(), None)
 
+    def _fill_information(self, bag: _Bag, report: BagReport) -> None:
+        """The typed knowledge fields (and, per bag, the knowledge string) from the verdicts."""
+        s0 = bag.stage0_info
+        if s0 is not None:
+            report.stage0_mass_information = s0.mass_information
+            report.stage0_latency_s = s0.wall_latency_s
+        final = bag.stage1_info if (bag.stage1_outcome == Stage1Outcome.APPLIED
+                                    and bag.stage1_info is not None) else s0
+        if final is not None:
+            report.mass_information = final.mass_information
+            report.target_information = final.target_information
+            if self.per_bag and not report.manual_handling:
+                report.knowledge = knowledge_text(final)
+
     def _finish(self, bag: _Bag, reports: list[BagReport]) -> None:
         report = self._report(bag)
+        self._fill_information(bag, report)
         report.cycle_time_s = self.now - bag.t_pickup
         report.t_end = self.now
         reports.append(report)

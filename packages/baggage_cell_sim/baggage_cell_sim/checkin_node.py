@@ -9,6 +9,14 @@ truncated normal when the BSM carries none). A malformed file message is reporte
 bag (and a truth) only if a 10-digit tag can be read from its .N/ element. Paced by
 ``interval_s`` on the node clock (sim time if use_sim_time), 0 = all at once.
 
+Scenario 8, the mixed flight (:mod:`baggage_cell_sim.mixed_flight`, shares in checkin.yaml's
+``mixed_flight:``): per generated bag, drawn from (seed, bag number), its BSM carries the
+weight or not and is published at the start (weight EARLY, NEVER) or held back (LATE) until
+the bag's AT_PICKUP arrives on /cell/bag_event (stamped with the event's stamp in sim time,
+else now); a re-sent AT_PICKUP re-publishes that same message, never a new one. Every BagTruth is published at the start, so the
+controller's bag queue is the whole flight. A BSM file is published as it is (the file
+decides the weights, all at the start).
+
 Readiness (/cell/node_ready, :class:`aostp_common.readiness.ReadinessAnnouncer`): READY once
 every BSM of the flight has been published (with ``interval_s`` = 0 that is before the first
 announcement); with ``interval_s`` > 0 READY from the start, since it paces itself.
@@ -24,6 +32,7 @@ protectively), ``pounds`` (weight given in pounds, ``.W/L/``), ``absent_weight``
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import re
 from pathlib import Path
@@ -37,8 +46,8 @@ from aostp_common.bsm import encode_bsm, parse_bsm_stream
 from aostp_common.diagnostics import DiagnosticsPublisher
 from aostp_common.node_params import ParameterError, declare, declare_faults, run_node
 from aostp_common.readiness import ReadinessAnnouncer
-from aostp_common.scenarios import SCENARIO_RANGE, SCENARIO_TEXT
-from aostp_msgs.msg import BaggageSourceMessage, BagTruth
+from aostp_common.scenarios import SCENARIO_RANGE, SCENARIO_TEXT, SCENARIOS
+from aostp_msgs.msg import BagEvent, BaggageSourceMessage, BagTruth
 from baggage_cell_sim.flights import (
     FLIGHT_PATTERN,
     bsm_for_bag,
@@ -47,6 +56,7 @@ from baggage_cell_sim.flights import (
     reported_weight_kg,
     truncated_normal,
 )
+from baggage_cell_sim.mixed_flight import mixed_bag
 
 _TAG_RE = re.compile(r"\.N/([0-9]{10})")
 
@@ -82,6 +92,9 @@ class CheckinNode(Node):
             raise ParameterError(f"parameter 'flight' must be a flight designator such as "
                                  f"'LH400', got {flight!r}")
         self.rng = np.random.default_rng(seed)
+        # scenario 8: tag -> its BSM, held back until the bag's AT_PICKUP (weight LATE)
+        self.held: dict[str, BaggageSourceMessage] = {}
+        self.late_published: set[str] = set()
         self.max_mass = cfg.max_mass_kg
         self.pub_bsm = self.create_publisher(BaggageSourceMessage, topics.BSM, topics.bsm_qos())
         self.pub_truth = self.create_publisher(BagTruth, topics.BAG_TRUTH,
@@ -98,13 +111,23 @@ class CheckinNode(Node):
             bags = generate_flight(self.rng, flight or None, n_bags, category or None,
                                    scenario=self.scenario)
             self.items = []
+            per_bag = SCENARIOS[self.scenario].per_bag
             for number, b in enumerate(bags, start=1):
+                late = False
+                if per_bag:     # the mixed flight: weight and publication time per bag
+                    case = mixed_bag(seed, number, cfg.mixed_flight)
+                    b = dataclasses.replace(b, weight_known_in_bsm=case.bsm_has_weight)
+                    bags[number - 1] = b
+                    late = not case.bsm_at_start
                 kind = faults.get(number)
                 if kind is None:
-                    self.items.append((self._bag_msg(b), b.true_mass_kg))
+                    new = [(self._bag_msg(b), b.true_mass_kg)]
                 else:
                     previous = bags[number - 2] if number > 1 else None
-                    self.items.extend(self._faulty(b, kind, previous))
+                    new = self._faulty(b, kind, previous)
+                if late:        # the bag's own BSM waits for its AT_PICKUP; its truth does not
+                    self.held[b.tag_number] = new[-1][0]
+                self.items.extend(new)
         self.sent = 0
         self.paced = interval > 0.0
         if self.paced:
@@ -113,7 +136,11 @@ class CheckinNode(Node):
             self.timer = None
             while not self.done:
                 self._publish_next()
-        self.get_logger().info(f"{len(self.items)} BSMs, scenario {self.scenario}")
+        if self.held:
+            self.create_subscription(BagEvent, topics.BAG_EVENT, self._on_event,
+                                     topics.bag_event_qos())
+        self.get_logger().info(f"{len(self.items) - len(self.held)} BSMs at the start, "
+                               f"{len(self.held)} at the pick-up, scenario {self.scenario}")
         self.announcer = ReadinessAnnouncer(self, self._readiness)
 
     @property
@@ -217,15 +244,32 @@ class CheckinNode(Node):
             return
         msg, mass = self.items[self.sent]
         now = self.get_clock().now().to_msg()
-        msg.header.stamp = now
-        if not msg.valid:
-            self._diagnose(msg, self.sent)
-        self.pub_bsm.publish(msg)
+        held = self.held.get(msg.tag_number) is msg
+        if not held:
+            msg.header.stamp = now
+            if not msg.valid:
+                self._diagnose(msg, self.sent)
+            self.pub_bsm.publish(msg)
         if msg.tag_number and math.isfinite(mass):
             truth = BagTruth(tag_number=msg.tag_number, true_mass_kg=float(mass))
             truth.header.stamp = now
             self.pub_truth.publish(truth)
         self.sent += 1
+
+    def _on_event(self, msg: BagEvent) -> None:
+        """Scenario 8: a held BSM goes out at its bag's AT_PICKUP (stamped then); a re-sent
+        AT_PICKUP re-publishes the same message."""
+        held = self.held.get(msg.tag_number)
+        if msg.event != BagEvent.AT_PICKUP or held is None:
+            return
+        if msg.tag_number not in self.late_published:
+            self.late_published.add(msg.tag_number)
+            # sim time: the pick-up's stamp (the clock may already be ahead: lockstep)
+            sim = self.get_parameter("use_sim_time").value
+            held.header.stamp = msg.stamp if sim else self.get_clock().now().to_msg()
+            if not held.valid:
+                self._diagnose(held, -1)
+        self.pub_bsm.publish(held)
 
     def _diagnose(self, msg: BaggageSourceMessage, index: int) -> None:
         self.diagnostics.publish(

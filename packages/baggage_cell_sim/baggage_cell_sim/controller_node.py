@@ -70,8 +70,8 @@ from baggage_cell_sim.reference_check import ReferenceRejected, check_reference
 PLANNER = "aostp_planner"
 RECORDER = "aostp_recorder"
 #: Nodes whose restart during a motion means no stage-1 correction can come, per scenario:
-#: the planner and the node whose input triggers stage 1 (the scenario table).
-STAGE1_NODES = {s.number: (PLANNER, f"aostp_{s.stage1_input_role}")
+#: the planner and the nodes whose inputs stage 1 needs (the scenario table).
+STAGE1_NODES = {s.number: (PLANNER, *(f"aostp_{role}" for role in s.stage1_input_roles))
                 for s in SCENARIOS.values() if s.has_stage1}
 
 
@@ -267,7 +267,10 @@ class ControllerNode(Node):
 
     def _on_verdict(self, msg: PlannerVerdict) -> None:
         self.runtime.on_verdict(msg.tag_number, msg.stage, msg.verdict, msg.cause,
-                                msg.deadline_missed, msg.reason)
+                                msg.deadline_missed, msg.reason,
+                                mass_information=msg.mass_information,
+                                target_information=msg.target_information,
+                                wall_latency_s=msg.wall_latency_s)
 
     def _on_node_ready(self, msg: NodeReady) -> None:
         became_ready = self.readiness.update(msg.node_name, msg.instance_id, msg.state,
@@ -486,7 +489,11 @@ class ControllerNode(Node):
         msg = CycleReport(
             tag_number=r.tag, scenario=r.scenario, true_mass_kg=r.true_mass_kg,
             known_mass_mean_kg=r.known_mass_mean_kg, known_mass_stddev_kg=r.known_mass_stddev_kg,
-            knowledge=r.knowledge, method=r.method, motion_time_s=r.motion_time_s,
+            knowledge=r.knowledge, mass_information=int(r.mass_information),
+            target_information=int(r.target_information),
+            stage0_mass_information=int(r.stage0_mass_information),
+            stage0_latency_s=float(r.stage0_latency_s),
+            method=r.method, motion_time_s=r.motion_time_s,
             cycle_time_s=r.cycle_time_s, control_effort=list(r.control_effort),
             control_effort_total=r.control_effort_total,
             final_position_error_rad=list(r.final_position_error_rad),

@@ -1,7 +1,8 @@
 """Simulated check-in: bags of a flight with truncated-normal masses (kg) and their BSMs.
 
 Pure Python + numpy, no ROS. Category parameters, the scenario -> weight-in-BSM table, the
-airline prefix and the default flight come from ``config/checkin.yaml``.
+airline prefix, the default flight and the mixed flight's shares (scenario 8, per bag:
+:mod:`baggage_cell_sim.mixed_flight`) come from ``config/checkin.yaml``.
 """
 
 from __future__ import annotations
@@ -18,6 +19,7 @@ import numpy as np
 from aostp_common.bsm import encode_bsm
 from aostp_common.config_schema import POSITIVE, CellConstants, load, setting
 from aostp_common.scenarios import SCENARIOS as SCENARIO_TABLE
+from baggage_cell_sim.mixed_flight import MixedFlightShares
 
 CHECKIN_CONFIG = Path(__file__).resolve().parent / "config" / "checkin.yaml"
 """The version-controlled check-in configuration."""
@@ -68,6 +70,8 @@ class CheckinConfig:
                                   "quotes (e.g. \"220\")")
     station: str = setting(pattern=r"[A-Z]{3}", what="a 3-letter airport code")
     default_flight: FlightInfo = setting()
+    mixed_flight: MixedFlightShares = setting(doc="scenario 8: shares of the weight and "
+                                              "vision cases (baggage_cell_sim.mixed_flight)")
     flight_categories: Mapping[str, int] = setting(choices=CATEGORIES, optional=True,
                                                    default_factory=lambda: MappingProxyType({}))
 
@@ -144,7 +148,9 @@ def generate_flight(rng: np.random.Generator | int | None, flight: str | None = 
     (its date, destination and category), the category's mean and sigma (kg), the cell's
     ``max_mass_kg``. Tags are ``0`` + airline prefix + consecutive serials from
     ``first_serial`` (random if None), so they are unique within the flight. Whether the
-    BSMs carry the weight follows ``scenario`` (1..7).
+    BSMs carry the weight follows ``scenario`` (the ``weight_in_bsm`` table; in 8, the
+    mixed flight, every bag has it here and the check-in node applies each bag's case of
+    :mod:`baggage_cell_sim.mixed_flight`).
     """
     cfg = config or default_checkin_config()
     gen = np.random.default_rng(rng)

@@ -16,7 +16,9 @@ reason. The controller executes nothing that did not pass every check (docs/reli
    with the configured limits, over the chance interval of the mass the reference was
    planned for (mean, stddev, distribution) - figures on the message are not trusted;
 5. continuity: the reference starts where the arm (stage 0: at rest) or the active
-   reference (stage 1) is, within :data:`START_TOLERANCE_RAD` / ``_RAD_S``;
+   reference (stage 1) is, within :data:`START_TOLERANCE_RAD` / ``_RAD_S``; a stage 1 may
+   instead start where the arm will be at the switch (``arm_theta`` / ``arm_thetadot``: its
+   state at t_1, the planner's measured start (8.64)-(8.66));
 6. time: the start time is not in the past (``not_before_s``, the controller's clock now)
    and, where required (stage 1: t_0 + t_1), equals the expected one.
 
@@ -76,17 +78,48 @@ def _array(msg: Any, name: str, size: int) -> np.ndarray:
     return values
 
 
+def arm_state_at(reference: Trajectory, t: float, theta: np.ndarray, thetadot: np.ndarray,
+                 t_j: float) -> tuple[np.ndarray, np.ndarray]:
+    """The arm's (theta [rad], thetadot [rad/s]) at ``t_j`` [s] predicted from its state at
+    ``t`` [s] <= t_j while it tracks ``reference``: the tracking error carried forward to first
+    order, as the planner extrapolates its measured start
+    (:meth:`aostp_planner.measured_state.JointStateBuffer.state_at`)."""
+    th, qd, _ = reference.kinematic_state(np.array([t, t_j]))
+    err = np.asarray(theta, dtype=float) - th[:, 0]
+    err_rate = np.asarray(thetadot, dtype=float) - qd[:, 0]
+    dt = max(t_j - t, 0.0)
+    return th[:, 1] + err + err_rate * dt, qd[:, 1] + err_rate
+
+
+def _continuity(theta: np.ndarray, thetadot: np.ndarray, theta_start: np.ndarray,
+                thetadot_start: np.ndarray | None, what: str) -> None:
+    """ReferenceRejected unless (theta [rad], thetadot [rad/s]) lie within the start
+    tolerances of (theta_start, thetadot_start); ``what`` names the latter."""
+    gap = float(np.max(np.abs(theta - np.asarray(theta_start, dtype=float))))
+    if gap > START_TOLERANCE_RAD:
+        raise ReferenceRejected(f"starts {gap:.4f} rad away from {what} "
+                                f"(> {START_TOLERANCE_RAD})")
+    if thetadot_start is not None:
+        gap_v = float(np.max(np.abs(thetadot - np.asarray(thetadot_start, dtype=float))))
+        if gap_v > START_TOLERANCE_RAD_S:
+            raise ReferenceRejected(f"starts with a velocity {gap_v:.4f} rad/s off {what} "
+                                    f"(> {START_TOLERANCE_RAD_S})")
+
+
 def check_reference(msg: Any, *, config: AostpConfig, tag_number: str, stage: int,
                     theta_start: np.ndarray, thetadot_start: np.ndarray | None = None,
                     start_time_s: float | None = None, time_tolerance_s: float = 1e-6,
-                    alpha: float | None = None, not_before_s: float | None = None
-                    ) -> CheckedReference:
+                    alpha: float | None = None, not_before_s: float | None = None,
+                    arm_theta: np.ndarray | None = None,
+                    arm_thetadot: np.ndarray | None = None) -> CheckedReference:
     """Check a SplineTrajectory-like ``msg``; raise :class:`ReferenceRejected` with the reason.
 
     theta_start [rad] / thetadot_start [rad/s]: where the arm or the active reference is at
     the reference's start; start_time_s [s]: the required t_j (stage 1: t_0 + t_1), None = any;
     alpha: the chance-constraint probability of the mass interval (None: ``config``'s
-    alpha_tau, the alpha of cell_constants.yaml).
+    alpha_tau, the alpha of cell_constants.yaml); arm_theta [rad] / arm_thetadot [rad/s]: the
+    arm's state at the reference's start (stage 1: at t_1), None: not known - a reference that
+    starts there within the same tolerances passes too (the measured start of stage 1).
     """
     if msg.tag_number != tag_number:
         raise ReferenceRejected(f"tag {msg.tag_number!r} is not the bag in hand {tag_number!r}")
@@ -143,13 +176,15 @@ def check_reference(msg: Any, *, config: AostpConfig, tag_number: str, stage: in
                                 f"{100 * check.max_violation:.3g} % "
                                 f"(min beta {check.min_beta:.3g})")
     th0, qd0, _ = traj.kinematic_state(t_j)
-    gap = float(np.max(np.abs(th0[:, 0] - np.asarray(theta_start, dtype=float))))
-    if gap > START_TOLERANCE_RAD:
-        raise ReferenceRejected(f"starts {gap:.4f} rad away from the arm (> {START_TOLERANCE_RAD})")
-    if thetadot_start is not None:
-        gap_v = float(np.max(np.abs(qd0[:, 0] - np.asarray(thetadot_start, dtype=float))))
-        if gap_v > START_TOLERANCE_RAD_S:
-            raise ReferenceRejected(f"starts with a velocity {gap_v:.4f} rad/s off the active "
-                                    f"reference (> {START_TOLERANCE_RAD_S})")
+    try:
+        _continuity(th0[:, 0], qd0[:, 0], theta_start, thetadot_start, "the active reference"
+                    if stage == 1 else "the arm")
+    except ReferenceRejected as exc:
+        if arm_theta is None:
+            raise
+        try:
+            _continuity(th0[:, 0], qd0[:, 0], arm_theta, arm_thetadot, "the arm at the switch")
+        except ReferenceRejected as exc_arm:
+            raise ReferenceRejected(f"{exc}; {exc_arm}") from None
     return CheckedReference(tag_number, stage, traj, t_j, mean, std, int(msg.method),
                             check.max_violation)

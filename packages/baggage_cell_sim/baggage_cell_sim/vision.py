@@ -85,6 +85,12 @@ class VisionModel:
             point = np.array([10.0, 0.0, 0.0])
         return self.correct(point, delta)
 
+    def nominal(self) -> Correction:
+        """The confirmation that the free place is the nominal one: theta_f and its TCP point,
+        reachable, zero perturbation; draws nothing (the next correction is unchanged)."""
+        point = np.asarray(tcp_position(self.config.robot, self.theta_f), dtype=float).ravel()
+        return Correction(point, self.theta_f.copy(), True, "", np.zeros(3))
+
     def correct(self, point: np.ndarray, delta: np.ndarray | None = None) -> Correction:
         """IK of a measured point [m]; unreachable / outside the limits / NaN -> reachable false."""
         nan3 = np.full(3, math.nan)

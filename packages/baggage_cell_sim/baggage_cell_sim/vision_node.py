@@ -2,21 +2,30 @@
 
 Scenario 7: at AT_PICKUP (before the motion, applies BEFORE_START); scenario 6: at
 t_0 + ``offset_s`` (t_0 = the PICKED event's stamp, offset < t_1; applies MID_MOTION);
-other scenarios: nothing. The correction (point + IK joint target, or reachable=false with
-the reason) comes from :class:`baggage_cell_sim.vision.VisionModel`.
+scenario 8 (the mixed flight): every bag is measured twice, at AT_PICKUP and at t_0 +
+``offset_s``; its vision case (:func:`baggage_cell_sim.mixed_flight.mixed_bag` of the seed and
+the bag number, shares in checkin.yaml's ``mixed_flight:``, the same draw as check-in's) says
+which measurement finds the free place moved: BEFORE_T0 -> BEFORE_START with the correction,
+then CONFIRMED_MID_MOTION; MID_MOTION -> CONFIRMED_BEFORE_START, then MID_MOTION with the
+correction; NONE -> both confirmed. A confirmation carries the nominal target theta_f (joint
+target and its TCP point, reachable). Other scenarios: nothing. The correction (point + IK
+joint target, or reachable=false with the reason) comes from
+:class:`baggage_cell_sim.vision.VisionModel` (one draw per correction, in publication order).
 
 Repeated events are answered idempotently (docs/lockstep.md: while the clock waits, and when a
 new instance becomes READY, the controller re-sends the bag's AT_PICKUP with its original
 stamp): an AT_PICKUP is counted once per tag; a repeated triggering event (AT_PICKUP in 7,
-PICKED in 6) for a tag whose correction was published re-publishes that same
-EndPositionCorrection message (cached per tag), one for a tag still pending (6) is ignored.
+PICKED in 6; both in 8) for a tag whose measurement was published re-publishes that same
+EndPositionCorrection message (cached per tag and stage), one for a tag still pending (6, 8)
+is ignored.
 Neither draws from the model, so the draws stay a function of the seed and the bag order.
 
 Readiness (/cell/node_ready, :class:`aostp_common.readiness.ReadinessAnnouncer`): READY while
 /cell/bag_event has a matched publisher.
 
 Fault injection per bag (tests, soak): ``faults`` = ``"BAG:KIND,..."`` (BAG counts the tags of
-AT_PICKUP events from 1, each tag once, i.e. the cell's bag number): ``nan`` (NaN point),
+AT_PICKUP events from 1, each tag once, i.e. the cell's bag number; it changes the bag's first
+published measurement): ``nan`` (NaN point),
 ``unreachable`` (a point 10 m away), and two that a faulty vision system could send as
 ``reachable``: ``outside_limits`` (joint 2 target 10 rad) and ``outside_range`` (theta_f + 0.05
 rad per joint: within the joint limits, outside the databases' +-0.005 rad grid).
@@ -38,16 +47,20 @@ from aostp_common.node_params import ParameterError, declare, declare_faults, ru
 from aostp_common.readiness import ReadinessAnnouncer, unmatched_inputs
 from aostp_common.scenarios import SCENARIO_RANGE, SCENARIO_TEXT, SCENARIOS, VisionCorrection
 from aostp_common.stamps import s_to_stamp, stamp_to_s
+from aostp_common.verdicts import VisionApplies
 from aostp_msgs.msg import BagEvent, EndPositionCorrection
+from baggage_cell_sim.mixed_flight import VisionCase, mixed_bag
 from baggage_cell_sim.vision import FAULTS, VisionModel, load_perturbations
 
 FAULT_KINDS = ("nan", "unreachable", "outside_limits", "outside_range")
 TIMER_PERIOD_S = 0.002
-"""Period of the scenario-6 check for corrections due, s (node clock)."""
+"""Period of the scenario-6/8 check for measurements due, s (node clock)."""
+MEASURES_BEFORE_T0 = (VisionCorrection.BEFORE_T0, VisionCorrection.PER_BAG)
+MEASURES_MID_MOTION = (VisionCorrection.MID_MOTION, VisionCorrection.PER_BAG)
 
 
 class VisionNode(Node):
-    """Publishes one EndPositionCorrection per bag in scenarios 6 and 7."""
+    """Publishes one EndPositionCorrection per bag in scenarios 6 and 7, two in 8."""
 
     def __init__(self, **kwargs) -> None:
         super().__init__("aostp_vision", **kwargs)
@@ -60,13 +73,15 @@ class VisionNode(Node):
         box = declare(self, "box_rad", [0.005, 0.005, 0.005],
                       "half-widths of the perturbation box per joint, rad")
         seed = declare(self, "seed", 0, "seed of the perturbation draws", int_range=(0, 2**31 - 1))
-        self.offset_s = declare(self, "offset_s", 0.1, "scenario 6: publish at t_0 + offset, s",
-                                float_range=(0.0, 10.0))
+        self.offset_s = declare(self, "offset_s", 0.1, "scenarios 6, 8: publish at t_0 + "
+                                "offset, s", float_range=(0.0, 10.0))
         path = declare(self, "perturbation_file", "", "rows of 3 perturbations, rad ('' = box)")
         fault = declare(self, "fault", "none", "test fault: none, nan, unreachable", choices=FAULTS)
         self.faults = declare_faults(self, FAULT_KINDS)
+        self.seed = seed
         self.at_pickup = 0
         self.pickup_tags: set[str] = set()
+        self.number_of: dict[str, int] = {}     # tag -> the cell's bag number (AT_PICKUP order)
         self.fault_of: dict[str, str] = {}
         box = [float(v) for v in box]
         if len(box) != 3 or not all(math.isfinite(v) and 0.0 <= v <= 0.5 for v in box):
@@ -76,7 +91,7 @@ class VisionNode(Node):
         # (at PICKED + offset_s) or never (the scenario table)
         self.measures = SCENARIOS[self.scenario].vision
         t_1 = config.problem.nominal.t_1
-        if self.measures is VisionCorrection.MID_MOTION and self.offset_s >= t_1:
+        if self.measures in MEASURES_MID_MOTION and self.offset_s >= t_1:
             raise ParameterError(f"parameter 'offset_s' must be < t_1 = {t_1} s, "
                                  f"got {self.offset_s}")
         try:
@@ -84,9 +99,14 @@ class VisionNode(Node):
         except (OSError, ValueError) as exc:
             raise ParameterError(f"parameter 'perturbation_file': {exc}") from exc
         self.model = VisionModel(config, tuple(box), seed, rows, fault)
+        self.shares = None
+        if self.measures is VisionCorrection.PER_BAG:
+            from baggage_cell_sim.flights import default_checkin_config
+
+            self.shares = default_checkin_config().mixed_flight
         self.pending: list[tuple[float, str]] = []
-        # per tag: the correction published for it, re-sent on a repeated triggering event
-        self.answers: dict[str, EndPositionCorrection] = {}
+        # per (tag, stage 0/1): the measurement published, re-sent on a repeated event
+        self.answers: dict[tuple[str, int], EndPositionCorrection] = {}
         self.pub = self.create_publisher(EndPositionCorrection, topics.END_POSITION,
                                          topics.end_position_qos())
         self.diagnostics = DiagnosticsPublisher(self, "aostp_vision", "vision")
@@ -100,18 +120,19 @@ class VisionNode(Node):
         if msg.event == BagEvent.AT_PICKUP and tag not in self.pickup_tags:
             self.pickup_tags.add(tag)                  # a re-sent AT_PICKUP is no new bag
             self.at_pickup += 1
+            self.number_of[tag] = self.at_pickup
             if self.at_pickup in self.faults:
                 self.fault_of[tag] = self.faults[self.at_pickup]
-        before_t0 = self.measures is VisionCorrection.BEFORE_T0
-        triggers = ((before_t0 and msg.event == BagEvent.AT_PICKUP)
-                    or (self.measures is VisionCorrection.MID_MOTION
-                        and msg.event == BagEvent.PICKED))
-        if not triggers:
+        if msg.event == BagEvent.AT_PICKUP and self.measures in MEASURES_BEFORE_T0:
+            stage = 0
+        elif msg.event == BagEvent.PICKED and self.measures in MEASURES_MID_MOTION:
+            stage = 1
+        else:
             return
-        if tag in self.answers:                        # re-sent: the earlier answer again
-            self.pub.publish(self.answers[tag])
-        elif before_t0:
-            self._publish(tag, EndPositionCorrection.BEFORE_START)
+        if (tag, stage) in self.answers:               # re-sent: the earlier answer again
+            self.pub.publish(self.answers[tag, stage])
+        elif stage == 0:
+            self._publish(tag, self._applies(tag, 0))
         elif all(p[1] != tag for p in self.pending):   # one still pending is ignored
             t0 = stamp_to_s(msg.stamp)
             self.pending.append((t0 + self.offset_s, tag))
@@ -125,12 +146,28 @@ class VisionNode(Node):
         now = self.get_clock().now().nanoseconds * 1e-9
         for item in [p for p in self.pending if p[0] <= now + 1e-9]:
             self.pending.remove(item)
-            self._publish(item[1], EndPositionCorrection.MID_MOTION, item[0])
+            self._publish(item[1], self._applies(item[1], 1), item[0])
 
-    def _publish(self, tag: str, applies: int, due_s: float | None = None) -> None:
-        """Publish the tag's correction, stamped ``due_s`` [s] in sim time when it was
-        scheduled (scenario 6: t_0 + offset; the sim clock may be ahead of it), else now."""
-        c = self.model.next()
+    def _applies(self, tag: str, stage: int) -> VisionApplies:
+        """What the tag's measurement at ``stage`` (0: pick-up, 1: t_0 + offset) says: the
+        scenario's correction (6, 7), or per the bag's vision case (8; a tag whose AT_PICKUP
+        this instance did not see counts as the next bag)."""
+        correct = VisionApplies.BEFORE_START if stage == 0 else VisionApplies.MID_MOTION
+        if self.shares is None:
+            return correct
+        number = self.number_of.get(tag, self.at_pickup + 1)
+        case = mixed_bag(self.seed, number, self.shares).vision
+        moved = VisionCase.BEFORE_T0 if stage == 0 else VisionCase.MID_MOTION
+        if case is moved:
+            return correct
+        return (VisionApplies.CONFIRMED_BEFORE_START if stage == 0
+                else VisionApplies.CONFIRMED_MID_MOTION)
+
+    def _publish(self, tag: str, applies: VisionApplies, due_s: float | None = None) -> None:
+        """Publish the tag's measurement, stamped ``due_s`` [s] in sim time when it was
+        scheduled (scenarios 6, 8: t_0 + offset; the sim clock may be ahead of it), else now.
+        A correction draws from the model; a confirmation is the nominal target theta_f."""
+        c = self.model.next() if applies.corrects else self.model.nominal()
         kind = self.fault_of.pop(tag, None)
         if kind == "nan":
             c = self.model.correct(np.full(3, math.nan))
@@ -144,7 +181,7 @@ class VisionNode(Node):
                 target += 0.05
             c = dataclasses.replace(c, joint_target=target, reachable=True, reason="")
         msg = EndPositionCorrection(
-            tag_number=tag, applies=applies, reachable=c.reachable, reason=c.reason,
+            tag_number=tag, applies=int(applies), reachable=c.reachable, reason=c.reason,
             target_point=Point(x=float(c.point[0]), y=float(c.point[1]), z=float(c.point[2])),
             joint_target=[float(v) for v in c.joint_target])
         if due_s is not None and self.get_parameter("use_sim_time").value:
@@ -153,7 +190,7 @@ class VisionNode(Node):
             msg.header.stamp = self.get_clock().now().to_msg()
         msg.header.frame_id = "r3_base"
         self.pub.publish(msg)
-        self.answers[tag] = msg
+        self.answers[tag, applies.stage] = msg
         if not c.reachable:
             self.diagnostics.publish(DiagnosticStatus.WARN,
                                      f"end position of {tag} not reachable: {c.reason}",

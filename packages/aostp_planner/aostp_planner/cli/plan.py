@@ -30,6 +30,11 @@ def register(subparsers: Any) -> None:
     mass.add_argument("--mean", type=_finite, help="mean payload mass [kg] (robust)")
     mass.add_argument("--sigma", type=_finite, help="standard deviation of the mass [kg]")
     mass.add_argument("--distribution", choices=("normal", "uniform"), default=None)
+    mass.add_argument("--mass-uniform", type=_finite, nargs=2, metavar=("LO", "HI"),
+                      help="mass uniform on [LO, HI] kg (robust; mean (LO+HI)/2, sigma "
+                      "(HI-LO)/sqrt(12)); the chance constraints (6.34)-(6.39) protect the "
+                      "central share alpha of [LO, HI] (mean -+ alpha (HI-LO)/2; alpha -> 1: "
+                      "all of it), printed as input.mass_interval")
     mass.add_argument("--alpha", type=_finite, default=None,
                       help="probability of keeping the torque limits (default: alpha of "
                       "cell_constants.yaml)")
@@ -64,6 +69,8 @@ def _mass_model(args: argparse.Namespace, config: Any):
     alpha = args.alpha if args.alpha is not None else chance.alpha_tau
     if args.mass is not None and (args.mean is not None or args.sigma is not None):
         raise InputError("give either --mass or --mean/--sigma, not both")
+    if args.mass_uniform is not None:
+        return _uniform_mass(args, alpha)
     if args.mass is not None:
         if args.mass < 0.0:
             raise InputError(f"--mass must be >= 0 kg, got {args.mass}")
@@ -78,6 +85,32 @@ def _mass_model(args: argparse.Namespace, config: Any):
     if not (0.0 < alpha < 1.0):
         raise InputError(f"--alpha must lie in (0, 1), got {alpha}")
     return MassModel(mean, sigma, distribution, alpha)
+
+
+def _uniform_mass(args: argparse.Namespace, alpha: float):
+    """--mass-uniform LO HI [kg]: the uniform MassModel; InputError (exit 2, one line) for
+    another mass option beside it, LO > HI, LO < 0, HI above the cell's payload limit
+    (cell_constants.yaml max_mass_kg) or alpha outside (0, 1). NaN/inf: refused by the
+    parser. LO = HI: the deterministic mass."""
+    from aostp_common.config_schema import cell_constants
+    from aostp_planner.mass_model import uniform_mass
+
+    if args.mass is not None or args.mean is not None or args.sigma is not None:
+        raise InputError("give either --mass-uniform or --mass / --mean/--sigma, not both")
+    if args.distribution not in (None, "uniform"):
+        raise InputError(f"--mass-uniform is a uniform distribution, got --distribution "
+                         f"{args.distribution}")
+    lo, hi = args.mass_uniform
+    limit = cell_constants().max_mass_kg
+    if lo < 0.0:
+        raise InputError(f"--mass-uniform LO must be >= 0 kg, got {lo}")
+    if lo > hi:
+        raise InputError(f"--mass-uniform needs LO <= HI, got [{lo}, {hi}] kg")
+    if hi > limit:
+        raise InputError(f"--mass-uniform HI must be <= the cell limit {limit:g} kg, got {hi}")
+    if not (0.0 < alpha < 1.0):
+        raise InputError(f"--alpha must lie in (0, 1), got {alpha}")
+    return uniform_mass(lo, hi, alpha)
 
 
 def _config(args: argparse.Namespace):
@@ -134,7 +167,9 @@ def run(args: argparse.Namespace) -> int:
     else:
         nominal = config.problem.nominal
         t_1 = args.t1 if args.t1 is not None else nominal.t_1
-        prior = MassModel(nominal.prior_mean, nominal.prior_sigma, mass.distribution, mass.alpha)
+        # theta_0R: the category prior in the configured (or --distribution) distribution
+        prior = MassModel(nominal.prior_mean, nominal.prior_sigma,
+                          args.distribution or config.problem.distribution, mass.alpha)
         robust = solver.solve(solver.stage0_input(prior, theta_0=args.start), multistart=True)
         if not (0.0 < t_1 < robust.t_f):
             raise InputError(f"--t1 must lie in (0, {robust.t_f:.3f}) s, got {t_1}")
@@ -149,6 +184,10 @@ def run(args: argparse.Namespace) -> int:
         "t_start": inp.start.t, "s_start": inp.start.s, "beta_start": inp.start.beta,
         "theta_f": list(inp.theta_f),
     }
+    if mass.distribution == "uniform":
+        from aostp_planner.mass_model import uniform_bounds
+
+        out["input"]["uniform_bounds"] = list(uniform_bounds(mass))
     if args.sample:
         samples = solution.trajectory.sample(args.sample, mass.mean)
         out["samples"] = [

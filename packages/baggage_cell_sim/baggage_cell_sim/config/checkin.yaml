@@ -23,7 +23,9 @@ categories:
 # which the estimator keeps running flight statistics - the planner plans on those, not on
 # the bag's own weight (that would be scenario 2); 3: only the flight's long-run statistics;
 # 5: no BSM weight, the robot estimates the mass itself; 6/7: end-position emergencies on
-# category statistics.
+# category statistics; 8: the mixed flight - per bag, the mixed_flight shares below decide
+# whether its BSM carries the weight and when it is published (this row only says that BSMs
+# of the flight may carry one).
 weight_in_bsm:
   1: true
   2: true
@@ -32,6 +34,7 @@ weight_in_bsm:
   5: false
   6: false
   7: false
+  8: true
 
 # Licence plates: leading digit 0 (interline/online) + this 3-digit IATA numeric airline code
 # + 6-digit serial. 220 = Lufthansa.
@@ -51,3 +54,19 @@ flight_categories:
   DE: 1                       # Condor, charter
   LH1100: 2                   # FRA-ZRH shuttle (example)
   LX1071: 2                   # ZRH-FRA shuttle (example)
+
+# Scenario 8, the mixed flight (baggage_cell_sim/mixed_flight.py): per bag, drawn from (seed,
+# bag number), when its weight is known and whether the vision system finds the free place
+# moved. Each group: shares in [0, 1] summing to 1.
+# ASSUMPTION: plausible shares of this project, not the dissertation's: most bags' weights do
+# not reach the cell in time (or are not forwarded), a third arrive shortly before the
+# pick-up, few are known early; the free place moves for two bags in five.
+mixed_flight:
+  weight:
+    early: 0.15               # BSM with weight at the start of the run (scenario 1)
+    late: 0.35                # BSM with weight when the bag reaches the pick-up (scenario 2)
+    never: 0.5                # BSM without weight at the start (scenarios 4/5)
+  vision:
+    none: 0.6                 # the nominal end position (measured, confirmed twice)
+    before_t0: 0.2            # corrected at the pick-up (scenario 7)
+    mid_motion: 0.2           # corrected at t_0 + offset (scenario 6)
