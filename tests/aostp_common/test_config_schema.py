@@ -270,7 +270,8 @@ def test_an_unknown_key_in_any_project_file_names_that_file(tmp_path: Path, rel:
 
 # -- the shared constants: defined once, read everywhere ------------------------------------------
 SHARED_VALUES = {"t_1_s": 0.2, "prior_mean_kg": 7.5, "prior_sigma_kg": 2.5,
-                 "pickup_dwell_s": 1.25, "u_max_v": 7.5, "max_mass_kg": 15.0, "alpha": 0.9973}
+                 "pickup_dwell_s": 1.25, "u_max_v": 7.5, "max_mass_kg": 15.0,
+                 "flight_weight_max_kg": 50.0, "alpha": 0.9973}
 
 
 def test_the_shared_constants_are_the_dissertations() -> None:
@@ -305,7 +306,8 @@ def test_every_loader_takes_the_shared_constants_from_one_place() -> None:
     from baggage_cell_sim.flights import load_checkin_config
 
     other = CellConstants(t_1_s=0.3, prior_mean_kg=8.0, prior_sigma_kg=2.0,
-                          pickup_dwell_s=1.5, u_max_v=7.0, max_mass_kg=16.0, alpha=0.99)
+                          pickup_dwell_s=1.5, u_max_v=7.0, max_mass_kg=16.0,
+                          flight_weight_max_kg=40.0, alpha=0.99)
     planner = load_config(constants=other)
     nominal = planner.problem.nominal
     assert (nominal.t_1, nominal.prior_mean, nominal.prior_sigma) == (0.3, 8.0, 2.0)
@@ -313,6 +315,7 @@ def test_every_loader_takes_the_shared_constants_from_one_place() -> None:
     est = load_estimator_config(constants=other)
     assert (est.mass_estimator.t_1, est.mass_estimator.prior_mean,
             est.mass_estimator.prior_sigma) == (0.3, 8.0, 2.0)
+    assert est.flight_statistics.max_weight == 40.0
     assert (est.flight_statistics.prior_mean, est.flight_statistics.prior_sigma) == (8.0, 2.0)
     cell = load_cell_config(constants=other)
     assert (cell.cycle.t_1_s, cell.cycle.pickup_dwell_s, cell.controller.u_max) == \

@@ -216,3 +216,38 @@ def test_solve_only_stage1_from_a_measured_state(solver) -> None:
     assert out.verified and out.method == "SOLVE", out.reason
     gap, gap_v = continuity_gap(out.solution.trajectory, start)
     assert gap < 1e-9 and gap_v < 1e-6
+
+
+def test_no_answer_at_the_measured_start_newton_from_the_reference_start(db5_service,
+                                                                         monkeypatch) -> None:
+    """The database's point does not verify at the measured start (forced here; it happens for
+    heavy bags whose stage 1 touches a torque limit at s_1): the answer from theta_0R(t_1),
+    moved to the measured start by one Newton step, verified and starting there; if Newton
+    fails too, the theta_0R(t_1) answer with the reason saying so."""
+    from aostp_planner.scenario_policies import LookupAnswer
+
+    svc = db5_service
+    real = svc.lookup
+
+    def lookup(query, previous=None, start=None):
+        if start is None and svc._stage1_start is not None:
+            return LookupAnswer("ORDER1", None, False, "forced: not verified")
+        return real(query, previous, start)
+
+    monkeypatch.setattr(svc, "lookup", lookup)
+    svc.forget(TAG)
+    svc._finished.pop(TAG, None)
+    svc.plan_stage0(TAG)
+    start = stage1_start(svc.theta_0r.trajectory, svc.t_1, _measured(
+        svc, (-0.8e-3, 0.4e-3, -1.1e-3), (3.2e-3, 2.5e-3, -0.6e-3)))
+    out = svc.plan_stage1(TAG, _estimate(10.88), start=start)
+    assert out.verified and out.method == "SOLVE" and "Newton" in out.reason, out.reason
+    assert out.lookup and out.cause == Cause.NONE
+    assert continuity_gap(out.solution.trajectory, start)[0] < 1e-9
+    assert svc.bags[TAG].stage1_start == start
+    monkeypatch.setattr(svc.solver, "_newton_from", lambda inp, warm: None)
+    out = svc.plan_stage1(TAG, _estimate(10.88), start=start)
+    assert out.verified and out.method == "ORDER1" and svc.bags[TAG].stage1_start is None
+    assert "measured start gave no verified answer" in out.reason
+    assert continuity_gap(out.solution.trajectory, reference_start(
+        svc.theta_0r.trajectory, svc.t_1))[0] < 1e-9

@@ -95,6 +95,7 @@ def test_flight_statistics_from_enough_weighed_bags_are_the_database_4_lookup(so
                          solver=solver)
     svc.weights_received = svc.limits.min_flight_bags
     assert svc.on_flight_stats(7.0, 2.2, svc.limits.min_flight_bags - 1) == ""
+    assert svc.on_flight_stats(math.nan, 2.2, svc.limits.min_flight_bags - 1) != ""
     svc.record_bsm(_bsm("0220800004", None), 0.0)
     assert svc.owes_flight_statistics("0220800004")   # lockstep: one weighed bag not counted
     assert svc.on_flight_stats(7.0, 2.2, svc.limits.min_flight_bags) == ""

@@ -1,8 +1,9 @@
-"""The planner node's stage 1 from the measured arm state (scenario 5, database 5, lockstep on
-a sim clock standing still): the estimate alone does not trigger stage 1 while a joint-state
-publisher exists; the node waits for the sample stamped t_0 + t_1 - lead, then plans from it
-(the reference starts where the arm is predicted at t_1, 0.05 rad off theta_0R on joint 2) with
-the sample's stamp as the decision's input (budget = lead)."""
+"""The planner node's stage 1 from the measured arm state (scenario 5, database 5, on a sim
+clock standing still, as in lockstep; the wait is the same without lockstep): the estimate
+alone does not trigger stage 1 while a joint-state publisher exists; the node waits for the
+sample stamped t_0 + t_1 - lead, then plans from it (the reference starts where the arm is
+predicted at t_1, 0.05 rad off theta_0R on joint 2) with the sample's stamp as the decision's
+input (budget = lead)."""
 
 from __future__ import annotations
 
@@ -33,7 +34,6 @@ def db5_planner(ros_context, ros_executor, solver):
     service = PlannerService(solver.config, 5, {5: db}, solver=solver)
     node = PlannerNode(context=ros_context, service=service, parameter_overrides=[
         Parameter("scenario", value=5), Parameter("pickup_dwell_s", value=DWELL),
-        Parameter("lockstep", value=True), Parameter("lockstep_input_timeout_s", value=30.0),
         Parameter("use_sim_time", value=True), Parameter("stage1_start", value="measured")])
     ros_executor.add_node(node)
     try:

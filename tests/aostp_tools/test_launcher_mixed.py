@@ -117,3 +117,33 @@ def test_summary_table_per_information_case() -> None:
     five = dict(s, scenario=5)
     assert "per information case:" not in summary_lines(five)
     assert information_cases([]) == []
+
+
+def _params(args: list[str]) -> dict[str, str]:
+    it = iter(args[1:])
+    return dict(value.split(":=", 1) for flag, value in zip(it, it, strict=True))
+
+
+def test_mixed_shares_option() -> None:
+    from aostp_tools.errors import LaunchError
+
+    only_late = "0,1,0/1,0,0"
+    assert awaited_bsms(8, 12, 1, only_late) == 0
+    assert awaited_bsms(8, 12, 1, "1,0,0/1,0,0") == 12
+    launcher = CellLauncher(Options(scenario=8, bags=2, sim_time=True, quiet=True,
+                                    mixed_shares=only_late))
+    try:
+        assert _params(launcher._ros_args("checkin"))["mixed_shares"] == only_late
+        assert _params(launcher._ros_args("vision"))["mixed_shares"] == only_late
+        assert "mixed_shares" not in _params(launcher._ros_args("planner"))
+    finally:
+        shutil.rmtree(launcher.log_dir, ignore_errors=True)
+    with pytest.raises(LaunchError, match="no mixed flight"):
+        CellLauncher(Options(scenario=5, bags=2, mixed_shares=only_late))
+    with pytest.raises(LaunchError, match="--mixed-shares.*sum to 1"):
+        CellLauncher(Options(scenario=8, bags=2, mixed_shares="1,1,0/1,0,0"))
+    parser = argparse.ArgumentParser()
+    cli_cell.register(parser.add_subparsers())
+    args = parser.parse_args(["cell", "--scenario", "mixed", "--bags", "2",
+                              "--mixed-shares", only_late])
+    assert args.mixed_shares == only_late

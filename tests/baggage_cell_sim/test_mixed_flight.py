@@ -96,3 +96,19 @@ def test_config_errors_name_the_parameter(tmp_path: Path, old: str, new: str,
     with pytest.raises(ConfigError, match=f"'checkin.{parameter}") as info:
         load_checkin_config(path)
     assert words in str(info.value)
+
+
+def test_parse_shares_round_trip_and_errors() -> None:
+    from baggage_cell_sim.mixed_flight import format_shares, parse_shares
+
+    assert parse_shares("0.15,0.35,0.5/0.6,0.2,0.2") == SHARES
+    assert parse_shares(format_shares(SHARES)) == SHARES
+    assert parse_shares(" 0, 1, 0 / 1, 0, 0 ").weight.late == 1.0
+    with pytest.raises(ConfigError, match="'mixed_shares.weight'.*sum to 1"):
+        parse_shares("0.2,0.35,0.5/0.6,0.2,0.2")
+    with pytest.raises(ConfigError, match="'mixed_shares.vision.none'"):
+        parse_shares("1,0,0/1.5,-0.5,0")
+    for bad, words in (("1,0,0", "EARLY,LATE,NEVER"), ("1,0/1,0,0", "3 weight shares"),
+                       ("1,0,0/a,b,c", "vision shares must be numbers")):
+        with pytest.raises(ValueError, match=words):
+            parse_shares(bad)

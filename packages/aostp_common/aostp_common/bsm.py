@@ -559,6 +559,22 @@ def parse_bsm_stream(text: str, *, categories: CategoryTable | None = None,
 # encoding
 
 
+def counts_in_flight_statistics(valid: bool, weight_known: bool, weight_kg: Any,
+                                max_weight_kg: float) -> bool:
+    """Whether a BSM's weight enters a flight's running statistics (the first BSM of its tag
+    only; the caller keeps the tags): a valid message with a weight that is a finite number
+    in (0, ``max_weight_kg``] [kg] (cell_constants.yaml ``flight_weight_max_kg``). The
+    estimator's statistics and the planner's count of the weights they owe it use this one
+    rule, so a lockstep wait for the statistics of every counted weight ends."""
+    if not (valid and weight_known) or isinstance(weight_kg, bool):
+        return False
+    try:
+        w = float(weight_kg)
+    except (TypeError, ValueError):
+        return False
+    return math.isfinite(w) and 0.0 < w <= max_weight_kg
+
+
 def format_weight(weight: float) -> str:
     """``weight`` rounded to 0.1 as BSM text: ``23`` or ``23.4``."""
     if not math.isfinite(weight) or weight <= 0.0:

@@ -151,6 +151,8 @@ class CellConstants:
     pickup_dwell_s: float = setting("s", NONNEGATIVE, doc="pick-up dwell (strapping)")
     u_max_v: float = setting("V", POSITIVE, doc="motor voltage limit |u| <= u_max")
     max_mass_kg: float = setting("kg", POSITIVE, doc="the cell's payload limit")
+    flight_weight_max_kg: float = setting("kg", POSITIVE, doc="the largest BSM weight the "
+                                          "flight statistics count")
     alpha: float = setting("1", PROBABILITY, doc="chance-constraint probability: every torque "
                            "within its limit")
 

@@ -67,6 +67,8 @@ from collections.abc import Mapping
 from dataclasses import replace
 from typing import Any
 
+from aostp_common.bsm import counts_in_flight_statistics
+from aostp_common.config_schema import cell_constants
 from aostp_common.scenarios import SCENARIO_TEXT, SCENARIOS, MassKnowledge
 from aostp_common.verdicts import Cause, MassInformation, VisionApplies
 from aostp_planner.config import AostpConfig, default_config
@@ -160,8 +162,10 @@ class PlannerService:
         if scenario not in tuple(SCENARIOS):
             raise InputError(f"scenario must be one of {SCENARIO_TEXT}, got {scenario!r}")
         self._bsms_processed = 0
-        # usable BSM weights received (the flight statistics' sample_count is owed them)
+        # BSM weights received that the flight statistics count (their sample_count is owed
+        # them: aostp_common.bsm.counts_in_flight_statistics)
         self.weights_received = 0
+        self.flight_statistics_count = 0     # sample_count of the newest flight statistics
         self.config = config or default_config()
         self.scenario = scenario
         self.spec = SCENARIOS[scenario]
@@ -297,7 +301,7 @@ class PlannerService:
         with self._lock:
             bag = self.bags.get(tag)
             return (self.spec.per_bag and bag is not None and bag.weight_kg is None
-                    and self.flight.n < self.weights_received)
+                    and self.flight_statistics_count < self.weights_received)
 
     def record_estimate(self, tag: str, estimate: MassEstimateInput) -> None:
         """Keep a bag's stage-1 mass estimate until its other stage-1 inputs came."""
@@ -428,6 +432,8 @@ class PlannerService:
                                    f"{self.limits.max_mass_kg:g} kg: manual handling")
             else:
                 bag.weight_kg, bag.weight_cause, bag.weight_note = float(weight), Cause.NONE, ""
+            if counts_in_flight_statistics(bsm.valid, bsm.weight_known, weight,
+                                           cell_constants().flight_weight_max_kg):
                 self.weights_received += 1
             # the mixed flight solves a weighed bag at its BSM unless the bag is already at
             # the pick-up (then the BSM came late: the policy looks it up, scenario 2)
@@ -449,6 +455,8 @@ class PlannerService:
         note, never planned as if it were the problem's.
         """
         lim = self.limits
+        if isinstance(n, int) and not isinstance(n, bool):  # what they count, used or not
+            self.flight_statistics_count = max(self.flight_statistics_count, n)
         if distribution != self.config.problem.distribution:
             return (f"flight statistics ignored: a {distribution} flight distribution, the "
                     f"flight policies plan {self.config.problem.distribution} ones")

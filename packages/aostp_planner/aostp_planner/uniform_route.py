@@ -104,7 +104,8 @@ def route_lookup(service: Any, mass: MassModel) -> LookupAnswer:
     normal in the first held database that describes it (database 4), re-verified for the
     uniform (:func:`as_uniform`). ``error`` says why there is no usable answer."""
     normal = equal_interval_normal(mass)
-    why = "no database holds normal distributions"
+    why = (f"no database held describes its equal-interval normal {normal.mean:.3f}/"
+           f"{normal.sigma:.3f} kg")
     for db_id, db in sorted(service.databases.items()):
         query = database_query(db, f"database {db_id}", normal, None, None,
                                service.theta_f_nominal, "normal")

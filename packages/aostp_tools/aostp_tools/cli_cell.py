@@ -83,6 +83,10 @@ def register(subparsers: Any) -> None:
                    help="where the planner starts stage 1 at t_1: the measured arm state "
                    "(/r3/joint_states, (8.64)-(8.66)) or theta_0R(t_1) (default: the planner's "
                    "config/measured_state.yaml)")
+    p.add_argument("--mixed-shares", default="", metavar="W/V",
+                   help="scenario 8 (mixed): shares of the bags per weight case "
+                   "EARLY,LATE,NEVER and per vision case NONE,BEFORE_T0,MID_MOTION, e.g. "
+                   "0.15,0.35,0.5/0.6,0.2,0.2 (default: checkin.yaml's mixed_flight)")
     p.add_argument("--respawn", action="store_true",
                    help="restart a planner, estimator, vision or recorder process that died "
                    "(the run still fails if one died unexpectedly)")
@@ -128,6 +132,7 @@ def run(args: argparse.Namespace) -> int:
                       json_out=args.json_out, timeout_s=args.timeout,
                       require_databases=not args.allow_missing_databases,
                       faults=args.faults, respawn=args.respawn,
+                      mixed_shares=args.mixed_shares,
                       bsm_weight_uniform=args.bsm_weight_uniform,
                       bsm_weight_resolution_kg=args.bsm_weight_resolution,
                       bsm_weight_tolerance_kg=args.bsm_weight_tolerance)

@@ -2,12 +2,16 @@
 
 Start order: recorder (``--record``), planner (waits until it publishes /planner/status or
 announces READY on /cell/node_ready, i.e. theta_0R is ready and its subscriptions exist),
-estimator, vision (scenarios 6 and 7), check-in, controller last (it owns /clock in sim-time
-mode and starts the bags). Each node runs from its console script in the venv's bin folder,
-found through the ``console_scripts`` entry point that names its module. Children run in their
-own session (a Ctrl-C on the terminal reaches only the launcher, which then stops them in
-reverse order: SIGINT, then SIGTERM, then SIGKILL after timeouts) and get SIGTERM from the
-kernel if the launcher itself dies (PR_SET_PDEATHSIG), so no orphans are left.
+estimator, vision (scenarios 6, 7 and 8), check-in, controller last (it owns /clock in sim-time
+mode and starts the bags). In scenarios with ``wait_for_all_bsms`` the launcher waits after
+starting check-in until the planner has read (``PlannerStatus.bsms_planned``) every BSM
+published at the start: the flight's size, in the mixed flight (8) its EARLY and NEVER bags
+(:func:`awaited_bsms`; a LATE bag's BSM comes at its pick-up, so there the controller also
+waits for the check-in node to hear the bag events). Each node runs from its console script in
+the venv's bin folder, found through the ``console_scripts`` entry point that names its module.
+Children run in their own session (a Ctrl-C on the terminal reaches only the launcher, which
+then stops them in reverse order: SIGINT, then SIGTERM, then SIGKILL after timeouts) and get
+SIGTERM from the kernel if the launcher itself dies (PR_SET_PDEATHSIG), so no orphans are left.
 
 DDS scope: ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST and the caller's ROS_DOMAIN_ID, or a random
 one (1..200) when none is set.
@@ -56,7 +60,10 @@ one expected), the RSS of every node process (psutil; first sample after the fir
 bag, last, max) and the planner's wall latency per method
 (``planner_wall_latency_by_method_ms``; ``planner_latency_by_method_ms`` is the same figure
 under its old name). Throughput (``bags_per_hour``) counts the bags the robot moved, over the
-cell time span from the first AT_PICKUP to the last finished bag.
+cell time span from the first AT_PICKUP to the last finished bag. ``information_cases``
+groups the bags by the typed CycleReport fields stage-0 mass information x the final target
+information (bags, methods, mean motion time and effort, stage-0 latency p50/max, stage-1
+outcomes); the printed summary shows that table in a per-bag scenario (8).
 """
 
 from __future__ import annotations
@@ -143,6 +150,9 @@ class Options:
     # the planner's stage1_start ("measured" / "reference"); None: config/measured_state.yaml
     stage1_start: str | None = None
     enforce_wall_deadlines: bool = False
+    # scenario 8: the mixed flight's shares 'EARLY,LATE,NEVER/NONE,BEFORE_T0,MID_MOTION'
+    # (check-in and vision parameter mixed_shares; "": checkin.yaml's mixed_flight)
+    mixed_shares: str = ""
     # the planner reads a BSM weight as uniform within the scale's resolution (planner
     # parameters bsm_weight_*; None: the planner's config/planner.yaml)
     bsm_weight_uniform: bool = False
@@ -178,18 +188,20 @@ CHECKIN_DEFAULT_SEED = 0
 """The check-in node's ``seed`` when the run names none (its parameter default)."""
 
 
-def awaited_bsms(scenario: int, bags: int, seed: int | None) -> int:
+def awaited_bsms(scenario: int, bags: int, seed: int | None, mixed_shares: str = "") -> int:
     """How many BSMs the planner must have read before the first bag (scenarios with
     ``wait_for_all_bsms``): those check-in publishes at the start - every bag's, except in a
     per-bag scenario (8, the mixed flight) where a LATE bag's BSM comes at its pick-up
-    (:func:`baggage_cell_sim.mixed_flight.bsms_at_start`, the check-in node's draw)."""
+    (:func:`baggage_cell_sim.mixed_flight.bsms_at_start`, the check-in node's draw, with
+    ``mixed_shares`` or, if empty, checkin.yaml's shares)."""
     if not SCENARIOS[scenario].per_bag:
         return bags
     from baggage_cell_sim.flights import default_checkin_config
-    from baggage_cell_sim.mixed_flight import bsms_at_start
+    from baggage_cell_sim.mixed_flight import bsms_at_start, parse_shares
 
-    return bsms_at_start(CHECKIN_DEFAULT_SEED if seed is None else seed, bags,
-                         default_checkin_config().mixed_flight)
+    shares = parse_shares(mixed_shares) if mixed_shares else \
+        default_checkin_config().mixed_flight
+    return bsms_at_start(CHECKIN_DEFAULT_SEED if seed is None else seed, bags, shares)
 
 
 def controller_waits_for(scenario: int, roles: list[str]) -> list[str]:
@@ -245,6 +257,16 @@ class CellLauncher:
             raise LaunchError(f"--seed must lie in [0, 2^31), got {options.seed}")
         if options.bags < 1:
             raise LaunchError(f"--bags must be >= 1, got {options.bags}")
+        if options.mixed_shares:
+            from baggage_cell_sim.mixed_flight import parse_shares
+
+            if not SCENARIOS[options.scenario].per_bag:
+                raise LaunchError(f"--mixed-shares: scenario {options.scenario} is no mixed "
+                                  "flight (8)")
+            try:
+                parse_shares(options.mixed_shares)
+            except ValueError as exc:
+                raise LaunchError(f"--mixed-shares: {exc}") from exc
         self.o = options
         self.roles: list[str] = []
         domain = os.environ.get("ROS_DOMAIN_ID", "").strip()
@@ -302,6 +324,8 @@ class CellLauncher:
             params["stage1_start"] = o.stage1_start
         if role == "controller" and o.cell_config is not None:
             params["cell_config"] = str(Path(o.cell_config).resolve())
+        if o.mixed_shares and role in ("checkin", "vision"):
+            params["mixed_shares"] = o.mixed_shares
         if o.seed is not None and role in ("checkin", "controller", "vision", "estimator"):
             params["seed"] = int(o.seed)
         if self.node_faults.get(role):
@@ -537,7 +561,7 @@ class CellLauncher:
                     # reaches the pickup, so what it knows at a pick-up does not depend on
                     # how fast the nodes started (docs/lockstep.md); a solve takes a few
                     # seconds on a busy machine
-                    awaited = awaited_bsms(o.scenario, o.bags, o.seed)
+                    awaited = awaited_bsms(o.scenario, o.bags, o.seed, o.mixed_shares)
                     if not self._spin(executor, 60.0 + 30.0 * o.bags,
                                       lambda n=awaited: self.monitor.bsms_planned >= n):
                         print(f"cell: warning: the planner planned {self.monitor.bsms_planned} "

@@ -10,12 +10,12 @@ bag (and a truth) only if a 10-digit tag can be read from its .N/ element. Paced
 ``interval_s`` on the node clock (sim time if use_sim_time), 0 = all at once.
 
 Scenario 8, the mixed flight (:mod:`baggage_cell_sim.mixed_flight`, shares in checkin.yaml's
-``mixed_flight:``): per generated bag, drawn from (seed, bag number), its BSM carries the
-weight or not and is published at the start (weight EARLY, NEVER) or held back (LATE) until
-the bag's AT_PICKUP arrives on /cell/bag_event (stamped with the event's stamp in sim time,
-else now); a re-sent AT_PICKUP re-publishes that same message, never a new one. Every BagTruth is published at the start, so the
-controller's bag queue is the whole flight. A BSM file is published as it is (the file
-decides the weights, all at the start).
+``mixed_flight:`` or the ``mixed_shares`` parameter): per generated bag, drawn from (seed, bag
+number), its BSM carries the weight or not and is published at the start (weight EARLY, NEVER)
+or held back (LATE) until the bag's AT_PICKUP arrives on /cell/bag_event (stamped with the
+event's stamp in sim time, else now); a re-sent AT_PICKUP re-publishes that same message, never
+a new one. Every BagTruth is published at the start, so the controller's bag queue is the whole
+flight. A BSM file is published as it is (the file decides the weights, all at the start).
 
 Readiness (/cell/node_ready, :class:`aostp_common.readiness.ReadinessAnnouncer`): READY once
 every BSM of the flight has been published (with ``interval_s`` = 0 that is before the first
@@ -56,7 +56,7 @@ from baggage_cell_sim.flights import (
     reported_weight_kg,
     truncated_normal,
 )
-from baggage_cell_sim.mixed_flight import mixed_bag
+from baggage_cell_sim.mixed_flight import mixed_bag, parse_shares
 
 _TAG_RE = re.compile(r"\.N/([0-9]{10})")
 
@@ -84,6 +84,12 @@ class CheckinNode(Node):
         interval = declare(self, "interval_s", 0.0, "time between BSMs, s (0 = all at once)",
                            float_range=(0.0, 3600.0))
         bsm_file = declare(self, "bsm_file", "", "publish the BSMs of this file instead")
+        shares_text = declare(self, "mixed_shares", "", "scenario 8: shares 'EARLY,LATE,NEVER/"
+                              "NONE,BEFORE_T0,MID_MOTION' ('' = checkin.yaml's mixed_flight)")
+        try:
+            shares = parse_shares(shares_text) if shares_text else cfg.mixed_flight
+        except ValueError as exc:
+            raise ParameterError(f"parameter 'mixed_shares': {exc}") from exc
         faults = declare_faults(self, FAULT_KINDS)
         if faults and bsm_file:
             raise ParameterError("parameter 'faults' applies to generated flights, not to "
@@ -115,7 +121,7 @@ class CheckinNode(Node):
             for number, b in enumerate(bags, start=1):
                 late = False
                 if per_bag:     # the mixed flight: weight and publication time per bag
-                    case = mixed_bag(seed, number, cfg.mixed_flight)
+                    case = mixed_bag(seed, number, shares)
                     b = dataclasses.replace(b, weight_known_in_bsm=case.bsm_has_weight)
                     bags[number - 1] = b
                     late = not case.bsm_at_start

@@ -154,3 +154,34 @@ def mixed_flight(seed: int, n_bags: int, shares: MixedFlightShares) -> list[Mixe
 def bsms_at_start(seed: int, n_bags: int, shares: MixedFlightShares) -> int:
     """How many BSMs check-in publishes at the start of a mixed flight (EARLY + NEVER)."""
     return sum(b.bsm_at_start for b in mixed_flight(seed, n_bags, shares))
+
+
+def parse_shares(text: str) -> MixedFlightShares:
+    """Shares from ``"EARLY,LATE,NEVER/NONE,BEFORE_T0,MID_MOTION"`` (e.g. the defaults
+    ``"0.15,0.35,0.5/0.6,0.2,0.2"``; the ``--mixed-shares`` option, the nodes' ``mixed_shares``
+    parameter). ValueError (a ConfigError for a bad value, naming ``mixed_shares.<key>``)."""
+    from aostp_common.config_schema import check_instance
+
+    groups = text.strip().split("/")
+    if len(groups) != 2:
+        raise ValueError(f"mixed shares must be 'EARLY,LATE,NEVER/NONE,BEFORE_T0,MID_MOTION', "
+                         f"got {text!r}")
+    values = []
+    for group, name in zip(groups, ("weight", "vision"), strict=True):
+        parts = [p.strip() for p in group.split(",")]
+        if len(parts) != 3:
+            raise ValueError(f"mixed shares: 3 {name} shares expected, got {group!r}")
+        try:
+            values.append([float(p) for p in parts])
+        except ValueError:
+            raise ValueError(f"mixed shares: {name} shares must be numbers, got {group!r}") \
+                from None
+    shares = MixedFlightShares(WeightShares(*values[0]), VisionShares(*values[1]))
+    check_instance(shares, root="mixed_shares")
+    return shares
+
+
+def format_shares(shares: MixedFlightShares) -> str:
+    """The text :func:`parse_shares` reads back (``repr`` of the floats: exact)."""
+    return "/".join(",".join(repr(v) for v in group.as_dict().values())
+                    for group in (shares.weight, shares.vision))

@@ -4,7 +4,8 @@ Scenario 7: at AT_PICKUP (before the motion, applies BEFORE_START); scenario 6: 
 t_0 + ``offset_s`` (t_0 = the PICKED event's stamp, offset < t_1; applies MID_MOTION);
 scenario 8 (the mixed flight): every bag is measured twice, at AT_PICKUP and at t_0 +
 ``offset_s``; its vision case (:func:`baggage_cell_sim.mixed_flight.mixed_bag` of the seed and
-the bag number, shares in checkin.yaml's ``mixed_flight:``, the same draw as check-in's) says
+the bag number, shares in checkin.yaml's ``mixed_flight:`` or the ``mixed_shares``
+parameter, the same draw as check-in's) says
 which measurement finds the free place moved: BEFORE_T0 -> BEFORE_START with the correction,
 then CONFIRMED_MID_MOTION; MID_MOTION -> CONFIRMED_BEFORE_START, then MID_MOTION with the
 correction; NONE -> both confirmed. A confirmation carries the nominal target theta_f (joint
@@ -49,7 +50,7 @@ from aostp_common.scenarios import SCENARIO_RANGE, SCENARIO_TEXT, SCENARIOS, Vis
 from aostp_common.stamps import s_to_stamp, stamp_to_s
 from aostp_common.verdicts import VisionApplies
 from aostp_msgs.msg import BagEvent, EndPositionCorrection
-from baggage_cell_sim.mixed_flight import VisionCase, mixed_bag
+from baggage_cell_sim.mixed_flight import VisionCase, mixed_bag, parse_shares
 from baggage_cell_sim.vision import FAULTS, VisionModel, load_perturbations
 
 FAULT_KINDS = ("nan", "unreachable", "outside_limits", "outside_range")
@@ -99,11 +100,17 @@ class VisionNode(Node):
         except (OSError, ValueError) as exc:
             raise ParameterError(f"parameter 'perturbation_file': {exc}") from exc
         self.model = VisionModel(config, tuple(box), seed, rows, fault)
+        shares_text = declare(self, "mixed_shares", "", "scenario 8: shares 'EARLY,LATE,NEVER/"
+                              "NONE,BEFORE_T0,MID_MOTION' ('' = checkin.yaml's mixed_flight)")
         self.shares = None
         if self.measures is VisionCorrection.PER_BAG:
             from baggage_cell_sim.flights import default_checkin_config
 
-            self.shares = default_checkin_config().mixed_flight
+            try:
+                self.shares = (parse_shares(shares_text) if shares_text
+                               else default_checkin_config().mixed_flight)
+            except ValueError as exc:
+                raise ParameterError(f"parameter 'mixed_shares': {exc}") from exc
         self.pending: list[tuple[float, str]] = []
         # per (tag, stage 0/1): the measurement published, re-sent on a repeated event
         self.answers: dict[tuple[str, int], EndPositionCorrection] = {}

@@ -13,5 +13,8 @@ prior_sigma_kg: 2.5   # kg  scale, spec section 1.2): theta_0R, the estimator's 
 pickup_dwell_s: 1.25  # s, strapping at the pick-up point (section 2.4.6): the stage-0 budget
 u_max_v: 7.5          # V, motor voltage limit |u| <= u_max (5.6): planner model and controller
 max_mass_kg: 15.0     # kg, the cell's payload limit (1:2 scale); no generated bag is heavier
+flight_weight_max_kg: 50.0  # kg, the largest BSM weight the flight statistics count (larger
+                      # ones are absurd: IATA heavy-bag limit 32 kg); the estimator's running
+                      # statistics and the planner's count of the weights they owe it
 alpha: 0.9973         # probability that every torque stays within its limit, chance
                       # constraints (6.36)-(6.41): 3 sigma for a normal mass distribution

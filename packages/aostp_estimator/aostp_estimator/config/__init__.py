@@ -88,7 +88,7 @@ class FlightStatisticsConfig:
     prior_sigma: float = setting("kg", shared="prior_sigma_kg")
     min_samples: int = setting("", at_least(2))
     change_threshold: float = setting("kg", NONNEGATIVE)
-    max_weight: float = setting("kg", POSITIVE)
+    max_weight: float = setting("kg", shared="flight_weight_max_kg")
 
     def check_config(self) -> None:
         if self.prior_mean > self.max_weight:

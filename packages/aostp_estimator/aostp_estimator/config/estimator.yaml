@@ -54,8 +54,8 @@ mass_estimator:             # the estimate is delivered at t_0 + t_1 (cell_const
 flight_statistics:          # the category prior (cell_constants.yaml) holds until ...
   min_samples: 5            # ... this many weights are in; then the running statistics do
   change_threshold: 0.1     # kg; publish when mean or std moved more than this
-  max_weight: 50.0          # kg; larger weights are absurd for the cell (bag limit 15 kg at 1:2,
-                            # 32 kg IATA heavy-bag limit) and are ignored
+  # the largest weight counted: cell_constants.yaml flight_weight_max_kg (shared with the
+  # planner, which counts the weights the statistics owe it)
 
 node:                       # defaults of the ROS parameters of aostp_estimator.estimator_node
   delta_s: 0.05             # s; publish at t_0 + t_1 - delta: the stage-1 lookup, its
