@@ -91,8 +91,20 @@ class RunFigures:
     bags: list[BagFigures] = field(default_factory=list)
 
 
-def _interp(ts: np.ndarray, values: np.ndarray, t: float) -> np.ndarray:
-    """Linear interpolation of (N, 3) samples to time t."""
+MAX_SAMPLE_GAP_S = 0.0045
+"""Samples around t_1 at most this far apart (one 250 Hz period and a margin); else the bag's
+figures at t_1 are not computed (a recording that lost samples)."""
+
+
+def _interp(ts: np.ndarray, values: np.ndarray, t: float) -> np.ndarray | None:
+    """Linear interpolation of (N, 3) samples to time t; None without samples around t that
+    are at most MAX_SAMPLE_GAP_S apart."""
+    k = int(np.searchsorted(ts, t, side="right"))
+    if k == 0 or k >= ts.size + (1 if ts.size and abs(ts[-1] - t) < 1e-9 else 0):
+        return None
+    lo, hi = ts[k - 1], ts[min(k, ts.size - 1)]
+    if abs(lo - t) > 1e-9 and hi - lo > MAX_SAMPLE_GAP_S:
+        return None
     return np.array([np.interp(t, ts, values[:, i]) for i in range(3)])
 
 
@@ -142,6 +154,9 @@ def analyze(record: Path) -> RunFigures:
         t1 = t0 + t_1_s
         th0, _, _ = ref0.kinematic_state(t1)
         arm_q, arm_qd = _interp(ts, q, t1), _interp(ts, qd, t1)
+        if arm_q is None or arm_qd is None:
+            fig.outcome += " (no samples at t_1 recorded)"
+            continue
         fig.e_t1 = float(np.max(np.abs(arm_q - th0[:, 0])))
         s1 = refs.get((rep.tag_number, 1))
         active = ref0
@@ -153,7 +168,7 @@ def analyze(record: Path) -> RunFigures:
             active = ref1
         t_end = active.t_end
         sel = (ts >= t1 - 1e-9) & (ts <= t_end)
-        if np.any(sel):
+        if np.any(sel) and np.max(np.diff(ts[sel]), initial=0.0) <= MAX_SAMPLE_GAP_S:
             th_a, _, _ = active.kinematic_state(ts[sel])
             fig.e_after = float(np.max(np.abs(q[sel].T - th_a)))
     return out

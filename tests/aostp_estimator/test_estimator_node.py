@@ -167,8 +167,8 @@ def test_flight_statistics_published_on_change(make_node, ros_context, ros_execu
 
 def test_scenario_8_statistics_after_every_usable_weight(make_node, ros_context, ros_executor):
     """The mixed flight: one MassDistribution per usable weight, sample_count = the usable
-    weights so far (valid, weight known, first of its tag, finite, 0 < w <= 50 kg); unusable
-    BSMs publish nothing. Small steps (< change_threshold) are published too."""
+    weights so far (first BSM of its tag; valid, weight known, finite, 0 < w <= 50 kg);
+    unusable BSMs publish nothing. Small steps (< change_threshold) are published too."""
     from rclpy.parameter import Parameter
 
     from aostp_estimator.estimator_node import EstimatorNode
@@ -194,7 +194,8 @@ def test_scenario_8_statistics_after_every_usable_weight(make_node, ros_context,
                   weighed(5, 20.0), weighed(6, 50.0)]
         unusable = [weighed(1, 9.0), weighed(7, 0.0), weighed(8, math.nan), weighed(9, 50.1),
                     weighed(10, math.inf), weighed(11, -3.0), weighed(12, 8.0, valid=False),
-                    weighed(13, 8.0, known=False)]
+                    weighed(13, 8.0, known=False),
+                    weighed(13, 8.0)]           # the first BSM of a tag decides: no weight
         for n, m in enumerate(usable, start=1):
             bsm.publish(m)
             assert spin_until(ros_executor, lambda n=n: got[-1].sample_count == n, 5.0), n

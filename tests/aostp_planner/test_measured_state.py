@@ -118,6 +118,24 @@ def test_extrapolation_carries_the_tracking_error_along_the_reference() -> None:
     assert np.max(np.abs(np.array(plain.theta) - (th_1[:, 0] + err))) > 1e-3
 
 
+def test_the_fit_window_adds_the_errors_acceleration() -> None:
+    """An error accelerating at c [rad/s^2]: the samples of the fit window give c, the state at
+    t_1 is exact to second order; without the window the first-order value."""
+    c = np.array([2.0, -1.0, 0.5])
+
+    def ref(t):
+        t = np.asarray(t, dtype=float)
+        return np.zeros((3, t.size)), np.zeros((3, t.size))
+
+    buf = JointStateBuffer(20)
+    for t in np.arange(0.160, 0.1801, 0.004):
+        assert buf.add(t, 0.5 * c * t ** 2, c * t)
+    st = buf.state_at(0.2, AGE, GAP, reference=ref, fit_window_s=0.016)
+    assert st.theta == pytest.approx(0.5 * c * 0.2 ** 2) and st.thetadot == pytest.approx(c * 0.2)
+    first = buf.state_at(0.2, AGE, GAP, reference=ref)
+    assert first.thetadot == pytest.approx(c * 0.18)
+
+
 def test_no_sample_before_t1() -> None:
     assert JointStateBuffer().state_at(0.2, AGE, GAP).reason == MissReason.NO_SAMPLE
     buf = _buffer((0.3, [0, 0, 0], [0, 0, 0]))
@@ -221,9 +239,10 @@ def test_solve_only_stage1_from_a_measured_state(solver) -> None:
 def test_no_answer_at_the_measured_start_newton_from_the_reference_start(db5_service,
                                                                          monkeypatch) -> None:
     """The database's point does not verify at the measured start (forced here; it happens for
-    heavy bags whose stage 1 touches a torque limit at s_1): the answer from theta_0R(t_1),
-    moved to the measured start by one Newton step, verified and starting there; if Newton
-    fails too, the theta_0R(t_1) answer with the reason saying so."""
+    heavy bags whose stage 1 touches a torque limit at s_1): in real time the answer from
+    theta_0R(t_1), the reason saying so; in lockstep (start_solve) that answer moved to the
+    measured start by one Newton step, verified and starting there, and if Newton fails an
+    online solve from it."""
     from aostp_planner.scenario_policies import LookupAnswer
 
     svc = db5_service
@@ -241,13 +260,17 @@ def test_no_answer_at_the_measured_start_newton_from_the_reference_start(db5_ser
     start = stage1_start(svc.theta_0r.trajectory, svc.t_1, _measured(
         svc, (-0.8e-3, 0.4e-3, -1.1e-3), (3.2e-3, 2.5e-3, -0.6e-3)))
     out = svc.plan_stage1(TAG, _estimate(10.88), start=start)
+    assert out.verified and out.method == "ORDER1" and svc.bags[TAG].stage1_start is None
+    assert "measured start gave no verified answer" in out.reason
+    assert continuity_gap(out.solution.trajectory, reference_start(
+        svc.theta_0r.trajectory, svc.t_1))[0] < 1e-9
+    out = svc.plan_stage1(TAG, _estimate(10.88), start=start, start_solve=True)
     assert out.verified and out.method == "SOLVE" and "Newton" in out.reason, out.reason
     assert out.lookup and out.cause == Cause.NONE
     assert continuity_gap(out.solution.trajectory, start)[0] < 1e-9
     assert svc.bags[TAG].stage1_start == start
     monkeypatch.setattr(svc.solver, "_newton_from", lambda inp, warm: None)
-    out = svc.plan_stage1(TAG, _estimate(10.88), start=start)
-    assert out.verified and out.method == "ORDER1" and svc.bags[TAG].stage1_start is None
-    assert "measured start gave no verified answer" in out.reason
-    assert continuity_gap(out.solution.trajectory, reference_start(
-        svc.theta_0r.trajectory, svc.t_1))[0] < 1e-9
+    # lockstep (start_solve): an online solve from there instead
+    out = svc.plan_stage1(TAG, _estimate(10.88), start=start, start_solve=True)
+    assert out.verified and out.method == "SOLVE" and "solved to the measured" in out.reason
+    assert continuity_gap(out.solution.trajectory, start)[0] < 1e-9

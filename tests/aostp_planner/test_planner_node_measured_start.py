@@ -1,9 +1,9 @@
-"""The planner node's stage 1 from the measured arm state (scenario 5, database 5, on a sim
-clock standing still, as in lockstep; the wait is the same without lockstep): the estimate
-alone does not trigger stage 1 while a joint-state publisher exists; the node waits for the
-sample stamped t_0 + t_1 - lead, then plans from it (the reference starts where the arm is
-predicted at t_1, 0.05 rad off theta_0R on joint 2) with the sample's stamp as the decision's
-input (budget = lead)."""
+"""The planner node's stage 1 from the measured arm state (scenario 5, database 5, lockstep on
+a sim clock standing still): the estimate alone does not trigger stage 1 while a joint-state
+publisher exists; the node waits for the sample stamped t_0 + t_1 - lead, then plans from it
+(the reference starts where the arm is predicted at t_1, 0.05 rad off theta_0R on joint 2)
+with the sample's stamp as the decision's input (budget = lead). In real time it plans at the
+estimate from the newest sample."""
 
 from __future__ import annotations
 
@@ -34,6 +34,7 @@ def db5_planner(ros_context, ros_executor, solver):
     service = PlannerService(solver.config, 5, {5: db}, solver=solver)
     node = PlannerNode(context=ros_context, service=service, parameter_overrides=[
         Parameter("scenario", value=5), Parameter("pickup_dwell_s", value=DWELL),
+        Parameter("lockstep", value=True), Parameter("lockstep_input_timeout_s", value=30.0),
         Parameter("use_sim_time", value=True), Parameter("stage1_start", value="measured")])
     ros_executor.add_node(node)
     try:
@@ -47,7 +48,13 @@ def test_stage1_waits_for_the_joint_state_and_starts_at_the_arm(db5_planner, mak
                                                                  ros_executor) -> None:
     from sensor_msgs.msg import JointState
 
-    from aostp_msgs.msg import BagEvent, MassEstimate, PlannerVerdict, SplineTrajectory
+    from aostp_msgs.msg import (
+        BagEvent,
+        BaggageSourceMessage,
+        MassEstimate,
+        PlannerVerdict,
+        SplineTrajectory,
+    )
 
     planner = db5_planner
     probe = make_node("probe_measured_start")
@@ -60,7 +67,9 @@ def test_stage1_waits_for_the_joint_state_and_starts_at_the_arm(db5_planner, mak
     estimates = probe.create_publisher(MassEstimate, topics.MASS_ESTIMATE,
                                        topics.mass_estimate_qos())
     joints = probe.create_publisher(JointState, topics.JOINT_STATES, topics.joint_states_qos())
+    bsm = probe.create_publisher(BaggageSourceMessage, topics.BSM, topics.bsm_qos())
     assert spin_until(ros_executor, lambda: events.get_subscription_count() > 0
+                      and bsm.get_subscription_count() > 0
                       and estimates.get_subscription_count() > 0
                       and joints.get_subscription_count() > 0
                       and planner.pub_verdict.get_subscription_count() > 0, 10.0)
@@ -73,6 +82,8 @@ def test_stage1_waits_for_the_joint_state_and_starts_at_the_arm(db5_planner, mak
     def stage1() -> list:
         return [v for v in verdicts if v.tag_number == TAG and v.stage == 1]
 
+    # lockstep: stage 0 waits for the bag's BSM (scenario 5 plans theta_0R whatever it says)
+    bsm.publish(BaggageSourceMessage(tag_number=TAG, valid=True, weight_known=False))
     event(BagEvent.AT_PICKUP, T)
     assert spin_until(ros_executor, lambda: len(refs) == 1, 10.0)
     t_0 = T + DWELL

@@ -685,8 +685,9 @@ def test_plan_request_malformed_with_database(db_service, changes, field) -> Non
 
 @pytest.mark.parametrize("scenario, covered, outside", [
     (4, {"mass_mean_kg": 7.2, "mass_stddev_kg": 2.2},
-     [({"mass_mean_kg": 7.2, "mass_stddev_kg": 2.2, "distribution": 1}, "normal mass"),
-      ({"mass_mean_kg": 7.2, "mass_stddev_kg": 2.2,
+     # (a uniform is queried at its equal-interval normal: tests/aostp_planner/
+     # test_uniform_route.py)
+     [({"mass_mean_kg": 7.2, "mass_stddev_kg": 2.2,
         "target_joint_angles": [2.347, 1.050, 0.782]}, "nominal target only")]),
     (7, {"mass_mean_kg": 7.5, "mass_stddev_kg": 2.5, "target_joint_angles": [2.347, 1.050, 0.782]},
      [({"mass_mean_kg": 7.0, "mass_stddev_kg": 2.5}, "differs from the fixed"),

@@ -60,11 +60,11 @@ def test_plan_mass_uniform_bad_input_exits_2_with_one_line(capsys, args, needle)
     assert len(err.strip().splitlines()) == 1 and needle in err
 
 
-def test_plan_mass_uniform_nan_is_refused_by_the_parser(capsys) -> None:
-    with pytest.raises(SystemExit) as exited:
-        main(["plan", "--mass-uniform", "nan", "7"])
-    assert exited.value.code == 2
-    assert "not a finite number" in capsys.readouterr().err
+@pytest.mark.parametrize("lo", ["nan", "inf", "seven"])
+def test_plan_mass_uniform_not_a_number_exits_2_with_one_line(capsys, lo) -> None:
+    assert main(["plan", "--mass-uniform", lo, "7"]) == 2
+    err = capsys.readouterr().err
+    assert len(err.strip().splitlines()) == 1 and "--mass-uniform needs" in err
 
 
 # -- the bsm_weight settings ---------------------------------------------------------------------
@@ -177,6 +177,8 @@ def _request(service: PlannerService, mass, distribution: int):
 def test_plan_request_uniform_is_looked_up_via_the_equal_interval(solver, db4) -> None:
     service = PlannerService(solver.config, 4, {4: db4}, solver=solver)
     mass = _uniform_in_db4(solver.config.problem.alpha_tau)
+    query = service._request_query(mass, None, None)
+    assert (query.mass_mean, query.mass_sigma) == pytest.approx((mass.mean, 2.0))
     out = _request(service, mass, 1)
     assert out.publishes and out.lookup and out.method != "SOLVE", out.reason
     assert out.solution.input.mass == mass

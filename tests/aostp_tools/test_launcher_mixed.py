@@ -147,3 +147,32 @@ def test_mixed_shares_option() -> None:
     args = parser.parse_args(["cell", "--scenario", "mixed", "--bags", "2",
                               "--mixed-shares", only_late])
     assert args.mixed_shares == only_late
+
+
+def test_a_kill_fault_fires_once_although_the_pickup_is_re_sent() -> None:
+    """The controller re-sends a waiting bag's AT_PICKUP (and again to the killed node's new
+    instance once it is READY): kill:2:vision@pickup must SIGKILL once, not at every re-send."""
+    launcher = CellLauncher(Options(scenario=8, bags=3, sim_time=True, quiet=True,
+                                    faults="kill:2:vision@pickup,kill:3:planner"))
+    killed: list[tuple[str, str, str]] = []
+    launcher._kill = lambda role, tag, event: killed.append((role, tag, event))
+    try:
+        m = launcher.monitor
+        tags = ("0220000001", "0220000002", "0220000003")
+
+        def event(tag: str, code: int) -> None:
+            msg = BagEvent(tag_number=tag, event=code, stamp=_time(1.0))
+            m.take_event(msg)
+            launcher._fire_kills(msg)
+
+        event(tags[0], BagEvent.AT_PICKUP)
+        event(tags[0], BagEvent.PICKED)
+        for _ in range(3):                                 # the first and two re-sends
+            event(tags[1], BagEvent.AT_PICKUP)
+        event(tags[1], BagEvent.PICKED)
+        event(tags[2], BagEvent.AT_PICKUP)
+        event(tags[2], BagEvent.PICKED)
+        event(tags[2], BagEvent.PICKED)
+    finally:
+        shutil.rmtree(launcher.log_dir, ignore_errors=True)
+    assert killed == [("vision", tags[1], "AT_PICKUP"), ("planner", tags[2], "PICKED")]

@@ -210,3 +210,25 @@ def test_scenario_8_late_bsms_at_pickup_once_per_tag(make_node, ros_context, ros
         assert got["bsm"][-1] == first
     finally:
         node.destroy_node()
+
+
+def test_scenario_8_mixed_shares_parameter(make_node, ros_context, ros_executor):
+    """``mixed_shares`` overrides checkin.yaml's: every bag LATE -> truths only at the start;
+    a bad text is refused naming the parameter."""
+    from rclpy.parameter import Parameter
+
+    from aostp_common.node_params import ParameterError
+    from baggage_cell_sim.checkin_node import CheckinNode
+
+    with pytest.raises(ParameterError, match="mixed_shares"):
+        CheckinNode(context=ros_context, parameter_overrides=[
+            Parameter("scenario", value=8), Parameter("mixed_shares", value="0.5,0.5")])
+    got = _probe(make_node)
+    node = _start(ros_context, ros_executor, scenario=8, bags=4, seed=1,
+                  mixed_shares="0,1,0/1,0,0")
+    try:
+        assert spin_until(ros_executor, lambda: len(got["truth"]) == 4, 10.0)
+        spin_until(ros_executor, lambda: False, 0.3)
+        assert got["bsm"] == [] and len(node.held) == 4
+    finally:
+        node.destroy_node()

@@ -269,3 +269,52 @@ def test_scenario_8_every_bag_measured_twice_per_its_vision_case(
         assert [got[6], got[7]] == [got[2], got[5]] and node.model.count == draws
     finally:
         node.destroy_node()
+
+
+def test_scenario_8_mixed_shares_parameter(make_node, ros_context, ros_executor):
+    """``mixed_shares`` overrides checkin.yaml's shares: every bag moved mid motion; a bad
+    text is refused naming the parameter."""
+    from rclpy.parameter import Parameter
+
+    from aostp_common.node_params import ParameterError
+    from baggage_cell_sim.vision_node import VisionNode
+
+    with pytest.raises(ParameterError, match="mixed_shares"):
+        VisionNode(context=ros_context, parameter_overrides=[
+            Parameter("scenario", value=8), Parameter("mixed_shares", value="1,0,0/1,1,0")])
+    node, got, event = _setup(make_node, ros_context, ros_executor, scenario=8, offset_s=0.0,
+                              mixed_shares="1,0,0/0,0,1")
+    try:
+        event(0)
+        event(1)
+        assert spin_until(ros_executor, lambda: len(got) == 2, 5.0)
+        assert [m.applies for m in got] == [got[0].CONFIRMED_BEFORE_START, got[0].MID_MOTION]
+    finally:
+        node.destroy_node()
+
+
+def test_scenario_8_bag_number_from_the_truths_after_a_restart(make_node, ros_context,
+                                                                ros_executor):
+    """Scenario 8: STARTING until a truth arrived; an instance that starts before bag 3 (a
+    restart) takes the bag number from /sim/bag_truth, not from the AT_PICKUPs it saw: seed
+    6's bag 3 moves mid motion (bag 1, which a count from 1 would give, moves never)."""
+    from aostp_msgs.msg import BagTruth, NodeReady
+
+    probe = make_node("vision_truth_probe")
+    mine = node_ready_log(probe, NODE_NAME)
+    node, got, event = _setup(make_node, ros_context, ros_executor, scenario=8, seed=6,
+                              offset_s=0.0)
+    try:
+        assert spin_until(ros_executor, lambda: mine(), 10.0)
+        assert mine()[-1].state == NodeReady.STARTING and topics.BAG_TRUTH in mine()[-1].reason
+        truth = probe.create_publisher(BagTruth, topics.BAG_TRUTH, topics.bag_truth_qos())
+        for tag in (TAG, TAG_2, TAG_3):
+            truth.publish(BagTruth(tag_number=tag, true_mass_kg=7.0))
+        assert spin_until(ros_executor, lambda: len(node.truth_number) == 3, 5.0)
+        assert spin_until(ros_executor, lambda: mine()[-1].state == NodeReady.READY, 10.0)
+        event(0, TAG_3)
+        event(1, TAG_3)
+        assert spin_until(ros_executor, lambda: len(got) == 2, 5.0)
+        assert [m.applies for m in got] == [got[0].CONFIRMED_BEFORE_START, got[0].MID_MOTION]
+    finally:
+        node.destroy_node()

@@ -13,13 +13,15 @@ published (transient local) at start-up (the prior, sample_count 0) and whenever
 more than ``change_threshold``; in a per-bag scenario (8, the mixed flight: weights arrive
 at the start and at the pick-ups) after *every* usable weight, so its ``sample_count`` is
 always the number of usable weights received so far. A BSM's weight is *usable* (counted in
-``sample_count``) if and only if: the message is ``valid``, ``weight_known`` is true, it is
-the first such BSM of its tag (a later BSM of the same tag is ignored, whatever its weight,
-also when the first one's weight was unusable), and ``weight_kg`` is a finite number with
-0 < weight_kg <= ``flight_statistics.max_weight`` (estimator.yaml, 50 kg: the statistics'
-plausibility bound, not the cell's payload limit - a heavy bag above the payload limit still
-counts). Until ``min_samples`` weights are in, the published mean and stddev are the
-category prior (``source`` "category_prior") with the true count.
+``sample_count``) if and only if it is the first BSM of its (non-empty) tag number - a later
+one of the same tag is ignored, whatever it says, also when the first had no usable weight -
+and :func:`aostp_common.bsm.counts_in_flight_statistics` holds: the message is ``valid``,
+``weight_known`` is true and ``weight_kg`` is a finite number with 0 < weight_kg <=
+``flight_weight_max_kg`` (cell_constants.yaml, 50 kg: the statistics' plausibility bound, not
+the cell's payload limit - a heavy bag above the payload limit still counts). The planner
+counts the weights it received by the same rule. Until ``min_samples`` weights are in, the
+published mean and stddev are the category prior (``source`` "category_prior") with the true
+count.
 
 Repeated events are answered idempotently (docs/lockstep.md: while the clock waits, and when a
 new instance becomes READY, the controller re-sends the bag's AT_PICKUP with its original
@@ -49,6 +51,7 @@ from rclpy.node import Node
 from sensor_msgs.msg import JointState
 
 from aostp_common import topics
+from aostp_common.bsm import counts_in_flight_statistics
 from aostp_common.diagnostics import DiagnosticsPublisher
 from aostp_common.node_params import ParameterError, declare, declare_faults, run_node
 from aostp_common.readiness import ReadinessAnnouncer, unmatched_inputs
@@ -212,9 +215,13 @@ class EstimatorNode(Node):
 
     # -- (b) flight statistics ---------------------------------------------------------------------
     def _on_bsm(self, msg: BaggageSourceMessage) -> None:
-        if not (msg.valid and msg.weight_known) or msg.tag_number in self.seen_tags:
+        tag = msg.tag_number
+        if not tag or tag in self.seen_tags:
             return
-        self.seen_tags.add(msg.tag_number)
+        self.seen_tags.add(tag)               # the first BSM of a tag decides (the planner's)
+        if not counts_in_flight_statistics(msg.valid, msg.weight_known, msg.weight_kg,
+                                           self.stats.config.max_weight):
+            return
         counted = self.stats.count
         moved = self.stats.update(msg.weight_kg)
         if moved or (self.publish_every_weight and self.stats.count > counted):

@@ -20,7 +20,7 @@ uint8 STAGE1_NODE_RESTARTED=6      # a node the correction needs restarted durin
 
 std_msgs/Header header                 # stamp: publication time (end of the cycle)
 string tag_number                      # 10-digit bag tag number
-uint8 scenario                         # scenario 1..7 the cell ran in
+uint8 scenario                         # scenario 1..8 the cell ran in (8: the mixed flight)
 float64 true_mass_kg                   # true bag mass in the simulation, kg (NaN if unknown)
 float64 known_mass_mean_kg             # mass mean the final trajectory was planned for, kg
 float64 known_mass_stddev_kg           # mass standard deviation it was planned for, kg

@@ -1,7 +1,7 @@
 # Periodic status of the planner node. Published on /planner/status.
 
 std_msgs/Header header     # stamp: publication time
-uint8 scenario             # scenario 1..7 the planner runs in
+uint8 scenario             # scenario 1..8 the planner runs in (8: the mixed flight)
 string mode                # operating mode, e.g. "database", "solve", "starting"
 bool database_loaded       # true if the trajectory database is loaded
 uint64 lookups             # number of database lookups since start

@@ -21,7 +21,7 @@ std_msgs/Header header                 # stamp: publication time
 string tag_number                      # 10-digit bag tag number; empty for the empty return
 uint64 trajectory_id                   # unique id of this trajectory within a planner run
 uint8 stage                            # one of STAGE_*
-uint8 scenario                         # scenario 1..7 the planner ran in
+uint8 scenario                         # scenario 1..8 the planner ran in (8: the mixed flight)
 builtin_interfaces/Time start_time     # time t_j at which the trajectory starts (t_0 or t_1)
 float64 start_path_parameter           # path parameter s_j at start_time, 1 (0 at stage 0)
 float64 duration_s                     # motion time from start_time to the end, t_f - t_j, s

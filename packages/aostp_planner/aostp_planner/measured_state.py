@@ -13,18 +13,27 @@ is not parallel to the reference's path tangent; the free coefficients 3..K-1 ar
 * INTERPOLATED: linear between the two samples around t_1 (at most ``max_gap_s`` apart);
 * EXTRAPOLATED: from the newest sample before t_1, at most ``max_age_s`` old. With the running
   reference theta_R(t) the tracking error e = theta - theta_R is carried forward, not the
-  angle: theta_1 = theta_R(t_1) + e_n + edot_n (t_1 - t_n), thetadot_1 = thetadot_R(t_1) +
-  edot_n (first order in the error, whose dynamics are those of the closed loop, slower than
-  the motion); without a reference theta_n + thetadot_n (t_1 - t_n), thetadot_n;
+  angle: with d = t_1 - t_n, theta_1 = theta_R(t_1) + e_n + edot_n d + eddot d^2 / 2,
+  thetadot_1 = thetadot_R(t_1) + edot_n + eddot d (the error's dynamics are those of the closed
+  loop, slower than the motion; eddot is the least-squares slope of edot over the samples of
+  the last ``fit_window_s``, 0 with fewer than two); without a reference theta_n +
+  thetadot_n d, thetadot_n;
 * a :class:`StateMiss` (typed reason and the prose) when no sample is near enough, when the
   buffer is empty, or when t_1 lies after a gap wider than ``max_gap_s``.
 
 Where it is used (the planner node): in lockstep sim time the controller holds the clock at
 t_1 - 16 ms until the stage-1 verdict, after the sample stamped t_1 - ``lockstep_sample_lead_s``
 is out; the planner waits for that sample, so the state is extrapolated over exactly that lead
-from the same samples on every run. A miss falls back to the reference start theta_0R(t_1),
+from the same samples on every run (in real time it plans at the estimate from the newest
+sample, at most ``max_age_s`` old). A miss falls back to the reference start theta_0R(t_1),
 said in the outcome's reason: the mass correction is still worth applying, and the reference
-start is continuous with the reference the controller tracks.
+start is continuous with the reference the controller tracks. So does a measured start whose
+database answer does not verify (the stored free coefficients fit theta_0R(t_1); a heavy bag's
+stage 1 touches a torque limit at s_1, which another start can break), unless lockstep lets
+the planner move the theta_0R(t_1) answer to the measured start by a Newton step or a solve
+(:meth:`aostp_planner.planner_service.PlannerService.plan_stage1`). The controller accepts a
+stage 1 that starts at the active reference or at the arm's predicted state at t_1
+(:func:`baggage_cell_sim.reference_check.arm_state_at`).
 
 The settings come from ``config/measured_state.yaml`` (:class:`MeasuredStartSettings`).
 """
@@ -70,6 +79,8 @@ class MeasuredStartSettings:
     buffer_samples: int = setting("", at_least(2), doc="joint-state samples kept")
     max_age_s: float = setting("s", POSITIVE, doc="newest sample at most this old at t_1")
     max_gap_s: float = setting("s", POSITIVE, doc="samples around t_1 at most this far apart")
+    fit_window_s: float = setting("s", NONNEGATIVE, doc="samples before the newest whose "
+                                  "error rate gives the error's acceleration")
     lockstep_sample_lead_s: float = setting(
         "s", NONNEGATIVE, doc="lockstep: the planner waits for the sample stamped t_1 - lead")
     tolerance_rad: float = setting("rad", POSITIVE, doc="|theta_ref1(t_1) - theta_1| allowed")
@@ -194,11 +205,14 @@ class JointStateBuffer:
         return bool(self._t) and self._t[-1] >= t - _EPS_S
 
     def state_at(self, t_1: float, max_age_s: float, max_gap_s: float,
-                 reference: ReferenceState | None = None) -> MeasuredState | StateMiss:
+                 reference: ReferenceState | None = None,
+                 fit_window_s: float = 0.0) -> MeasuredState | StateMiss:
         """The state at ``t_1`` [s] (module docstring); samples after t_1 only interpolate.
 
         reference: the running reference's state on the samples' clock (extrapolation carries
         the tracking error forward); None: the angles themselves are extrapolated.
+        fit_window_s [s]: the samples of this window before the newest give the error's
+        acceleration (0: none, first order).
         """
         ts = np.fromiter(self._t, dtype=float, count=len(self._t))
         if ts.size == 0:
@@ -231,9 +245,18 @@ class JointStateBuffer:
         if reference is None:
             q, qd = q_k + qd_k * age, qd_k
         else:
-            th_r, qd_r = reference(np.array([ts[k], t_1]))
-            err, err_rate = q_k - th_r[:, 0], qd_k - qd_r[:, 0]
-            q, qd = th_r[:, 1] + err + err_rate * age, qd_r[:, 1] + err_rate
+            lo = int(np.searchsorted(ts, ts[k] - fit_window_s - _EPS_S, side="left"))
+            t_fit = ts[lo:k + 1]
+            th_r, qd_r = reference(np.concatenate([t_fit, [t_1]]))
+            err = q_k - th_r[:, -2]
+            rates = np.stack([self._qd[j] for j in range(lo, k + 1)], axis=1) - qd_r[:, :-1]
+            err_acc = np.zeros(3)
+            if t_fit.size >= 2:
+                dt = t_fit - t_fit.mean()
+                err_acc = (rates - rates.mean(axis=1, keepdims=True)) @ dt / float(dt @ dt)
+            err_rate = rates[:, -1]
+            q = th_r[:, -1] + err + err_rate * age + 0.5 * err_acc * age ** 2
+            qd = qd_r[:, -1] + err_rate + err_acc * age
         return MeasuredState(t_1, _vec(q), _vec(qd), float(ts[k]), StateSource.EXTRAPOLATED)
 
 

@@ -2,10 +2,11 @@
 
 Subscribes /cell/bsm, /cell/bag_event, /cell/flight_stats, /estimator/mass,
 /vision/end_position and (scenarios with a stage 1, ``stage1_start`` measured) /r3/joint_states
-(stage 1 starts at the measured arm state, :mod:`aostp_planner.measured_state`: the stage-1
-answer waits for the sample stamped t_0 + t_1 - ``lockstep_sample_lead_s``, so in lockstep it
-is planned from the same samples on every run; without a joint-state publisher, or with no
-sample near enough, it starts at theta_0R(t_1), said in the reason); publishes
+(stage 1 starts at the measured arm state, :mod:`aostp_planner.measured_state`: in lockstep
+the stage-1 answer waits for the sample stamped t_0 + t_1 - ``lockstep_sample_lead_s``, so it
+is planned from the same samples on every run; in real time it is planned at once from the
+newest sample; without a joint-state publisher, or with no sample near enough, it starts at
+theta_0R(t_1), said in the reason); publishes
 /planner/reference (SplineTrajectory, one per tag and stage),
 /planner/return_reference (the empty return motion, STAGE_RETURN, once at start-up:
 :mod:`aostp_planner.return_motion`),
@@ -499,17 +500,19 @@ class PlannerNode(Node):
         start, start_note = None, ""
         if self.measured_start:
             due = deadline - self.start_settings.lockstep_sample_lead_s
-            if not self.joint_states.has_sample_at_or_after(due) and \
-                    self.count_publishers(topics.JOINT_STATES) > 0:
-                # plan once the sample stamped t_1 - lead is in (_on_joint_state): the same
-                # samples on every run; bounded by the stage-1 input timeout (watchdog)
+            if self.params.lockstep and not self.joint_states.has_sample_at_or_after(due) \
+                    and self.count_publishers(topics.JOINT_STATES) > 0:
+                # lockstep: plan once the sample stamped t_1 - lead is in (_on_joint_state):
+                # the same samples on every run; bounded by the stage-1 input timeout
+                # (watchdog). Real time plans at once from the newest sample (max_age_s).
                 self._awaiting_sample[tag] = (received_wall_s, input_stamp_s, estimate)
                 return
             start, start_note = self._measured_start(tag, deadline)
         if pend is not None:
             pend.in_progress = True
         try:
-            out = self.service.plan_stage1(tag, estimate, start=start, start_note=start_note)
+            out = self.service.plan_stage1(tag, estimate, start=start, start_note=start_note,
+                                           start_solve=self.params.lockstep)
         finally:
             if pend is not None:
                 pend.in_progress = False
@@ -536,7 +539,8 @@ class PlannerNode(Node):
         t_1 = self.service.t_1
         cfg = self.start_settings
         state = self.joint_states.state_at(t_1_s, cfg.max_age_s, cfg.max_gap_s,
-                                           _reference_state(stage0.trajectory, t_1_s - t_1))
+                                           _reference_state(stage0.trajectory, t_1_s - t_1),
+                                           cfg.fit_window_s)
         if isinstance(state, StateMiss):
             return None, state.text
         motion = MeasuredState(t_1, state.theta, state.thetadot, state.sample_t - (t_1_s - t_1),

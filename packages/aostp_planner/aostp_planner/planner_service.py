@@ -778,8 +778,8 @@ class PlannerService:
             return self.counters.record(out)
 
     def plan_stage1(self, tag: str, estimate: MassEstimateInput | None = None,
-                    start: StartState | None = None, start_note: str = ""
-                    ) -> PlanOutcome | None:
+                    start: StartState | None = None, start_note: str = "",
+                    start_solve: bool = False) -> PlanOutcome | None:
         """The stage-1 answer at t_1; None where the scenario has no stage-1 trigger.
 
         estimate: the mass estimate (a scenario triggered by it; None: none came); a vision
@@ -790,7 +790,12 @@ class PlannerService:
         by every stage-1 input and lookup of this call; None: theta_0R(t_1), with
         ``start_note`` saying why (prose, appended to the reason). An answer that does not
         start at the start within the tolerances of ``measured_state.yaml`` is refused (keep
-        stage 0, NO_VERIFIED_ANSWER).
+        stage 0, NO_VERIFIED_ANSWER). Where nothing verifies at the measured start but an
+        answer from theta_0R(t_1) does, that answer is used; with ``start_solve`` (lockstep
+        sim time, where the clock waits) it is first moved to the measured start by a Newton
+        step or, failing that, an online solve (30 ms to 0.6 s measured; in real time that
+        would miss t_1, the planner has t_1 - the joint-state sample, 20 ms), see
+        :meth:`_stage1_from_reference_start`.
         """
         if not self.spec.has_stage1:
             return None
@@ -811,7 +816,8 @@ class PlannerService:
             if start is not None and out.solution is None and \
                     out.cause == Cause.NO_VERIFIED_ANSWER:
                 out, start, start_note = self._stage1_from_reference_start(
-                    bag, stage0.solution, estimate or MassEstimateInput(), start, out)
+                    bag, stage0.solution, estimate or MassEstimateInput(), start, out,
+                    start_solve)
                 bag.stage1_start = start
             out.latency_s = time.perf_counter() - started
             if out.solution is not None and not out.verified:
@@ -826,30 +832,38 @@ class PlannerService:
 
     def _stage1_from_reference_start(self, bag: BagRecord, stage0: Solution,
                                      estimate: MassEstimateInput, start: StartState,
-                                     failed: PlanOutcome
+                                     failed: PlanOutcome, solve: bool = False
                                      ) -> tuple[PlanOutcome, StartState | None, str]:
         """No verified answer from the measured ``start``: the scenario's answer from
         theta_0R(t_1) (a database point's free coefficients fit the start they were computed
         for; moved to another start the limits they touch at s_1 may break), then one
         active-set Newton step from it to the measured start (tens of ms; section 8.3.6,
-        principle 1). Returns (outcome, the start it has, the note): the Newton answer from
-        ``start`` (SOLVE, ``lookup`` kept), else the theta_0R(t_1) answer, else ``failed``."""
+        principle 1) and, if that fails, the online solve warm from it (:meth:`_solve`:
+        Newton from the nearest database points, then IPOPT, time-limited); both only with
+        ``solve``. Returns
+        (outcome, the start it has, the note): the answer from ``start`` (SOLVE, ``lookup``
+        kept), else the theta_0R(t_1) answer, else ``failed``."""
         ref = self.policy.stage1(bag, stage0, estimate)
         if ref.solution is None or not ref.verified:
             return failed, start, ""
         sol = None
-        if isinstance(self.solver, AostpSolver):
+        if solve and isinstance(self.solver, AostpSolver):
             try:
                 sol = self.solver._newton_from(replace(ref.solution.input, start=start),
                                                ref.solution)
             except (AostpError, RuntimeError, ValueError):
                 sol = None
+        how = "Newton"
+        if (sol is None or not sol.verified) and solve:
+            sol, how = self._solve(replace(ref.solution.input, start=start), [ref.solution]), \
+                "solved"
         if sol is not None and sol.verified:
-            note = f"{ref.method} from theta_0R(t_1), Newton to the measured state"
+            note = f"{ref.method} from theta_0R(t_1), {how} to the measured state"
             return replace(ref, method="SOLVE", solution=sol, solved=True,
                            reason=f"{ref.reason}; {note}" if ref.reason else note), start, ""
         return ref, None, (f"the measured start gave no verified answer "
-                           f"({failed.reason}); Newton from theta_0R(t_1) did not verify")
+                           f"({failed.reason})" + ("; Newton and a solve from theta_0R(t_1) did "
+                                                   "not verify" if solve else ""))
 
     def _stage1_continuity(self, out: PlanOutcome, stage0: Solution,
                            start: StartState | None, start_note: str) -> PlanOutcome:

@@ -92,6 +92,8 @@ from aostp_common.verdicts import (
     method_name,
 )
 from aostp_tools.cell_monitor import (
+    AT_PICKUP,
+    PICKED,
     Monitor,
     _clean,
     _report_dict,
@@ -280,6 +282,7 @@ class CellLauncher:
         self.teardown_hangs: list[str] = []   # roles ended by their shutdown watchdog
         self.log_dir = Path(tempfile.mkdtemp(prefix="aostp_cell_logs_"))
         self.node_faults, self.kills = parse_faults(options.faults)
+        self.kills_fired: set[tuple[int, str, str]] = set()   # (bag, role, event)
         self.faults_injected: Counter[str] = Counter()
         self.restarts: Counter[str] = Counter()
         self.respawn = set(RESPAWNABLE) if options.respawn else set()
@@ -402,14 +405,7 @@ class CellLauncher:
 
         def on_event(msg: Any) -> None:
             finished = m.take_event(msg)
-            if msg.event == BagEvent.AT_PICKUP:
-                for role, when in self.kills.get(len(m.order), []):
-                    if when == "pickup":
-                        self._kill(role, msg.tag_number, "AT_PICKUP")
-            if msg.event == BagEvent.PICKED:
-                for role, when in self.kills.get(m.order.index(msg.tag_number) + 1, []):
-                    if when == "picked":
-                        self._kill(role, msg.tag_number, "PICKED")
+            self._fire_kills(msg)
             if finished and not self.o.quiet:
                 print(f"bag {len(m.finished):3d}/{self.o.bags} {msg.tag_number}: MANUAL "
                       f"HANDLING - {m.bags[msg.tag_number].manual_reason}", flush=True)
@@ -460,6 +456,19 @@ class CellLauncher:
         if not self.o.quiet:
             print(f"cell: restarted {child.role} (pid {new.proc.pid}, restart "
                   f"{self.restarts[child.role]})", flush=True)
+
+    def _fire_kills(self, msg: Any) -> None:
+        """The kill faults due at this BagEvent (AT_PICKUP / PICKED of bag number N, counted
+        by the monitor), each once: the controller re-sends a waiting bag's AT_PICKUP, also to
+        the killed node's new instance once it is READY - that must not kill it again."""
+        event = {AT_PICKUP: "pickup", PICKED: "picked"}.get(int(msg.event))
+        if event is None or msg.tag_number not in self.monitor.order:
+            return
+        number = self.monitor.order.index(msg.tag_number) + 1
+        for role, when in self.kills.get(number, []):
+            if when == event and (number, role, when) not in self.kills_fired:
+                self.kills_fired.add((number, role, when))
+                self._kill(role, msg.tag_number, "AT_PICKUP" if when == "pickup" else "PICKED")
 
     def _kill(self, role: str, tag: str, event: str) -> None:
         """Injected fault: SIGKILL the live process of ``role``."""

@@ -274,7 +274,8 @@ class CheckinNode(Node):
             sim = self.get_parameter("use_sim_time").value
             held.header.stamp = msg.stamp if sim else self.get_clock().now().to_msg()
             if not held.valid:
-                self._diagnose(held, -1)
+                self._diagnose(held, next(i for i, item in enumerate(self.items)
+                                          if item[0] is held))
         self.pub_bsm.publish(held)
 
     def _diagnose(self, msg: BaggageSourceMessage, index: int) -> None:

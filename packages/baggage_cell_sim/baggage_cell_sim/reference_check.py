@@ -35,7 +35,7 @@ import numpy as np
 
 from aostp_common.stamps import stamp_to_s
 from aostp_planner.config import AostpConfig
-from aostp_planner.mass_model import chance_interval
+from aostp_planner.mass_model import DISTRIBUTION_NAMES, chance_interval
 from aostp_planner.trajectory import Trajectory
 
 MAX_VIOLATION = 1e-6
@@ -46,9 +46,6 @@ START_TOLERANCE_RAD = 0.01
 
 START_TOLERANCE_RAD_S = 0.05
 """|thetadot_ref(t_j) - thetadot_active(t_j)| allowed at a stage switch, rad/s."""
-
-DISTRIBUTIONS = {0: "normal", 1: "uniform"}
-"""MassDistribution.NORMAL / UNIFORM -> the name :func:`chance_interval` takes."""
 
 
 class ReferenceRejected(ValueError):
@@ -160,7 +157,7 @@ def check_reference(msg: Any, *, config: AostpConfig, tag_number: str, stage: in
     mean, std = float(msg.mass_mean_kg), float(msg.mass_stddev_kg)
     if not (math.isfinite(mean) and mean >= 0.0 and math.isfinite(std) and std >= 0.0):
         raise ReferenceRejected(f"planned mass N({mean!r}, {std!r}) kg is not valid")
-    dist = DISTRIBUTIONS.get(int(msg.distribution))
+    dist = DISTRIBUTION_NAMES.get(int(msg.distribution))
     if dist is None:
         raise ReferenceRejected(f"unknown mass distribution {msg.distribution}")
     traj = Trajectory(beta, theta, t_j, s_j, config)

@@ -1,13 +1,13 @@
 """ROS 2 node: the vision system, publishing end-position corrections per bag.
 
-Scenario 7: at AT_PICKUP (before the motion, applies BEFORE_START); scenario 6: at
-t_0 + ``offset_s`` (t_0 = the PICKED event's stamp, offset < t_1; applies MID_MOTION);
-scenario 8 (the mixed flight): every bag is measured twice, at AT_PICKUP and at t_0 +
-``offset_s``; its vision case (:func:`baggage_cell_sim.mixed_flight.mixed_bag` of the seed and
-the bag number, shares in checkin.yaml's ``mixed_flight:`` or the ``mixed_shares``
-parameter, the same draw as check-in's) says
-which measurement finds the free place moved: BEFORE_T0 -> BEFORE_START with the correction,
-then CONFIRMED_MID_MOTION; MID_MOTION -> CONFIRMED_BEFORE_START, then MID_MOTION with the
+Scenario 7: at AT_PICKUP (before the motion, applies BEFORE_START); scenario 6: at t_0 +
+``offset_s`` (t_0 = the PICKED event's stamp, offset < t_1; applies MID_MOTION); scenario 8
+(the mixed flight): every bag is measured twice, at AT_PICKUP and at t_0 + ``offset_s``; its
+vision case (:func:`baggage_cell_sim.mixed_flight.mixed_bag` of the seed and the bag number -
+the tag's place in /sim/bag_truth, else among the AT_PICKUPs seen -, shares in checkin.yaml's
+``mixed_flight:`` or the ``mixed_shares`` parameter, the same draw as check-in's) says which
+measurement finds the free place moved: BEFORE_T0 -> BEFORE_START with the correction, then
+CONFIRMED_MID_MOTION; MID_MOTION -> CONFIRMED_BEFORE_START, then MID_MOTION with the
 correction; NONE -> both confirmed. A confirmation carries the nominal target theta_f (joint
 target and its TCP point, reachable). Other scenarios: nothing. The correction (point + IK
 joint target, or reachable=false with the reason) comes from
@@ -22,7 +22,9 @@ is ignored.
 Neither draws from the model, so the draws stay a function of the seed and the bag order.
 
 Readiness (/cell/node_ready, :class:`aostp_common.readiness.ReadinessAnnouncer`): READY while
-/cell/bag_event has a matched publisher.
+/cell/bag_event has a matched publisher and, in scenario 8, once a /sim/bag_truth arrived (the
+check-in publishes every truth at once, transient local: a restarted instance knows the bag
+numbers before the controller re-sends the bag's AT_PICKUP to it).
 
 Fault injection per bag (tests, soak): ``faults`` = ``"BAG:KIND,..."`` (BAG counts the tags of
 AT_PICKUP events from 1, each tag once, i.e. the cell's bag number; it changes the bag's first
@@ -49,7 +51,7 @@ from aostp_common.readiness import ReadinessAnnouncer, unmatched_inputs
 from aostp_common.scenarios import SCENARIO_RANGE, SCENARIO_TEXT, SCENARIOS, VisionCorrection
 from aostp_common.stamps import s_to_stamp, stamp_to_s
 from aostp_common.verdicts import VisionApplies
-from aostp_msgs.msg import BagEvent, EndPositionCorrection
+from aostp_msgs.msg import BagEvent, BagTruth, EndPositionCorrection
 from baggage_cell_sim.mixed_flight import VisionCase, mixed_bag, parse_shares
 from baggage_cell_sim.vision import FAULTS, VisionModel, load_perturbations
 
@@ -83,6 +85,7 @@ class VisionNode(Node):
         self.at_pickup = 0
         self.pickup_tags: set[str] = set()
         self.number_of: dict[str, int] = {}     # tag -> the cell's bag number (AT_PICKUP order)
+        self.truth_number: dict[str, int] = {}  # tag -> its place in /sim/bag_truth (8)
         self.fault_of: dict[str, str] = {}
         box = [float(v) for v in box]
         if len(box) != 3 or not all(math.isfinite(v) and 0.0 <= v <= 0.5 for v in box):
@@ -119,8 +122,14 @@ class VisionNode(Node):
         self.diagnostics = DiagnosticsPublisher(self, "aostp_vision", "vision")
         inputs = {topics.BAG_EVENT: self.create_subscription(
             BagEvent, topics.BAG_EVENT, self._on_event, topics.bag_event_qos())}
+        if self.shares is not None:
+            # the cell's bag numbers from the check-in's truths (transient local, flight
+            # order): a restarted instance still draws each bag's own case
+            self.create_subscription(BagTruth, topics.BAG_TRUTH, self._on_truth,
+                                     topics.bag_truth_qos())
         self.create_timer(TIMER_PERIOD_S, self._on_timer)
-        self.announcer = ReadinessAnnouncer(self, lambda: unmatched_inputs(inputs))
+        self._inputs = inputs
+        self.announcer = ReadinessAnnouncer(self, self._readiness)
 
     def _on_event(self, msg: BagEvent) -> None:
         tag = msg.tag_number
@@ -155,14 +164,28 @@ class VisionNode(Node):
             self.pending.remove(item)
             self._publish(item[1], self._applies(item[1], 1), item[0])
 
+    def _readiness(self) -> str:
+        """'' (READY) once /cell/bag_event has a publisher and, in scenario 8, the bag
+        numbers are known (a truth arrived: the check-in publishes them all at once)."""
+        waiting = unmatched_inputs(self._inputs)
+        if not waiting and self.shares is not None and not self.truth_number:
+            waiting = f"waiting for {topics.BAG_TRUTH} (the bag numbers of the mixed flight)"
+        return waiting
+
+    def _on_truth(self, msg: BagTruth) -> None:
+        if msg.tag_number and msg.tag_number not in self.truth_number:
+            self.truth_number[msg.tag_number] = len(self.truth_number) + 1
+
     def _applies(self, tag: str, stage: int) -> VisionApplies:
         """What the tag's measurement at ``stage`` (0: pick-up, 1: t_0 + offset) says: the
-        scenario's correction (6, 7), or per the bag's vision case (8; a tag whose AT_PICKUP
-        this instance did not see counts as the next bag)."""
+        scenario's correction (6, 7), or per the bag's vision case (8). The bag number: the
+        tag's place in /sim/bag_truth (the flight's order, which the controller takes the bags
+        in; also right for an instance restarted mid-flight), else its place among the
+        AT_PICKUPs this instance saw (a tag seen in neither counts as the next bag)."""
         correct = VisionApplies.BEFORE_START if stage == 0 else VisionApplies.MID_MOTION
         if self.shares is None:
             return correct
-        number = self.number_of.get(tag, self.at_pickup + 1)
+        number = self.truth_number.get(tag) or self.number_of.get(tag, self.at_pickup + 1)
         case = mixed_bag(self.seed, number, self.shares).vision
         moved = VisionCase.BEFORE_T0 if stage == 0 else VisionCase.MID_MOTION
         if case is moved:

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import sys
 from typing import Any
 
@@ -30,7 +31,7 @@ def register(subparsers: Any) -> None:
     mass.add_argument("--mean", type=_finite, help="mean payload mass [kg] (robust)")
     mass.add_argument("--sigma", type=_finite, help="standard deviation of the mass [kg]")
     mass.add_argument("--distribution", choices=("normal", "uniform"), default=None)
-    mass.add_argument("--mass-uniform", type=_finite, nargs=2, metavar=("LO", "HI"),
+    mass.add_argument("--mass-uniform", nargs=2, metavar=("LO", "HI"),
                       help="mass uniform on [LO, HI] kg (robust; mean (LO+HI)/2, sigma "
                       "(HI-LO)/sqrt(12)); the chance constraints (6.34)-(6.39) protect the "
                       "central share alpha of [LO, HI] (mean -+ alpha (HI-LO)/2; alpha -> 1: "
@@ -89,9 +90,9 @@ def _mass_model(args: argparse.Namespace, config: Any):
 
 def _uniform_mass(args: argparse.Namespace, alpha: float):
     """--mass-uniform LO HI [kg]: the uniform MassModel; InputError (exit 2, one line) for
-    another mass option beside it, LO > HI, LO < 0, HI above the cell's payload limit
-    (cell_constants.yaml max_mass_kg) or alpha outside (0, 1). NaN/inf: refused by the
-    parser. LO = HI: the deterministic mass."""
+    another mass option beside it, LO or HI not a finite number (NaN, inf, text), LO > HI,
+    LO < 0, HI above the cell's payload limit (cell_constants.yaml max_mass_kg) or alpha
+    outside (0, 1). LO = HI: the deterministic mass."""
     from aostp_common.config_schema import cell_constants
     from aostp_planner.mass_model import uniform_mass
 
@@ -100,7 +101,13 @@ def _uniform_mass(args: argparse.Namespace, alpha: float):
     if args.distribution not in (None, "uniform"):
         raise InputError(f"--mass-uniform is a uniform distribution, got --distribution "
                          f"{args.distribution}")
-    lo, hi = args.mass_uniform
+    try:
+        lo, hi = (float(v) for v in args.mass_uniform)
+    except ValueError as exc:
+        raise InputError(f"--mass-uniform needs two numbers LO HI [kg], got "
+                         f"{' '.join(args.mass_uniform)}") from exc
+    if not (math.isfinite(lo) and math.isfinite(hi)):
+        raise InputError(f"--mass-uniform needs finite LO HI [kg], got [{lo}, {hi}]")
     limit = cell_constants().max_mass_kg
     if lo < 0.0:
         raise InputError(f"--mass-uniform LO must be >= 0 kg, got {lo}")
