@@ -106,6 +106,14 @@ def test_flight_statistics_from_enough_weighed_bags_are_the_database_4_lookup(so
     assert out.publishes and out.lookup, out.reason
     assert out.mass_info is MassInformation.FLIGHT_STATISTICS
     assert (out.mass_mean, out.mass_sigma) == (7.0, 2.2)
+    # the estimate at t_1 corrects a plan on the flight's statistics: a stage-1 solve
+    _vision(svc, "0220800004", VisionApplies.CONFIRMED_MID_MOTION)
+    assert svc.stage1_owes("0220800004") == "mass estimate"
+    one = svc.plan_stage1("0220800004", _estimate("0220800004", 10.0))
+    assert one.publishes and one.method == "SOLVE", one.reason
+    assert (one.mass_info, one.target_info) == (MassInformation.ESTIMATE,
+                                                TargetInformation.NOMINAL)
+    assert one.solution.input.mass.mean == 10.0
 
 
 def test_prior_and_a_correction_before_t0_is_the_database_7_lookup(service) -> None:

@@ -70,7 +70,7 @@ from typing import Any
 from aostp_common.bsm import counts_in_flight_statistics
 from aostp_common.config_schema import cell_constants
 from aostp_common.scenarios import SCENARIO_TEXT, SCENARIOS, MassKnowledge
-from aostp_common.verdicts import Cause, MassInformation, VisionApplies
+from aostp_common.verdicts import Cause, VisionApplies
 from aostp_planner.config import AostpConfig, default_config
 from aostp_planner.errors import AostpError, InputError
 from aostp_planner.inputs import (
@@ -106,7 +106,7 @@ from aostp_planner.request_checks import (
     check_request,
     database_query,
 )
-from aostp_planner.scenario_policies import LookupAnswer, policy_for
+from aostp_planner.scenario_policies import ESTIMATE_CORRECTS, LookupAnswer, policy_for
 from aostp_planner.solve import AostpSolver, Solution, validate_input, validate_target
 from aostp_planner.uniform_route import (
     BsmWeightSettings,
@@ -311,7 +311,7 @@ class PlannerService:
     def stage1_owes(self, tag: str) -> str:
         """Mixed flight: what the bag's stage 1 still waits for ("" = nothing): the
         mid-motion vision measurement of every bag, the estimate of a bag whose stage 0
-        knew nothing about its mass."""
+        was planned without its weight (scenario_policies.ESTIMATE_CORRECTS)."""
         with self._lock:
             bag = self.bags.get(tag)
             if bag is None:
@@ -319,7 +319,7 @@ class PlannerService:
             if 1 not in bag.vision_stages:
                 return "mid-motion vision measurement"
             if bag.estimate is None and bag.stage0 is not None and \
-                    bag.stage0.mass_info is MassInformation.PRIOR:
+                    bag.stage0.mass_info in ESTIMATE_CORRECTS:
                 return "mass estimate"
             return ""
 

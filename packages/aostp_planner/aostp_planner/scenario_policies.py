@@ -391,6 +391,12 @@ class VisionBeforeT0(ScenarioPolicy):
                                   cause=Cause.NO_VERIFIED_ANSWER if outside else Cause.NONE)
 
 
+#: Stage-0 knowledge that the estimate at t_1 improves (mixed flight): nothing about the bag,
+#: or only its flight's statistics (a robust plan for the flight's spread, whose feed-forward
+#: is off by the bag's deviation from the flight's mean).
+ESTIMATE_CORRECTS = frozenset({MassInformation.PRIOR, MassInformation.FLIGHT_STATISTICS})
+
+
 class MixedFlight(ScenarioPolicy):
     """Scenario 8, the mixed flight: every bag planned from what is known about it at that
     moment (the scenarios of section 2.3.4 composed, spec section 1.4).
@@ -403,8 +409,9 @@ class MixedFlight(ScenarioPolicy):
        (scenario 2, principle 1; MASS_BSM_AT_PICKUP);
     3. no usable weight, running flight statistics from at least ``limits.min_flight_bags``
        weighed check-ins: database 4 on them, else the previous flight trajectory (scenario
-       4, principle 3; MASS_FLIGHT_STATISTICS);
-    4. nothing known: theta_0R (MASS_PRIOR); the estimate at t_1 corrects it.
+       4, principle 3; MASS_FLIGHT_STATISTICS); the estimate at t_1 corrects it (a stage-1
+       solve from it: no database holds that continuation);
+    4. nothing known: theta_0R (MASS_PRIOR); the estimate at t_1 corrects it (database 5).
 
     Stage 0, the target: a vision correction before t_0 for a bag planned on the prior:
     database 7, else a warm solve (scenario 7); for any other mass knowledge a warm solve of
@@ -412,14 +419,15 @@ class MixedFlight(ScenarioPolicy):
     holds both). A failed solve keeps the mass plan to the nominal target, said as such.
 
     Stage 1 (at t_1; the node waits for the mid-motion measurement of every bag and the
-    estimate of a bag planned on the prior): from theta_0R, the estimate alone -> database 5,
-    a mid-motion correction alone -> database 6 (principle 2 / keep stage 0 where they give no
-    verified answer); every other combination (an estimate and a correction, a correction of
-    a bag planned on its weight or the flight's statistics, an estimate after a stage 0 to a
-    corrected target) -> a warm stage-1 solve from the bag's stage 0 (no database describes
-    it), else keep stage 0. Nothing new at t_1 (weight known, place confirmed): no correction,
-    cause NONE. Databases 5 and 6 hold stage-1 continuations of theta_0R only, so they answer
-    only where stage 0 was theta_0R.
+    estimate of a bag planned without its weight, :data:`ESTIMATE_CORRECTS`): from theta_0R,
+    the estimate alone -> database 5, a mid-motion correction alone -> database 6 (principle
+    2 / keep stage 0 where they give no verified answer); every other combination (an
+    estimate and a correction, an estimate after a stage 0 on the flight's statistics or to a
+    corrected target, a correction of a bag planned on its weight or the flight's statistics)
+    -> a warm stage-1 solve from the bag's stage 0 (no database describes it), else keep
+    stage 0. Nothing new at t_1 (weight known, place confirmed): no correction, cause NONE.
+    Databases 5 and 6 hold stage-1 continuations of theta_0R only, so they answer only where
+    stage 0 was theta_0R.
     """
 
     number = 8
@@ -560,7 +568,7 @@ class MixedFlight(ScenarioPolicy):
                ) -> PlanOutcome:
         ctx, tag = self.ctx, bag.tag
         stage0 = bag.stage0
-        needs_estimate = stage0 is not None and stage0.mass_info is MassInformation.PRIOR
+        needs_estimate = stage0 is not None and stage0.mass_info in ESTIMATE_CORRECTS
         target = bag.correction if bag.correction_applies == VisionApplies.MID_MOTION else None
         mass, est_why, est_cause = None, "", Cause.NONE
         est = bag.estimate if isinstance(bag.estimate, MassEstimateInput) else estimate

@@ -1,4 +1,5 @@
-"""``aostp bag info|play``: minimal ``ros2 bag`` equivalents for the recorder's MCAP bags.
+"""``aostp bag info|play|replay-check``: ``ros2 bag`` equivalents for the recorder's MCAP bags,
+and a regression check of the planner on a recorded run.
 
 - ``aostp bag info DIR|FILE``: files, size, duration, start/end, message count, and per topic
   its type, count and offered QoS; from the MCAP summary, or by scanning a file that has none
@@ -9,6 +10,12 @@
   (reliable/transient-local only if every recorded publisher was; see
   :func:`aostp_tools.recording.qos.playback_qos`).
 
+- ``aostp bag replay-check RUN_DIR [--param NAME:=VALUE ...] [--json OUT]``: replays a
+  recorded run's planner inputs into a fresh planner process (the recorded parameters, or
+  changed ones) and compares its decisions per tag and stage with the recorded ones
+  (:mod:`aostp_tools.replay_node`, :mod:`aostp_tools.replay_check`); exit 0 identical, 1
+  differences, 2 unreadable run or bad option.
+
 Exit codes: 0 ok; 1 runtime failure (e.g. ``--wait-subscribers`` timed out); 2 bad input
 (missing path, not an MCAP file, bad option) with one line on stderr; 130 on Ctrl-C.
 """
@@ -16,8 +23,10 @@ Exit codes: 0 ok; 1 runtime failure (e.g. ``--wait-subscribers`` timed out); 2 b
 from __future__ import annotations
 
 import argparse
+import json
 import sys
 import time
+from pathlib import Path
 from typing import Any, TextIO
 
 from aostp_tools.recording.qos import parse_qos_profiles, playback_qos
@@ -28,6 +37,7 @@ from aostp_tools.recording.reader import (
     iter_bag_messages,
     read_bag_info,
 )
+from aostp_tools.replay_check import DEFAULT_ABS_TOL, DEFAULT_REL_TOL
 
 
 def _usage_error(message: str) -> Exception:
@@ -178,6 +188,43 @@ def run_play(args: argparse.Namespace) -> int:
         raise _usage_error(f"bag play: {exc}") from None
 
 
+def run_replay_check(args: argparse.Namespace, stdout: TextIO | None = None) -> int:
+    """``aostp bag replay-check``: replay a run into a fresh planner; compare the decisions."""
+    from aostp_tools.replay_check import Tolerance, compare_decisions, format_table, summary_line
+    from aostp_tools.replay_node import ReplayError, parse_param, replay
+
+    out = stdout or sys.stdout
+    try:
+        overrides = [parse_param(p) for p in args.param or []]
+        tol = Tolerance(args.abs_tol, args.rel_tol)
+    except ValueError as exc:
+        raise _usage_error(f"bag replay-check: {exc}") from None
+    if not args.decision_timeout > 0:
+        raise _usage_error("bag replay-check: --decision-timeout must be > 0")
+    try:
+        result = replay(Path(args.run_dir), overrides, decision_timeout_s=args.decision_timeout,
+                        log=lambda text: print(text, file=sys.stderr, flush=True))
+    except ReplayError as exc:
+        raise _usage_error(f"bag replay-check: {exc}") from None
+    for note in result.notes:
+        print(f"aostp bag replay-check: note: {note}", file=sys.stderr)
+    comparison = compare_decisions(result.recorded, result.replayed, tol)
+    for line in format_table(comparison):
+        print(line, file=out)
+    print(summary_line(comparison, result.wall_s), file=out)
+    if args.json:
+        data = {"run_dir": str(args.run_dir), "planner_parameters": result.parameters,
+                "overrides": dict(overrides), "abs_tol": tol.abs_tol, "rel_tol": tol.rel_tol,
+                "wall_time_s": result.wall_s, "messages_published": result.messages_published,
+                "timeouts": [{"tag": t, "stage": s} for t, s in result.timeouts],
+                "planner_exit_code": result.planner_exit, "planner_log": str(result.planner_log),
+                "notes": result.notes, **comparison.to_dict()}
+        path = Path(args.json)
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text(json.dumps(data, indent=2) + "\n", encoding="utf-8")
+    return 0 if comparison.identical else 1
+
+
 def register(subparsers: Any) -> None:
     """Add ``aostp bag`` (entry point of the ``aostp.commands`` group)."""
     parser = subparsers.add_parser("bag", help="inspect and replay MCAP recordings",
@@ -197,5 +244,23 @@ def register(subparsers: Any) -> None:
     play.add_argument("--wait-timeout", type=float, default=10.0, metavar="S",
                       help="give up waiting for subscribers after S s (exit 1; default 10)")
     play.set_defaults(func=run_play)
+    check = sub.add_parser(
+        "replay-check", help="replay a run's inputs into a fresh planner and compare its "
+                             "decisions with the recorded ones (exit 0 identical, 1 differ)")
+    check.add_argument("run_dir", metavar="RUN_DIR",
+                       help="run directory of aostp cell --sim-time --record DIR")
+    check.add_argument("--param", action="append", metavar="NAME:=VALUE",
+                       help="override (or add) a planner parameter; repeatable")
+    check.add_argument("--json", metavar="OUT", help="write the comparison as JSON here")
+    check.add_argument("--abs-tol", type=float, default=DEFAULT_ABS_TOL,
+                       help=f"absolute tolerance of compared numbers (default "
+                            f"{DEFAULT_ABS_TOL:g})")
+    check.add_argument("--rel-tol", type=float, default=DEFAULT_REL_TOL,
+                       help=f"relative tolerance of compared numbers (default "
+                            f"{DEFAULT_REL_TOL:g})")
+    check.add_argument("--decision-timeout", type=float, default=30.0, metavar="S",
+                       help="wall time to wait for each decision of the fresh planner "
+                            "(default 30 s)")
+    check.set_defaults(func=run_replay_check)
     parser.set_defaults(func=lambda _args: (parser.print_help(), 0)[1])
 

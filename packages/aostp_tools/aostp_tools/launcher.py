@@ -732,6 +732,8 @@ class CellLauncher:
             "bags": bag_dicts,
             "information_cases": information_cases(bag_dicts),
             "record": str(self.o.record) if self.o.record else None,
+            # the planner's exact parameters, for aostp bag replay-check
+            "planner_ros_args": self._ros_args("planner"),
         }
 
     def _keep_logs(self) -> None:
