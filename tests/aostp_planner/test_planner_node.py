@@ -481,6 +481,33 @@ def test_lockstep_scenario5_without_estimate(ros_context, ros_executor, make_nod
         node.destroy_node()
 
 
+def test_lockstep_estimate_that_overtakes_picked_is_used(ros_context, ros_executor, make_node,
+                                                        solver) -> None:
+    """An estimate taken by the executor before the bag's PICKED (another topic) is kept
+    until PICKED comes and then planned, as if it had come after it: a stage-1 REFERENCE,
+    not a NO_CORRECTION after the input timeout (the outcome must not depend on which
+    subscription the executor serves first)."""
+    node = _solve_only_planner(ros_context, solver, 5, *_lockstep(5.0))
+    ros_executor.add_node(node)
+    try:
+        probe = Probe(make_node("probe_overtake"))
+        assert spin_until(ros_executor, lambda: _matched(probe, node), 5.0)
+        T = 1000.0
+        probe.event(probe.BagEvent.AT_PICKUP, T)
+        assert spin_until(ros_executor, lambda: probe.verdicts_of(TAG, 0), 10.0)
+        probe.estimate(9.4, 0.03, T + DWELL + 0.18)
+        spin_until(ros_executor, lambda: TAG in node._estimate_before_picked, 2.0)
+        assert TAG in node._estimate_before_picked and not probe.verdicts_of(TAG, 1)
+        probe.event(probe.BagEvent.PICKED, T + DWELL)
+        assert spin_until(ros_executor, lambda: probe.verdicts_of(TAG, 1), 60.0)
+        (v,) = probe.verdicts_of(TAG, 1)
+        assert v.verdict == Verdict.REFERENCE and v.cause == Cause.NONE, v.reason
+        assert v.mass_mean_kg == 9.4
+    finally:
+        ros_executor.remove_node(node)
+        node.destroy_node()
+
+
 def test_lockstep_scenario7_waits_for_the_vision_correction(ros_context, ros_executor,
                                                             make_node, solver) -> None:
     """Lockstep scenario 7, sim clock standing still: stage 0 waits for the tag's vision

@@ -201,6 +201,9 @@ class PlannerNode(Node):
         self.joint_states = JointStateBuffer(self.start_settings.buffer_samples)
         # tag -> (received_wall_s, input_stamp_s, estimate) of a stage 1 waiting for its sample
         self._awaiting_sample: dict[str, tuple[float, float, Any]] = {}
+        # tag -> a MassEstimate that overtook the bag's PICKED (another topic: the executor
+        # may take it first); handled when PICKED comes, so the outcome is the same
+        self._estimate_before_picked: dict[str, Any] = {}
         if self.measured_start:
             self.create_subscription(JointState, topics.JOINT_STATES, self._on_joint_state,
                                      topics.joint_states_qos())
@@ -436,8 +439,14 @@ class PlannerNode(Node):
             if (tag, 1) not in self._answers:
                 if self.timing.picked(tag, stamp, received):
                     self._watch()
+                early = self._estimate_before_picked.pop(tag, None)
+                if early is not None:
+                    self._on_estimate(early)
+                if self.spec.per_bag:  # its mid-motion measurement may have come first
+                    self._stage1_when_complete(tag, received, stamp)
         elif msg.event in _TERMINAL_EVENTS:
             self._awaiting_sample.pop(tag, None)
+            self._estimate_before_picked.pop(tag, None)
             self.timing.forget(tag)
             self._answers.pop((tag, 0), None)
             self._answers.pop((tag, 1), None)
@@ -568,6 +577,11 @@ class PlannerNode(Node):
         if not self.spec.needs_mass_estimate:
             return
         tag = msg.tag_number
+        if self.timing.pending(tag) is None and (tag, 0) in self._answers and \
+                (tag, 1) not in self._answers and self.spec.has_stage1:
+            # the bag's stage 0 is decided but its PICKED is not in yet: keep the estimate
+            self._estimate_before_picked[tag] = msg
+            return
         if self.timing.pending(tag) is None:
             text = (f"estimate for tag {tag!r} ignored: not the bag in hand "
                     f"({', '.join(self.timing.undecided()) or 'none in motion'})")
@@ -630,7 +644,11 @@ class PlannerNode(Node):
         """The watchdog's stage-1 NO_CORRECTION: no input came in time."""
         p = self.params
         pend.decided = True
-        what = _STAGE1_INPUT[self.spec.stage1_trigger]
+        what = (self.service.stage1_owes(tag) if self.spec.per_bag else "") or \
+            _STAGE1_INPUT[self.spec.stage1_trigger]
+        first = self._answers.get((tag, 0))   # a kept stage 0 knew what its stage 0 knew
+        information = (first.verdict.mass_information, first.verdict.target_information) \
+            if first is not None else (0, 0)
         if pend.in_progress:
             cause, reason = (Cause.NOT_FINISHED,
                              f"stage-1 planning of the {what} not finished by t_0 + t_1")
@@ -643,7 +661,8 @@ class PlannerNode(Node):
         text = status_text(tag, VERDICT_NO_CORRECTION,
                            f"{keep_text(self.spec.fallback)}: {reason}; stage 1")
         msg = self._verdict(tag, 1, Verdict.NO_CORRECTION, cause, Method.FALLBACK_REFERENCE,
-                            None, math.nan, math.nan, pend.picked_wall_s, math.nan, text)
+                            None, math.nan, math.nan, pend.picked_wall_s, math.nan, text,
+                            information)
         self._answers[(tag, 1)] = _Answer(msg)
         self.service.count_no_correction()
         self._last_message = text

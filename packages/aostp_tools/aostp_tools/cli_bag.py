@@ -208,6 +208,10 @@ def run_replay_check(args: argparse.Namespace, stdout: TextIO | None = None) -> 
         raise _usage_error(f"bag replay-check: {exc}") from None
     for note in result.notes:
         print(f"aostp bag replay-check: note: {note}", file=sys.stderr)
+    if result.timeouts:
+        print(f"aostp bag replay-check: note: {len(result.timeouts)} decision(s) not made "
+              f"within --decision-timeout {args.decision_timeout:g} s: "
+              + ", ".join(f"{t}/{s}" for t, s in result.timeouts), file=sys.stderr)
     comparison = compare_decisions(result.recorded, result.replayed, tol)
     for line in format_table(comparison):
         print(line, file=out)

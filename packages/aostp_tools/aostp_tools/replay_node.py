@@ -13,12 +13,17 @@ open loop, the controller's, estimator's and vision node's messages are those of
 Barriers (docs/lockstep.md, the same moments the controller and the launcher wait at):
 
 - before the first message: the planner is READY (``NodeReady`` of ``aostp_planner``);
-- at each recorded ``PlannerVerdict`` of a (tag, stage) not seen before: the replay waits
-  (wall time, at most ``decision_timeout_s``) until the fresh planner has decided the same
-  (tag, stage) - its verdict and, for a REFERENCE, its reference - so before every decision
-  it has seen exactly the inputs the recorded planner had, on any machine; while it waits the
-  last /clock is re-sent every :data:`CLOCK_RESEND_S` (rclpy's /clock subscription is best
-  effort, depth 1);
+- at each recorded ``PlannerVerdict`` of a (tag, stage) not seen before: before /clock next
+  advances past the time at which the verdict was recorded, the replay waits (wall time, at
+  most ``decision_timeout_s``) until the fresh planner has decided the same (tag, stage) - its
+  verdict and, for a REFERENCE, its reference. This is the lockstep rule itself (sim time
+  does not pass a moment at which the planner must act until it has acted), so before every
+  decision the planner has seen the inputs the recorded one had, on any machine. Waiting at
+  the verdict's own place in the recording would not do: the recorder logs messages of
+  different topics in the order its executor takes them, so a verdict can be logged just
+  before the AT_PICKUP that triggered it (seen in a 20-bag scenario-5 run). While it waits
+  the last /clock is re-sent every :data:`CLOCK_RESEND_S` (rclpy's /clock subscription is
+  best effort, depth 1);
 - before each /cell/bag_event: the fresh planner has read (``PlannerStatus.bsms_planned``) as
   many BSMs as the recorded one had by then (the launcher's wait before the first bag).
 
@@ -53,6 +58,9 @@ CLOCK_RESEND_S = 0.2
 """Wall period [s] at which the last /clock is re-sent while the replay waits."""
 PLANNER_NODE = "aostp_planner"
 """ROS node name of the planner."""
+SPIN_EVERY = 16
+"""The replayer takes the planner's answers every this many published messages (and while it
+waits); its verdict queue (depth 100) holds far more."""
 SUMMARY_FILE = "summary.json"
 """The run summary ``aostp cell --record DIR`` writes into DIR."""
 
@@ -200,6 +208,11 @@ def _decision(verdict: Any, references: dict[int, Any]) -> Decision:
     return Decision.from_messages(verdict, ref)
 
 
+def _clock_ns(msg: Any) -> int:
+    """Time of a ``rosgraph_msgs/Clock``, ns."""
+    return int(msg.clock.sec) * 1_000_000_000 + int(msg.clock.nanosec)
+
+
 def _domain() -> int:
     domain = os.environ.get("ROS_DOMAIN_ID", "").strip()
     return int(domain) if domain.isdigit() else random.randint(1, 200)
@@ -230,6 +243,7 @@ def replay(run_dir: Path, overrides: Sequence[tuple[str, str]] = (), *,
     from rclpy.node import Node
     from rclpy.serialization import deserialize_message
     from rclpy.signals import SignalHandlerOptions
+    from rosgraph_msgs.msg import Clock as ClockMsg
 
     from aostp_common import topics
     from aostp_common.verdicts import NodeState, Verdict
@@ -336,7 +350,18 @@ def replay(run_dir: Path, overrides: Sequence[tuple[str, str]] = (), *,
             f"{len(messages)} message(s), {len(recorded)} recorded decision(s)")
         recorded_bsms = 0
         awaited: set[tuple[str, int]] = set()
-        for m in messages:
+        pending: list[tuple[str, int]] = []   # recorded decisions not yet awaited
+        clock_ns = -1
+
+        def await_pending() -> bool:
+            """Wait for every pending decision; False if the planner has exited."""
+            for key in pending:
+                if not wait(lambda k=key: decided(k), decision_timeout_s):
+                    timeouts.append(key)
+            pending.clear()
+            return proc.poll() is None
+
+        for i, m in enumerate(messages):
             if m.topic == topics.PLANNER_STATUS:
                 recorded_bsms = max(recorded_bsms, int(deserialize_message(
                     m.data, PlannerStatus).bsms_planned))
@@ -345,22 +370,23 @@ def replay(run_dir: Path, overrides: Sequence[tuple[str, str]] = (), *,
                 continue
             if m.topic == topics.PLANNER_VERDICT:
                 key = _verdict_key(deserialize_message(m.data, PlannerVerdict))
-                if key is None or key in awaited:
-                    continue
-                awaited.add(key)
-                if not wait(lambda k=key: decided(k), decision_timeout_s):
-                    timeouts.append(key)
-                    if proc.poll() is not None:
-                        break
+                if key is not None and key not in awaited:
+                    awaited.add(key)
+                    pending.append(key)
                 continue
-            if m.topic == topics.BAG_EVENT and recorded_bsms > state["bsms"]:
-                wait(lambda n=recorded_bsms: state["bsms"] >= n, decision_timeout_s)
-            publisher = publishers[m.topic]
-            publisher.publish(m.data)
-            sent += 1
             if m.topic == topics.CLOCK:
+                stamp = _clock_ns(deserialize_message(m.data, ClockMsg))
+                if stamp > clock_ns and pending and not await_pending():
+                    break
+                clock_ns = max(clock_ns, stamp)
                 last_clock = m.data
-            executor.spin_once(timeout_sec=0.0)
+            elif m.topic == topics.BAG_EVENT and recorded_bsms > state["bsms"]:
+                wait(lambda n=recorded_bsms: state["bsms"] >= n, decision_timeout_s)
+            publishers[m.topic].publish(m.data)
+            sent += 1
+            if i % SPIN_EVERY == 0:
+                executor.spin_once(timeout_sec=0.0)
+        await_pending()
         wait(lambda: False, 1.0)   # late answers, e.g. extra decisions of a changed planner
     finally:
         _stop(proc)
