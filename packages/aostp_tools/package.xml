@@ -8,6 +8,8 @@
   <license>Apache-2.0</license>
 
   <exec_depend>rclpy</exec_depend>
+  <exec_depend>rosgraph_msgs</exec_depend>
+  <exec_depend>sensor_msgs</exec_depend>
   <exec_depend>aostp_msgs</exec_depend>
   <exec_depend>aostp_common</exec_depend>
   <exec_depend>aostp_planner</exec_depend>
@@ -20,7 +22,6 @@
 
   <test_depend>python3-pytest</test_depend>
   <test_depend>builtin_interfaces</test_depend>
-  <test_depend>sensor_msgs</test_depend>
   <test_depend>std_msgs</test_depend>
   <test_depend>mcap-ros2-support</test_depend>
   <test_depend>python3-rosbags-pip</test_depend>

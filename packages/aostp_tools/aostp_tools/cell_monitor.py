@@ -109,7 +109,9 @@ class Monitor:
     latencies: dict[str, list[float]] = field(default_factory=dict)   # method -> wall ms
     deadline_misses: Counter[tuple[str, int]] = field(default_factory=Counter)  # (method, stage)
     missed: list[dict[str, Any]] = field(default_factory=list)   # one item per missed decision
-    no_correction: set[str] = field(default_factory=set)   # tags with a stage-1 NO_CORRECTION
+    no_correction: set[str] = field(default_factory=set)   # tags with a stage-1 fallback
+    # tags whose stage-1 NO_CORRECTION is the normal answer (cause NONE: nothing new at t_1)
+    nothing_new: set[str] = field(default_factory=set)
     verdicts: dict[str, list[VerdictLine]] = field(default_factory=dict)  # tag -> decisions
     verdict_keys: set[tuple] = field(default_factory=set)  # seen decisions (re-sends ignored)
 
@@ -187,7 +189,8 @@ class Monitor:
                            enum_name(TargetInformation, msg.target_information))
         self.verdicts.setdefault(msg.tag_number, []).append(line)
         if line.stage == STAGE_1 and msg.verdict == Verdict.NO_CORRECTION:
-            self.no_correction.add(msg.tag_number)
+            (self.nothing_new if int(msg.cause) == Cause.NONE
+             else self.no_correction).add(msg.tag_number)
         if int(msg.cause) == Cause.INPUT_MISSING:
             # its wall time is the wait for an input that never came (a fault), not planning
             return True
@@ -339,7 +342,9 @@ def summary_lines(s: dict[str, Any]) -> list[str]:
                      f"{dm['kept_stage0']}"))
     rows += [
         ("late corrections", str(s["late_corrections"])),
-        ("no correction (principle 2)", str(s["no_correction"])),
+        ("no correction (principle 2 / keep stage 0)", str(s["no_correction"])),
+        *([("no correction needed (nothing new at t_1)", str(s["nothing_new_at_t1"]))]
+          if s.get("nothing_new_at_t1") else []),
         ("stage-1 corrections applied", str(s["stage1_applied"])),
         ("faults injected", str(s["faults"]["total"])),
         ("restarts", counts(s["restarts"]) or "0"),

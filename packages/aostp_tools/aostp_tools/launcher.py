@@ -227,7 +227,8 @@ def console_script(module: str) -> Path:
     raise LaunchError(f"no console script for {module} in {bindir} (run make bootstrap)")
 
 
-def _pdeathsig() -> None:  # pragma: no cover - runs in the child between fork and exec
+def die_with_parent() -> None:  # pragma: no cover - runs in the child between fork and exec
+    """preexec_fn of a child process: SIGTERM when its parent dies (PR_SET_PDEATHSIG)."""
     try:
         ctypes.CDLL("libc.so.6", use_errno=True).prctl(1, signal.SIGTERM)  # PR_SET_PDEATHSIG
     except OSError:
@@ -354,7 +355,7 @@ class CellLauncher:
         stderr = open(log, "w", encoding="utf-8")  # noqa: SIM115 - closed after the fork
         proc = subprocess.Popen(cmd, env=self.env, stdin=subprocess.DEVNULL, stdout=stderr,
                                 stderr=subprocess.STDOUT, start_new_session=True,
-                                preexec_fn=_pdeathsig)
+                                preexec_fn=die_with_parent)
         stderr.close()
         child = Child(spec.role, proc, log, expected_exit=spec.role == "checkin")
         self.children.append(child)
@@ -717,6 +718,7 @@ class CellLauncher:
                        "total": sum(self.faults_injected.values())},
             "restarts": dict(self.restarts),
             "no_correction": len(m.no_correction),
+            "nothing_new_at_t1": len(m.nothing_new),
             "stage1_applied": sum(r.stage1_outcome == Stage1Outcome.APPLIED for r in moved),
             "duplicate_records": [t for t in m.order
                                   if m.bags[t].reports + (m.bags[t].manual_events

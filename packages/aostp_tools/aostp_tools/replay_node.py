@@ -249,7 +249,7 @@ def replay(run_dir: Path, overrides: Sequence[tuple[str, str]] = (), *,
     from aostp_common.verdicts import NodeState, Verdict
     from aostp_msgs.msg import NodeReady, PlannerStatus, PlannerVerdict, SplineTrajectory
     from aostp_tools.errors import LaunchError
-    from aostp_tools.launcher import _pdeathsig, console_script
+    from aostp_tools.launcher import console_script, die_with_parent
     from aostp_tools.processes import child_env
     from aostp_tools.recording.reader import BagError, iter_bag_messages, read_bag_info
 
@@ -315,7 +315,7 @@ def replay(run_dir: Path, overrides: Sequence[tuple[str, str]] = (), *,
     proc = subprocess.Popen(cmd, env=child_env({"ROS_AUTOMATIC_DISCOVERY_RANGE": "LOCALHOST",
                                                 "ROS_DOMAIN_ID": str(domain)}),
                             stdin=subprocess.DEVNULL, stdout=handle, stderr=subprocess.STDOUT,
-                            start_new_session=True, preexec_fn=_pdeathsig)
+                            start_new_session=True, preexec_fn=die_with_parent)
     handle.close()
     started = time.monotonic()
     timeouts: list[tuple[str, int]] = []
