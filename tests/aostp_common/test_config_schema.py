@@ -271,7 +271,7 @@ def test_an_unknown_key_in_any_project_file_names_that_file(tmp_path: Path, rel:
 # -- the shared constants: defined once, read everywhere ------------------------------------------
 SHARED_VALUES = {"t_1_s": 0.2, "prior_mean_kg": 7.5, "prior_sigma_kg": 2.5,
                  "pickup_dwell_s": 1.25, "u_max_v": 7.5, "max_mass_kg": 15.0,
-                 "flight_weight_max_kg": 50.0, "alpha": 0.9973}
+                 "flight_weight_max_kg": 50.0, "alpha": 0.9973, "diagnostics_period_s": 1.0}
 
 
 def test_the_shared_constants_are_the_dissertations() -> None:

@@ -8,7 +8,8 @@ covers (joint-state samples and gaps); joint angles, velocities and acceleration
 limits; torques and voltages against their limits; the 3-D tool path; beta(s) of every
 reference; planner methods and latencies; cycle and motion times per bag; control effort per
 joint over the run; the mass estimates at t_1 against the true masses and their publication
-time against t_1; and, with ``--bench JSON``, the benchmark and peer tables.
+time against t_1; the nodes' /diagnostics (periodic statuses and events per node); and, with
+``--bench JSON``, the benchmark and peer tables.
 
 Every time axis is the cell's clock: the messages' header stamps (sim time with
 ``--sim-time``), never the recorder's reception (log) time, which bunches the samples that a
@@ -28,6 +29,7 @@ import numpy as np
 from aostp_bench.report_data import (
     CYCLE_HEADER,
     DECISION_HEADER,
+    DIAGNOSTICS_HEADER,
     TOPICS,
     BagRow,
     JointSeries,
@@ -36,6 +38,7 @@ from aostp_bench.report_data import (
     coverage_rows,
     cycle_rows,
     decision_rows,
+    diagnostics_rows,
     joint_series,
     load_run,
     summary_rows,
@@ -89,6 +92,9 @@ def run_report(run_dir: Path | str, out_dir: Path | str | None = None,
                    "trajectory)", DECISION_HEADER, decision_rows(bags), "decisions")
     if run.topics["/estimator/mass"]:
         fig_mass(page, run, bags, cfg.problem.nominal.t_1)
+    if run.topics.get("/diagnostics"):
+        page.table("Node status on /diagnostics (periodic statuses and events)",
+                   DIAGNOSTICS_HEADER, diagnostics_rows(run), "diagnostics")
     missing = [t for t in TOPICS[:6] if not run.topics[t]]
     if missing:
         page.paragraph("Not in the recording (no plot drawn from them): " + ", ".join(missing))

@@ -26,6 +26,8 @@ from aostp_tools.cell_monitor import UNKNOWN_CAUSE, enum_name, outcome_flags
 STAGE_NAMES = {0: "stage 0", 1: "stage 1", 2: "return"}
 TOPICS = ("/r3/joint_states", "/planner/reference", "/cell/cycle_report", "/estimator/mass",
           "/planner/status", "/cell/bag_event", "/clock")
+EXTRA_TOPICS = ("/diagnostics",)
+"""Read as well, shown in a table only (not in the coverage table of TOPICS)."""
 PICKED, DROPPED = 1, 2                     # BagEvent.PICKED (t_0), BagEvent.DROPPED (t_f)
 GAP_FACTOR = 2.5                           # gap > GAP_FACTOR nominal periods breaks the curves
 MANUAL = "manual handling"
@@ -47,8 +49,9 @@ def read_run(run_dir: Path | str) -> dict[str, list[tuple[float, Any]]]:
     from aostp_tools.recording.reader import iter_bag_messages
 
     types: dict[str, Any] = {}
-    out: dict[str, list[tuple[float, Any]]] = {t: [] for t in TOPICS}
-    for m in iter_bag_messages(run_dir, TOPICS):
+    read = (*TOPICS, *EXTRA_TOPICS)
+    out: dict[str, list[tuple[float, Any]]] = {t: [] for t in read}
+    for m in iter_bag_messages(run_dir, read):
         cls = types.get(m.type)
         if cls is None:
             cls = types[m.type] = get_message(m.type)
@@ -384,3 +387,32 @@ DECISION_HEADER = ["bag", "tag", "stage-0 mass information", "stage-0 latency [m
 
 
 # -- run report: figures --------------------------------------------------------------------------
+
+
+DIAGNOSTICS_HEADER = ["status", "periodic", "events", "worst level", "last periodic status",
+                      "its values"]
+LEVEL_NAMES = {0: "OK", 1: "WARN", 2: "ERROR", 3: "STALE"}
+
+
+def diagnostics_rows(run: RunData) -> list[list[Any]]:
+    """One row per /diagnostics status name: periodic statuses (value ``periodic`` = "true",
+    DiagnosticsPublisher.start_periodic) and event statuses counted, the worst level of
+    either, the last periodic message and its key values (``key=value``, the marker left out).
+    Names in order of first appearance; an empty list without /diagnostics."""
+    rows: dict[str, list[Any]] = {}
+    worst: dict[str, int] = {}
+    for _lt, array in run.topics.get("/diagnostics", []):
+        for st in array.status:
+            values = {kv.key: kv.value for kv in st.values}
+            row = rows.setdefault(st.name, [st.name, 0, 0, "", "", ""])
+            level = st.level[0] if isinstance(st.level, bytes) else int(st.level)
+            worst[st.name] = max(worst.get(st.name, 0), level)
+            if values.pop("periodic", None) == "true":
+                row[1] += 1
+                row[4] = st.message
+                row[5] = ", ".join(f"{k}={v}" for k, v in values.items())
+            else:
+                row[2] += 1
+    for name, row in rows.items():
+        row[3] = LEVEL_NAMES.get(worst[name], str(worst[name]))
+    return list(rows.values())

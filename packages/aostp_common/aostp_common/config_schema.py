@@ -155,6 +155,9 @@ class CellConstants:
                                           "flight statistics count")
     alpha: float = setting("1", PROBABILITY, doc="chance-constraint probability: every torque "
                            "within its limit")
+    diagnostics_period_s: float = setting("s", Range(0.01, 60.0), doc="period of every node's "
+                                          "periodic status on /diagnostics (steady clock)",
+                                          default=1.0)
 
     def check_config(self) -> None:
         if self.prior_mean_kg > self.max_mass_kg:

@@ -10,6 +10,10 @@ Every node reports on ``/diagnostics`` (``diagnostic_msgs/DiagnosticArray``, QoS
 - :class:`DiagnosticsPublisher` is a node's publisher of them: name and hardware id once, the
   stamp by default from the node's clock (or from a callable of the node, e.g. the
   controller's sim time), or given per message (e.g. the stamp of the message it is about).
+  :meth:`DiagnosticsPublisher.start_periodic` adds the node's periodic status (every
+  ``diagnostics_period_s`` of ``cell_constants.yaml``, steady clock) from a callable that
+  returns ``(level, message, values)``; such statuses carry ``PERIODIC_KEY`` = ``"true"``
+  besides the event messages, which do not.
 
 The ROS message types are imported in the functions, so this module imports without ROS.
 """
@@ -22,6 +26,13 @@ from typing import TYPE_CHECKING, Any
 if TYPE_CHECKING:
     from builtin_interfaces.msg import Time
     from diagnostic_msgs.msg import DiagnosticArray
+
+
+PERIODIC_KEY = "periodic"
+"""The value key that marks a periodic status (value ``"true"``)."""
+
+StatusFn = Callable[[], "tuple[bytes | int, str, Mapping[str, Any]]"]
+"""A node's periodic status: ``(level, message, values)``, called once per period."""
 
 
 def _level(level: bytes | int) -> bytes:
@@ -76,3 +87,27 @@ class DiagnosticsPublisher:
                                  stamp=stamp if stamp is not None else self._stamp())
         self.publisher.publish(array)
         return array
+
+    def start_periodic(self, status: StatusFn, period_s: float | None = None) -> Any:
+        """Publish ``status()`` every ``period_s`` (default ``diagnostics_period_s`` of
+        ``cell_constants.yaml``) on a steady-clock timer of the node (it runs while the sim
+        time is held; stamps stay on the node's default stamp). The values get
+        :data:`PERIODIC_KEY` first. An exception in ``status`` is published as an ERROR status
+        naming it, not raised into the executor. Returns the timer."""
+        from rclpy.clock import Clock, ClockType
+
+        if period_s is None:
+            from aostp_common.config_schema import cell_constants
+
+            period_s = cell_constants().diagnostics_period_s
+
+        def tick() -> None:
+            try:
+                level, message, values = status()
+            except Exception as exc:  # a broken status must not stop the node
+                level, message, values = 2, f"periodic status failed: {exc!r}", {}
+            self.publish(level, message, {PERIODIC_KEY: "true", **values})
+
+        self.periodic_timer = self.node.create_timer(
+            period_s, tick, clock=Clock(clock_type=ClockType.STEADY_TIME))
+        return self.periodic_timer

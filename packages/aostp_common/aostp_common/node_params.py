@@ -114,10 +114,16 @@ def disarm_shutdown_watchdog() -> None:
 
 def run_node(name: str, factory: Callable[[], Any], done: Callable[[Any], bool] | None = None,
              args: list[str] | None = None,
-             refusals: tuple[type[Exception], ...] = ()) -> int:
+             refusals: tuple[type[Exception], ...] = (),
+             parameters: Sequence[Any] | None = None) -> int:
     """rclpy main: init, build the node (refusing bad parameters with exit 2), spin until
     SIGINT/SIGTERM or ``done(node)``, shut down. ``refusals``: further exception types the
     factory raises for a start it refuses (one line ``<name>: error: <reason>``, exit 2).
+
+    First, before rclpy: ``--help``, ``--version`` and bad non-ROS arguments are answered by
+    :func:`aostp_common.node_cli.handle_node_cli` (the help's parameter table is
+    ``parameters`` (:class:`aostp_common.node_cli.ParameterRow`) or read from the factory's
+    module); ``--ros-args ...`` go to rclpy unchanged.
 
     rclpy's own signal handlers are off: on SIGINT its signal thread triggers guard conditions
     and shuts the context down while this thread tears the executor down, a race that crashed
@@ -126,6 +132,12 @@ def run_node(name: str, factory: Callable[[], Any], done: Callable[[Any], bool] 
     the loop sees it within :data:`STOP_POLL_S`, and everything is shut down on this thread:
     the executor, the node, rclpy, under the :func:`arm_shutdown_watchdog`.
     """
+    from aostp_common.node_cli import handle_node_cli
+
+    exit_now, _ = handle_node_cli(name, sys.modules.get(getattr(factory, "__module__", "")),
+                                  args, parameters)
+    if exit_now is not None:
+        return exit_now
     import rclpy
     from rclpy.exceptions import (
         InvalidParameterTypeException,

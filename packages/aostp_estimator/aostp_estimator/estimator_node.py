@@ -112,6 +112,7 @@ class EstimatorNode(Node):
         self.pub_stats = self.create_publisher(MassDistribution, topics.FLIGHT_STATS,
                                                topics.flight_stats_qos())
         self.diagnostics = DiagnosticsPublisher(self, "aostp_estimator", "estimator")
+        self.diagnostics.start_periodic(self._periodic_status)
         inputs = {
             topics.JOINT_STATES: self.create_subscription(
                 JointState, topics.JOINT_STATES, self._on_joint_state, topics.joint_states_qos()),
@@ -238,6 +239,14 @@ class EstimatorNode(Node):
 
     def _diagnose(self, level: bytes, message: str) -> None:
         self.diagnostics.publish(level, message, {"tag_number": self.tag})
+
+    def _periodic_status(self) -> tuple[int, str, dict[str, object]]:
+        """The periodic /diagnostics status (DiagnosticsPublisher.start_periodic):
+        (level, message, key values)."""
+        state = "estimating" if not self.published else "idle"
+        return 0, f"estimator {state}", {"state": state, "bags_handled": len(self.seen_tags),
+                                          "at_pickup": self.at_pickup, "tag_number": self.tag,
+                                          "rejected": self.rejected}
 
     def destroy_node(self) -> None:
         """Say STOPPING (once, while the context is up), then destroy the node."""

@@ -179,6 +179,10 @@ class PlannerNode(Node):
         self.pub_status = self.create_publisher(PlannerStatus, topics.PLANNER_STATUS,
                                                 topics.planner_status_qos())
         self.diagnostics = DiagnosticsPublisher(self, "aostp_planner", "aostp_planner")
+        self.last_latency_s = math.nan          # [s] of the last verdict (periodic status)
+        self.bags_decided = 0                   # stage-0 verdicts (one per bag)
+        self._last_decided = ""                 # its tag: a repeated verdict is not counted
+        self.diagnostics.start_periodic(self._periodic_status)
         self.create_subscription(BaggageSourceMessage, topics.BSM, self._on_bsm,
                                  topics.bsm_qos())
         self.create_subscription(MassDistribution, topics.FLIGHT_STATS, self._on_flight,
@@ -278,6 +282,17 @@ class PlannerNode(Node):
         """Run deferred work now (before a shutdown, or in a test without an executor)."""
         self._run_deferred()
 
+    def _periodic_status(self) -> tuple[int, str, dict[str, object]]:
+        """The periodic /diagnostics status (DiagnosticsPublisher.start_periodic):
+        (level, message, key values)."""
+        service = getattr(self, "service", None)
+        loaded = sorted(service.databases) if service is not None else []
+        bags = self.bags_decided
+        return (1 if self.db_note else 0), f"{bags} bags planned" + (
+            f"; {self.db_note}" if self.db_note else ""), {
+            "bags_handled": bags, "databases_loaded": ",".join(map(str, loaded)),
+            "last_latency_s": f"{self.last_latency_s:.4f}", "scenario": self.params.scenario}
+
     def destroy_node(self) -> None:
         """Publish what is still deferred, then destroy the node (rclpy)."""
         try:
@@ -340,7 +355,9 @@ class PlannerNode(Node):
                                mass_stddev_kg, budget_s, reason)
         msg.mass_information, msg.target_information = (int(v) for v in information)
         msg.header.stamp = self._stamp()
-        msg.wall_latency_s = time.monotonic() - received_wall_s
+        msg.wall_latency_s = self.last_latency_s = time.monotonic() - received_wall_s
+        if stage == 0 and tag != self._last_decided:
+            self.bags_decided, self._last_decided = self.bags_decided + 1, tag
         msg.deadline_missed = bool(math.isfinite(budget_s) and msg.wall_latency_s > budget_s)
         self.pub_verdict.publish(msg)
         return msg
@@ -697,9 +714,13 @@ def main(args: list[str] | None = None) -> int:
     A SingleThreadedExecutor (see the module docstring); start, signals and shutdown as
     every node of the cell (:func:`aostp_common.node_params.run_node`).
     """
+    from aostp_common.node_cli import ParameterRow
     from aostp_common.node_params import run_node
+    from aostp_planner.node_startup import PARAMETERS
 
-    return run_node("aostp_planner_node", PlannerNode, args=args, refusals=(StartupError,))
+    rows = [ParameterRow(p.name, repr(p.default), p.description, p.what) for p in PARAMETERS]
+    return run_node("aostp_planner_node", PlannerNode, args=args, refusals=(StartupError,),
+                    parameters=rows)
 
 
 if __name__ == "__main__":

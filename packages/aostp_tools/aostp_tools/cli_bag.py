@@ -23,6 +23,7 @@ Exit codes: 0 ok; 1 runtime failure (e.g. ``--wait-subscribers`` timed out); 2 b
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 import sys
 import time
@@ -97,7 +98,13 @@ def run_info(args: argparse.Namespace, stdout: TextIO | None = None) -> int:
         info = read_bag_info(args.path)
     except BagError as exc:
         raise _usage_error(f"bag info: {exc}") from None
-    print(format_info(info), file=stdout or sys.stdout)
+    if getattr(args, "json", False):
+        data = dataclasses.asdict(info)
+        data["files"] = [str(f) for f in info.files]
+        data["duration_ns"] = info.duration_ns
+        print(json.dumps(data, default=str), file=stdout or sys.stdout)
+    else:
+        print(format_info(info), file=stdout or sys.stdout)
     return 0
 
 
@@ -236,6 +243,7 @@ def register(subparsers: Any) -> None:
     sub = parser.add_subparsers(title="bag commands", metavar="VERB")
     info = sub.add_parser("info", help="topics, types, counts, duration of a recording")
     info.add_argument("path", metavar="DIR|FILE", help="bag directory or .mcap file")
+    info.add_argument("--json", action="store_true", help="print the summary as one JSON object")
     info.set_defaults(func=run_info)
     play = sub.add_parser("play", help="republish a recording with its original timing")
     play.add_argument("path", metavar="DIR|FILE", help="bag directory or .mcap file")

@@ -123,6 +123,7 @@ def register(subparsers: Any) -> None:
     parse.add_argument("--category", action="append", metavar="FLIGHT=N",
                        help="bag category 1..3 of a flight or airline (repeatable; default 3)")
     parse.add_argument("--pretty", action="store_true", help="indent the JSON")
+    parse.add_argument("--json", action="store_true", help="JSON output (the default)")
     parse.set_defaults(func=run_parse)
 
     encode = commands.add_parser("encode", help="print one BSM (CR LF line ends)")

@@ -17,6 +17,7 @@ Exit codes: 0 ok; 1 nothing received before ``--timeout``; 2 bad input; 130 on C
 from __future__ import annotations
 
 import argparse
+import json
 import math
 import sys
 import time
@@ -151,6 +152,9 @@ def run_list(args: argparse.Namespace, stdout: TextIO | None = None) -> int:
     with _session("aostp_topic_list") as (node, _executor):
         time.sleep(args.spin_time)
         others = sorted(node.get_topic_names_and_types())
+    if getattr(args, "json", False):
+        print(json.dumps([{"topic": t, "types": list(ty)} for t, ty in others]), file=out)
+        return 0
     for topic, types in others:
         print(f"{topic} [{', '.join(types)}]" if args.show_types else topic, file=out)
     return 0
@@ -290,6 +294,7 @@ def register(subparsers: Any) -> None:
     lst.add_argument("-t", "--show-types", action="store_true", help="also print the types")
     lst.add_argument("--spin-time", type=float, default=2.0, metavar="S",
                      help="let discovery run for S s before listing (default 2)")
+    lst.add_argument("--json", action="store_true", help="one JSON list of {topic, types}")
     lst.set_defaults(func=run_list)
     echo = sub.add_parser("echo", help="print the messages of a topic")
     echo.add_argument("topic")

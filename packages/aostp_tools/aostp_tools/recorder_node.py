@@ -60,6 +60,8 @@ from rclpy.qos import (
 from rclpy.signals import SignalHandlerOptions
 
 from aostp_common import topics
+from aostp_common.diagnostics import DiagnosticsPublisher
+from aostp_common.node_cli import handle_node_cli
 from aostp_common.node_params import STOP_POLL_S, StopRequest
 from aostp_common.readiness import ReadinessAnnouncer
 from aostp_tools.recording.metadata import write_metadata_yaml
@@ -208,6 +210,16 @@ class Recorder(Node):
         self.create_timer(flush_period, self.flush)
         self.discover()
         self.announcer = ReadinessAnnouncer(self, self._readiness)
+        self.diagnostics = DiagnosticsPublisher(self, NODE_NAME, "recorder")
+        self.diagnostics.start_periodic(self._periodic_status)
+
+    def _periodic_status(self) -> tuple[int, str, dict[str, object]]:
+        """The periodic /diagnostics status (DiagnosticsPublisher.start_periodic):
+        (level, message, key values)."""
+        messages = self.bag.stats.message_count
+        return 0, f"recording {len(self._recorded)} topics", {
+            "topics_recorded": len(self._recorded), "messages": messages,
+            "output": str(self.output_dir)}
 
     def _string_array(self, name: str) -> list[str]:
         try:
@@ -343,10 +355,8 @@ class Recorder(Node):
 
 # --- executable ------------------------------------------------------------------------------
 
-def _parse_args(argv: Sequence[str]) -> argparse.Namespace:
-    parser = argparse.ArgumentParser(
-        prog="aostp_recorder",
-        description="Record topics to a rosbag2-compatible MCAP bag directory.")
+def _add_options(parser: argparse.ArgumentParser) -> None:
+    """The recorder's own options (they override its ROS parameters)."""
     parser.add_argument("-o", "--output", help="bag directory (default rosbag2_<timestamp>)")
     parser.add_argument("--topics", nargs="+", metavar="TOPIC",
                         help="record only these topics (default: all)")
@@ -358,7 +368,6 @@ def _parse_args(argv: Sequence[str]) -> argparse.Namespace:
                         help=f"s (default {DEFAULT_FLUSH_PERIOD_S})")
     parser.add_argument("--discovery-period", type=float, help="s (default 0.5)")
     parser.add_argument("--compression", choices=["zstd", "lz4", "none"])
-    return parser.parse_args(list(argv))
 
 
 def _overrides(opts: argparse.Namespace) -> list[Parameter]:
@@ -372,6 +381,10 @@ def _overrides(opts: argparse.Namespace) -> list[Parameter]:
 def main(args: Sequence[str] | None = None) -> int:
     """Run the recorder until SIGINT/SIGTERM; finish the bag; return the exit code."""
     argv = list(sys.argv if args is None else args)
+    exit_now, opts = handle_node_cli("aostp_recorder", sys.modules[__name__], argv,
+                                     add_options=_add_options)
+    if exit_now is not None or opts is None:  # --help, --version, a bad option: no ROS
+        return 2 if exit_now is None else exit_now
     stop = StopRequest()  # before rclpy.init: a signal during start-up is a clean stop too
     node: Recorder | None = None
     executor: SingleThreadedExecutor | None = None
@@ -380,7 +393,6 @@ def main(args: Sequence[str] | None = None) -> int:
         # No rclpy signal handlers (see the module docstring): SIGINT must not shut the
         # context down from rclpy's thread while this one still uses it.
         rclpy.init(args=argv, signal_handler_options=SignalHandlerOptions.NO)
-        opts = _parse_args(rclpy.utilities.remove_ros_args(argv)[1:])
         executor = SingleThreadedExecutor()
         node = Recorder(parameter_overrides=_overrides(opts))
         executor.add_node(node)

@@ -106,6 +106,7 @@ class CheckinNode(Node):
         self.pub_truth = self.create_publisher(BagTruth, topics.BAG_TRUTH,
                                                topics.bag_truth_qos())
         self.diagnostics = DiagnosticsPublisher(self, "aostp_checkin: bsm", "checkin")
+        self.diagnostics.start_periodic(self._periodic_status)
         if bsm_file:
             try:
                 text = Path(bsm_file).read_text(encoding="utf-8", errors="replace")
@@ -284,6 +285,13 @@ class CheckinNode(Node):
             f"malformed BSM #{index}: {msg.reject_reason}; handled as weight unknown",
             {"index": index, "tag_number": msg.tag_number, "reason": msg.reject_reason},
             stamp=msg.header.stamp)
+
+    def _periodic_status(self) -> tuple[int, str, dict[str, object]]:
+        """The periodic /diagnostics status (DiagnosticsPublisher.start_periodic):
+        (level, message, key values)."""
+        sent, total = getattr(self, "sent", 0), len(getattr(self, "items", ()))
+        return 0, f"{sent} of {total} BSMs sent", {"bags_sent": sent, "bags_total": total,
+                                                   "held": len(self.held)}
 
     def destroy_node(self) -> None:
         """Say STOPPING (once, while the context is up), then destroy the node."""

@@ -142,6 +142,7 @@ class ControllerNode(Node):
                                                 topics.cycle_report_qos())
         self.diagnostics = DiagnosticsPublisher(  # stamped with the sim time of the cell
             self, "aostp_controller", "manutec_r3", stamp=lambda: s_to_stamp(self.runtime.now))
+        self.diagnostics.start_periodic(self._periodic_status)
         self.create_subscription(BagTruth, topics.BAG_TRUTH, self._on_truth,
                                  topics.bag_truth_qos())
         self.create_subscription(BaggageSourceMessage, topics.BSM, self._on_bsm, topics.bsm_qos())
@@ -159,6 +160,15 @@ class ControllerNode(Node):
             f"scenario {self.scenario}, {'sim' if self.sim_time else 'real'} time, "
             f"{self.bags or 'unlimited'} bags, lockstep {self.lockstep}, waiting for "
             f"{', '.join(sorted(self.wait_for_nodes)) or 'any planner'}")
+
+    def _periodic_status(self) -> tuple[int, str, dict[str, object]]:
+        """The periodic /diagnostics status (DiagnosticsPublisher.start_periodic):
+        (level, message, key values)."""
+        waiting = self._wait[0] if self._wait is not None else ""
+        return 0, f"{self.reports_published} bags done" + (f", waiting for {waiting}"
+                                                            if waiting else ""), {
+            "bags_handled": self.reports_published, "bags": self.bags, "done": self.done,
+            "started": self.started, "waiting_for": waiting, "sim_time_s": self.runtime.now}
 
     # -- parameters -------------------------------------------------------------------------------
     def _declare_parameters(self) -> dict:

@@ -120,6 +120,7 @@ class VisionNode(Node):
         self.pub = self.create_publisher(EndPositionCorrection, topics.END_POSITION,
                                          topics.end_position_qos())
         self.diagnostics = DiagnosticsPublisher(self, "aostp_vision", "vision")
+        self.diagnostics.start_periodic(self._periodic_status)
         inputs = {topics.BAG_EVENT: self.create_subscription(
             BagEvent, topics.BAG_EVENT, self._on_event, topics.bag_event_qos())}
         if self.shares is not None:
@@ -225,6 +226,13 @@ class VisionNode(Node):
             self.diagnostics.publish(DiagnosticStatus.WARN,
                                      f"end position of {tag} not reachable: {c.reason}",
                                      {"tag_number": tag}, stamp=msg.header.stamp)
+
+    def _periodic_status(self) -> tuple[int, str, dict[str, object]]:
+        """The periodic /diagnostics status (DiagnosticsPublisher.start_periodic):
+        (level, message, key values)."""
+        return 0, f"{len(self.answers)} corrections sent", {
+            "bags_handled": self.at_pickup, "corrections_sent": len(self.answers),
+            "pending": len(self.pending)}
 
     def destroy_node(self) -> None:
         """Say STOPPING (once, while the context is up), then destroy the node."""

@@ -16,5 +16,7 @@ max_mass_kg: 15.0     # kg, the cell's payload limit (1:2 scale); no generated b
 flight_weight_max_kg: 50.0  # kg, the largest BSM weight the flight statistics count (larger
                       # ones are absurd: IATA heavy-bag limit 32 kg); the estimator's running
                       # statistics and the planner's count of the weights they owe it
+diagnostics_period_s: 1.0  # s, every node's periodic status on /diagnostics (steady clock:
+                      # it runs while the sim time is held)
 alpha: 0.9973         # probability that every torque stays within its limit, chance
                       # constraints (6.36)-(6.41): 3 sigma for a normal mass distribution

@@ -32,6 +32,7 @@ def register(subparsers: Any) -> None:
     build.add_argument("--quiet", action="store_true", help="no progress bar")
     build.add_argument("--no-inner", action="store_true",
                        help="store no optima inside intervals after the build")
+    build.add_argument("--json", action="store_true", help="JSON result line (the default)")
     build.set_defaults(func=run_build)
 
     for name, helptext in (("info", "show a database's manifest and counts"),

@@ -33,7 +33,9 @@ def _user_errors() -> tuple[type[BaseException], ...]:
 
 def build_parser() -> argparse.ArgumentParser:
     """The top-level parser with one subparser per registered ``aostp.commands`` entry point."""
-    parser = argparse.ArgumentParser(
+    from aostp_common.node_cli import OneLineArgumentParser  # bad argument: one line, exit 2
+
+    parser = OneLineArgumentParser(
         prog="aostp",
         description="Adaptive optimal stochastic trajectory planning for the baggage cell.",
     )
@@ -49,7 +51,19 @@ def build_parser() -> argparse.ArgumentParser:
             register(subparsers)
         except Exception as exc:  # a broken plugin must not take the other commands down
             print(f"aostp: cannot load command {ep.name!r} ({ep.value}): {exc}", file=sys.stderr)
+    for name, sub in subparsers.choices.items():  # `aostp COMMAND --version` as well
+        if "--version" not in sub._option_string_actions:
+            sub.add_argument("--version", action="version",
+                             version=f"aostp {name} {_command_version(name, own_version)}")
     return parser
+
+
+def _command_version(name: str, default: str) -> str:
+    """The version of the distribution that registers the subcommand ``name``."""
+    for ep in entry_points(group=ENTRY_POINT_GROUP, name=name):
+        if ep.dist is not None:
+            return ep.dist.version
+    return default
 
 
 def main(argv: Sequence[str] | None = None) -> int:

@@ -26,6 +26,7 @@ def register(subparsers: Any) -> None:
         description="Plan a time/energy-optimal MANUTEC r3 trajectory that keeps the torque "
         "limits with probability alpha under the payload-mass distribution.",
     )
+    p.add_argument("--json", action="store_true", help="JSON output (the default)")
     mass = p.add_argument_group("payload mass")
     mass.add_argument("--mass", type=_finite, help="known payload mass [kg] (deterministic)")
     mass.add_argument("--mean", type=_finite, help="mean payload mass [kg] (robust)")
