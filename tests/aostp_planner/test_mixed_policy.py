@@ -12,16 +12,17 @@ import pytest
 from aostp_common.verdicts import Cause, MassInformation, TargetInformation, VisionApplies
 from aostp_planner.database.lookup import TrajectoryDatabase
 from aostp_planner.inputs import MassEstimateInput
-from aostp_planner.planner_service import PlannerService
+from aostp_planner.planner_service import PlannerService, ServiceLimits
 
 NOMINAL = (2.35, 1.047, 0.785)
 MOVED = (2.352, 1.045, 0.787)       # inside the grids of databases 6 and 7
+UNLIMITED = ServiceLimits(solve_time_limit_s=3600.0)   # outcomes independent of machine speed
 
 
 @pytest.fixture(scope="module")
 def service(solver) -> PlannerService:
     dbs = {n: TrajectoryDatabase.load(n, solver.config, solver=solver) for n in (2, 4, 5, 6, 7)}
-    return PlannerService(solver.config, 8, dbs, solver=solver)
+    return PlannerService(solver.config, 8, dbs, solver=solver, limits=UNLIMITED)
 
 
 def _bsm(tag: str, weight: float | None) -> dict:
@@ -92,7 +93,7 @@ def test_nothing_known_is_theta_0r_then_database_5_on_the_estimate(service) -> N
 def test_flight_statistics_from_enough_weighed_bags_are_the_database_4_lookup(solver) -> None:
     svc = PlannerService(solver.config, 8, {4: TrajectoryDatabase.load(4, solver.config,
                                                                          solver=solver)},
-                         solver=solver)
+                         solver=solver, limits=UNLIMITED)
     svc.weights_received = svc.limits.min_flight_bags
     assert svc.on_flight_stats(7.0, 2.2, svc.limits.min_flight_bags - 1) == ""
     assert svc.on_flight_stats(math.nan, 2.2, svc.limits.min_flight_bags - 1) != ""

@@ -21,9 +21,11 @@ from aostp_common.verdicts import Cause
 from aostp_planner.database.lookup import TrajectoryDatabase
 from aostp_planner.errors import InputError
 from aostp_planner.inputs import MassEstimateInput
-from aostp_planner.planner_service import PRINCIPLE_2, BsmNote, PlannerService
+from aostp_planner.planner_service import PRINCIPLE_2, BsmNote, PlannerService, ServiceLimits
 
 TAG = "0220000001"
+UNLIMITED = ServiceLimits(solve_time_limit_s=3600.0)
+"""Service limits without a practical wall-time limit on a solve [s]."""
 
 
 @pytest.fixture(scope="module")
@@ -32,7 +34,10 @@ def services(solver):
 
     def get(scenario: int) -> PlannerService:
         if scenario not in cache:
-            cache[scenario] = PlannerService(solver.config, scenario, {}, solver=solver)
+            # no wall-time limit that a loaded machine could reach: the outcome of these
+            # tests must not depend on the machine's speed (the limit itself: below)
+            cache[scenario] = PlannerService(solver.config, scenario, {}, solver=solver,
+                                             limits=UNLIMITED)
         return cache[scenario]
 
     return get
@@ -215,7 +220,7 @@ def test_scenario4_failed_solve_keeps_the_previous_trajectory(services, monkeypa
 def db4_service(solver) -> PlannerService:
     """Scenario 4 with the package's database 4 (mean 6.0..9.0 kg, sigma 1.6..4.5 kg)."""
     db = TrajectoryDatabase.load(4, solver.config, solver=solver)
-    return PlannerService(solver.config, 4, {4: db}, solver=solver)
+    return PlannerService(solver.config, 4, {4: db}, solver=solver, limits=UNLIMITED)
 
 
 def test_scenario4_outside_db4_keeps_the_previous_trajectory(db4_service) -> None:
@@ -592,7 +597,7 @@ def test_plan_request_infeasible_is_refused(services) -> None:
 def db_service(solver) -> PlannerService:
     """Scenario 2 with the package's database 2 (known mass 0.15..15.10 kg, nominal target)."""
     db = TrajectoryDatabase.load(2, solver.config, solver=solver)
-    return PlannerService(solver.config, 2, {2: db}, solver=solver)
+    return PlannerService(solver.config, 2, {2: db}, solver=solver, limits=UNLIMITED)
 
 
 def _known_mass(**changes) -> dict:
@@ -696,7 +701,8 @@ def test_plan_request_malformed_with_database(db_service, changes, field) -> Non
 def test_plan_request_coverage_read_from_the_spec(solver, scenario, covered, outside) -> None:
     """DB 4 (mean, sigma; normal; nominal target), DB 7 (targets at 7.5/2.5 kg)."""
     db = TrajectoryDatabase.load(scenario, solver.config, solver=solver)
-    svc = PlannerService(solver.config, scenario, {scenario: db}, solver=solver)
+    svc = PlannerService(solver.config, scenario, {scenario: db}, solver=solver,
+                         limits=UNLIMITED)
     out = svc.plan_request(**_request(scenario=scenario, **covered))
     _assert_verified(out)
     assert out.method != "SOLVE" and out.lookup and not out.solved
@@ -714,11 +720,9 @@ def test_plan_request_coverage_read_from_the_spec(solver, scenario, covered, out
 
 def test_online_solves_stop_at_the_time_limit(solver) -> None:
     """An IPOPT run past solve_time_limit_s counts as failed: the request is refused."""
-    from aostp_planner.planner_service import ServiceLimits
-
     svc = PlannerService(solver.config, 3, {}, solver=solver,
                          limits=ServiceLimits(solve_time_limit_s=0.05))
     out = svc.plan_request(**_request(mass_mean_kg=9.3, mass_stddev_kg=1.7))
     assert out.solution is None and "no verified solution" in out.reason
-    relaxed = PlannerService(solver.config, 3, {}, solver=solver)
+    relaxed = PlannerService(solver.config, 3, {}, solver=solver, limits=UNLIMITED)
     assert relaxed.plan_request(**_request(mass_mean_kg=9.3, mass_stddev_kg=1.7)).verified

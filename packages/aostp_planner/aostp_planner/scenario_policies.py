@@ -170,6 +170,36 @@ class BsmWeightEarly(ScenarioPolicy):
         return out
 
 
+DB_KNOWN_MASS = 2
+"""The known-mass database (grids.yaml scenario 2, section 8.1.1)."""
+
+
+def weight_at_pickup(ctx: PlanningContext, bag: BagRecord, db: int | None) -> PlanOutcome:
+    """A usable BSM weight known at the pick-up (scenario 2; the mixed flight's late weights):
+    the known-mass database ``db`` (None: solve-only mode), else a warm solve (principle 1);
+    with the scale's uniform model (config/planner.yaml ``bsm_weight``) robust for its
+    interval instead (aostp_planner.uniform_route)."""
+    w = float(bag.weight_kg)
+    knowledge = "bsm weight (at pick-up)"
+    if ctx.weighs_uniform:
+        return ctx.weighed(bag.tag, w, knowledge)
+    if db is None:
+        out = ctx.deterministic(bag.tag, w, knowledge)
+        out.reason = f"solve-only mode (no database {DB_KNOWN_MASS}): warm solve from the " \
+            "nearest cached"
+        return out
+    ans = ctx.lookup(LookupQuery.known_mass(w), db=db)
+    if ans.usable:
+        return PlanOutcome.answer(bag.tag, 0, ans.method, ans.solution, mean=w, sigma=0.0,
+                                  knowledge=knowledge, source="bsm", theta_f=ctx.theta_f_nominal,
+                                  lookup=True, solved=ans.method == "SOLVE")
+    out = ctx.deterministic(bag.tag, w, knowledge)
+    if out.cause == Cause.NONE:  # solved: the reason is the database's missing answer
+        out.reason = f"database {db}: {ans.error or 'no verified answer'}; solved (principle 1)"
+    out.lookup, out.fallback, out.cause = True, True, Cause.NO_VERIFIED_ANSWER
+    return out
+
+
 class BsmWeightAtPickup(ScenarioPolicy):
     """Scenario 2: the bag's weight known at the pick-up; database 2, else a warm solve."""
 
@@ -178,26 +208,7 @@ class BsmWeightAtPickup(ScenarioPolicy):
     def stage0(self, bag: BagRecord) -> PlanOutcome:
         if bag.weight_kg is None:
             return self._prior_outcome(bag)
-        ctx, w = self.ctx, bag.weight_kg
-        knowledge = "bsm weight (at pick-up)"
-        if ctx.weighs_uniform:  # robust for the scale's interval (aostp_planner.uniform_route)
-            return ctx.weighed(bag.tag, w, knowledge)
-        if ctx.has_database:
-            ans = ctx.lookup(LookupQuery.known_mass(w))
-            if ans.usable:
-                return PlanOutcome.answer(bag.tag, 0, ans.method, ans.solution, mean=w, sigma=0.0,
-                                          knowledge=knowledge, source="bsm",
-                                          theta_f=ctx.theta_f_nominal, lookup=True,
-                                          solved=ans.method == "SOLVE")
-            out = ctx.deterministic(bag.tag, w, knowledge)
-            if out.cause == Cause.NONE:  # solved: the reason is the database's missing answer
-                out.reason = (f"database {self.db}: {ans.error or 'no verified answer'}; solved "
-                              "(principle 1)")
-            out.lookup, out.fallback, out.cause = True, True, Cause.NO_VERIFIED_ANSWER
-            return out
-        out = ctx.deterministic(bag.tag, w, knowledge)
-        out.reason = f"solve-only mode (no database {self.db}): warm solve from the nearest cached"
-        return out
+        return weight_at_pickup(self.ctx, bag, self.db if self.ctx.has_database else None)
 
 
 class FlightDistributionEarly(ScenarioPolicy):
@@ -431,7 +442,7 @@ class MixedFlight(ScenarioPolicy):
     """
 
     number = 8
-    DB_KNOWN_MASS, DB_FLIGHT, DB_ESTIMATE, DB_TARGET_MID, DB_TARGET_BEFORE = 2, 4, 5, 6, 7
+    DB_FLIGHT, DB_ESTIMATE, DB_TARGET_MID, DB_TARGET_BEFORE = 4, 5, 6, 7
 
     def __init__(self, ctx: PlanningContext) -> None:
         super().__init__(ctx)
@@ -457,7 +468,6 @@ class MixedFlight(ScenarioPolicy):
         """The stage-0 answer to the nominal target from what is known about the mass."""
         ctx, tag = self.ctx, bag.tag
         if bag.weight_kg is not None:
-            w = bag.weight_kg
             early = (bag.bsm_stamp_s is not None and bag.pickup_s is not None
                      and bag.bsm_stamp_s < bag.pickup_s)
             if early and bag.cached is not None and bag.cached.solution is not None:
@@ -466,21 +476,7 @@ class MixedFlight(ScenarioPolicy):
                 out.mass_info = MassInformation.PRIOR if out.fallback \
                     else MassInformation.BSM_EARLY
                 return out
-            knowledge = "bsm weight (at pick-up)"
-            if not ctx.weighs_uniform:
-                ans = ctx.lookup(LookupQuery.known_mass(w), db=self.DB_KNOWN_MASS)
-                if ans.usable:
-                    out = PlanOutcome.answer(tag, 0, ans.method, ans.solution, mean=w, sigma=0.0,
-                                             knowledge=knowledge, source="bsm",
-                                             theta_f=ctx.theta_f_nominal, lookup=True,
-                                             solved=ans.method == "SOLVE")
-                    out.mass_info = MassInformation.BSM_AT_PICKUP
-                    return out
-            out = ctx.weighed(tag, w, knowledge)
-            if out.cause == Cause.NONE and not ctx.weighs_uniform:
-                out.reason = (f"database {self.DB_KNOWN_MASS}: {ans.error or 'no verified '}"
-                              "answer; solved (principle 1)")
-                out.lookup, out.fallback, out.cause = True, True, Cause.NO_VERIFIED_ANSWER
+            out = weight_at_pickup(ctx, bag, DB_KNOWN_MASS)
             out.mass_info = MassInformation.PRIOR if out.method == "FALLBACK_REFERENCE" \
                 else MassInformation.BSM_AT_PICKUP
             return out
