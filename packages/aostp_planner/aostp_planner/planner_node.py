@@ -661,8 +661,11 @@ class PlannerNode(Node):
         """The watchdog's stage-1 NO_CORRECTION: no input came in time."""
         p = self.params
         pend.decided = True
-        what = (self.service.stage1_owes(tag) if self.spec.per_bag else "") or \
-            _STAGE1_INPUT[self.spec.stage1_trigger]
+        if tag in self._awaiting_sample:  # the inputs came; the arm's state at t_1 did not
+            what = "joint-state sample at t_1 (measured stage-1 start)"
+        else:
+            what = (self.service.stage1_owes(tag) if self.spec.per_bag else "") or \
+                _STAGE1_INPUT[self.spec.stage1_trigger]
         first = self._answers.get((tag, 0))   # a kept stage 0 knew what its stage 0 knew
         information = (first.verdict.mass_information, first.verdict.target_information) \
             if first is not None else (0, 0)
