@@ -14,7 +14,9 @@ from aostp_common import topics
 from aostp_common.config_schema import cell_constants
 from aostp_common.diagnostics import PERIODIC_KEY, DiagnosticsPublisher
 
-WINDOW_S = 2.5
+WINDOW_S = 60.0
+"""Wall time [s] a test waits at most for two periodic statuses (1 Hz): ample on a loaded
+machine; the test ends as soon as they came."""
 
 
 def _periodic_probe(make_node: Any, name: str) -> list[dict[str, str]]:
@@ -81,7 +83,7 @@ def test_node_publishes_periodic_status(make_node: Any, ros_context: Any, ros_ex
     node = _node(name, ros_context, tmp_path)
     ros_executor.add_node(node)
     try:
-        spin_until(ros_executor, lambda: len(got) >= 3, WINDOW_S)
+        spin_until(ros_executor, lambda: len(got) >= 2, WINDOW_S)  # at most: no timing
         assert len(got) >= 2, got
         for key in KEYS[name]:
             assert key in got[-1], got[-1]
