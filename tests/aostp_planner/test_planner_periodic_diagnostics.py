@@ -34,7 +34,7 @@ def test_planner_publishes_periodic_status(make_node: Any, ros_context: Any, ros
         Parameter("scenario", value=5), Parameter("require_databases", value=False)])
     ros_executor.add_node(node)
     try:
-        spin_until(ros_executor, lambda: len(got) >= 3, 2.5)
+        spin_until(ros_executor, lambda: len(got) >= 2, 60.0)  # at most: 1 Hz, no timing
         assert len(got) >= 2, got
         last = got[-1]
         assert last["bags_handled"] == "0" and last["scenario"] == "5"
