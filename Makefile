@@ -20,10 +20,10 @@ unexport _ROS_WHEELS_BOOTSTRAP_COMPLETE
 
 PYTEST_ARGS ?=
 
-.PHONY: help bootstrap run test lint constraints clean
+.PHONY: help bootstrap run test test-colcon lint constraints clean
 
 help:  ## list the targets
-	@grep -E '^[a-z]+:.*## ' $(MAKEFILE_LIST) | sed -E 's/:.*## /\t/'
+	@grep -E '^[a-z-]+:.*## ' $(MAKEFILE_LIST) | sed -E 's/:.*## /\t/'
 
 bootstrap:  ## create .venv, install pinned deps, build aostp_msgs, install the packages
 	@bash $(ROOT)/scripts/bootstrap.sh
@@ -36,6 +36,16 @@ run: bootstrap  ## the main job: scenario 5, a dozen bags, sim time, recorded to
 
 test: bootstrap  ## the test suite (pytest over tests/; exit code of pytest)
 	@cd $(ROOT) && $(PY) -m pytest $(PYTEST_ARGS)
+
+# Opt-in: colcon (requirements-colcon.txt, into build/colcon-tools, not into .venv) builds
+# packages/ on the venv's ROS wheels in a temporary workspace (tests/test_colcon_build.py).
+test-colcon: bootstrap  ## opt-in: colcon build of packages/ on the ROS wheels (a few minutes)
+	@cd $(ROOT) && if ! cmp -s requirements-colcon.txt build/colcon-tools/.requirements; then \
+	    rm -rf build/colcon-tools && \
+	    $(PY) -m pip install -q --disable-pip-version-check --no-deps \
+	        --target build/colcon-tools -r requirements-colcon.txt && \
+	    cp requirements-colcon.txt build/colcon-tools/.requirements; fi
+	@cd $(ROOT) && AOSTP_COLCON_TEST=1 $(PY) -m pytest -s tests/test_colcon_build.py $(PYTEST_ARGS)
 
 lint: bootstrap  ## ruff check
 	@cd $(ROOT) && $(VENV)/bin/ruff check .

@@ -118,14 +118,14 @@ def analyze(record: Path) -> RunFigures:
     from aostp_msgs.msg import CycleReport, SplineTrajectory
     from aostp_planner.config import default_config
     from aostp_planner.conversions import msg_to_trajectory
-    from aostp_tools.recording.reader import iter_bag_messages
+    from aostp_tools.recording.reader import iter_cell_messages, recording_namespace
 
     config = default_config()
     js_t, js_q, js_qd = [], [], []
     refs: dict[tuple[str, int], object] = {}
     reports = []
-    wanted = (topics.JOINT_STATES, topics.REFERENCE, "/cell/cycle_report")
-    for m in iter_bag_messages(record, wanted):
+    wanted = (topics.JOINT_STATES, topics.REFERENCE, topics.CYCLE_REPORT)
+    for m in iter_cell_messages(record, wanted, recording_namespace(record)):
         if m.topic == topics.JOINT_STATES:
             js = deserialize_message(m.data, JointState)
             js_t.append(stamp_to_s(js.header.stamp))

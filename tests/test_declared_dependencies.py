@@ -64,6 +64,11 @@ ROS = frozenset({
     "ament_index_python", "aostp_msgs",
 })
 
+#: ROS packages without a PyPI wheel, imported only by files for a ROS installation (a launch
+#: file, inside ``generate_launch_description``): ``<exec_depend>`` only, no pip requirement,
+#: and never at module level (the package must import without them).
+ROS_INSTALL_ONLY = frozenset({"launch", "launch_ros"})
+
 #: Import name -> (pip distribution, rosdep key or None where rosdep has none). The keys were
 #: checked against ros/rosdistro (rosdep/base.yaml, rosdep/python.yaml, jazzy/distribution.yaml).
 THIRD_PARTY: dict[str, tuple[str, str | None]] = {
@@ -384,6 +389,10 @@ def problems_of(package: str) -> list[str]:
                 continue
             exec_need.setdefault(top, []).append(why)
             pip_need.setdefault(normalize(top), []).append(why)
+        elif top in ROS_INSTALL_ONLY:
+            exec_need.setdefault(top, []).append(why)
+            if not imp.lazy:
+                out.append(f"{package}: {top} (no PyPI wheel) imported at module level: {why}")
         elif is_ros(top):
             exec_need.setdefault(top, []).append(why)
             if top not in NOT_PIP:
@@ -492,7 +501,7 @@ def _test_problems(package: str, folder: Path, xml: PackageXml,
         if top in own:
             if not depends_on(graph, top, package):
                 need.setdefault(top, []).append(why)
-        elif is_ros(top):
+        elif is_ros(top) or top in ROS_INSTALL_ONLY:
             need.setdefault(top, []).append(why)
         elif top in THIRD_PARTY:
             dist, key = THIRD_PARTY[top]

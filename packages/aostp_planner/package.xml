@@ -21,6 +21,7 @@
   <!-- dask has no rosdep key: pip install dask[distributed] (extra "distributed": aostp db build) -->
 
   <test_depend>python3-pytest</test_depend>
+  <test_depend>python3-toppra-pip</test_depend>
 
   <export>
     <build_type>ament_python</build_type>

@@ -23,6 +23,7 @@
   <test_depend>python3-pytest</test_depend>
   <test_depend>builtin_interfaces</test_depend>
   <test_depend>std_msgs</test_depend>
+  <test_depend>diagnostic_msgs</test_depend>
   <test_depend>mcap-ros2-support</test_depend>
   <test_depend>python3-rosbags-pip</test_depend>
 

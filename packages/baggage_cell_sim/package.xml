@@ -18,6 +18,9 @@
   <exec_depend>rosgraph_msgs</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>casadi-pip</exec_depend>
+  <!-- launch/cell.launch.py (ros2 launch): on a ROS installation only, no PyPI wheel -->
+  <exec_depend>launch</exec_depend>
+  <exec_depend>launch_ros</exec_depend>
 
   <test_depend>python3-pytest</test_depend>
   <test_depend>python3-yaml</test_depend>

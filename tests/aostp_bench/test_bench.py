@@ -13,7 +13,8 @@ from aostp_bench import suite
 from aostp_bench.stats import summarize
 from aostp_planner.config import default_config
 
-TOP_KEYS = {"machine", "solve", "principle1", "lookup", "service", "db_build", "cell", "peers"}
+TOP_KEYS = {"machine", "solve", "principle1", "lookup", "service", "db_build", "cell", "peers",
+            "equal_guarantee"}
 
 
 @pytest.fixture(scope="module")

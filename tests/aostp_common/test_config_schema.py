@@ -210,6 +210,7 @@ def test_units_of_loader_fields() -> None:
 
 # -- every YAML file of the project --------------------------------------------------------------
 def _loaders() -> dict[str, Callable[[Path], object]]:
+    from aostp_bench.equal_guarantee import load_equal_guarantee_config
     from aostp_estimator.config import load_estimator_config
     from aostp_planner.config import load_config
     from aostp_planner.database.spec import load_grids
@@ -230,6 +231,7 @@ def _loaders() -> dict[str, Callable[[Path], object]]:
         "aostp_estimator/aostp_estimator/config/estimator.yaml": load_estimator_config,
         "baggage_cell_sim/baggage_cell_sim/config/cell.yaml": load_cell_config,
         "baggage_cell_sim/baggage_cell_sim/config/checkin.yaml": load_checkin_config,
+        "aostp_bench/aostp_bench/config/equal_guarantee.yaml": load_equal_guarantee_config,
     }
 
 

@@ -302,7 +302,8 @@ def test_ready_once_every_cell_topic_with_a_publisher_is_subscribed(
                           10.0)                  # a new cell topic, not yet subscribed
         recorder.discover()
         assert spin_until(ros_executor, lambda: latest(NodeReady.READY, ""), 10.0)
-        assert {topics.NODE_READY, topics.CYCLE_REPORT} <= set(recorder.recorded_topics)
+        assert {topics.qualified(topics.NODE_READY), topics.qualified(topics.CYCLE_REPORT)} \
+            <= set(recorder.recorded_topics)
         assert {m.instance_id for m in mine()} == {recorder.announcer.instance_id}
     finally:
         recorder.destroy_node()

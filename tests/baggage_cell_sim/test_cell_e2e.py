@@ -55,6 +55,10 @@ def test_cell_scenario5_three_bags(tmp_path: Path) -> None:
             if channel.topic == "/cell/cycle_report":
                 reports.append(decoded)
     assert len(reports) == BAGS and len({r.tag_number for r in reports}) == BAGS
+    for r in reports:     # the cycle's time budget, read back from the recording
+        parts = (r.pickup_dwell_s, r.reference_wait_s, r.motion_time_s, r.drop_dwell_s,
+                 r.return_wait_s, r.return_time_s)
+        assert abs(sum(parts) - r.cycle_time_s) < 1e-9 and r.return_time_s > 0.5, r
     for topic in ("/cell/bsm", "/cell/bag_event", "/planner/reference", "/estimator/mass",
                   "/r3/joint_states", "/planner/status"):
         assert counts[topic] > 0, counts

@@ -6,8 +6,13 @@ import numpy as np
 import pytest
 
 from aostp_planner.config import default_config
-from aostp_planner.model.dynamics import bias_torque, forward_dynamics, inverse_dynamics
-from baggage_cell_sim.plant import Plant, motor_torque_limit, resolve_torque_limit
+from aostp_planner.model.dynamics import (
+    bias_torque,
+    forward_dynamics,
+    inverse_dynamics,
+    motor_torque_limits,
+)
+from baggage_cell_sim.plant import Plant, resolve_torque_limit
 
 CFG = default_config()
 P = CFG.robot
@@ -69,7 +74,7 @@ def test_static_hold_and_acceleration_match_closed_form() -> None:
 
 
 def test_saturation_clips_at_motor_limit() -> None:
-    np.testing.assert_allclose(motor_torque_limit(P), [945.0, 1890.0, 540.0])
+    np.testing.assert_allclose(motor_torque_limits(P), [945.0, 1890.0, 540.0])
     plant = Plant(0.0, Q0)
     res = plant.step([2000.0, -2000.0, 100.0], 1e-3)
     np.testing.assert_allclose(res.tau_applied, [945.0, -1890.0, 100.0])

@@ -4,10 +4,11 @@ Peers:
 
 - TOPP-RA (``toppra``): time-optimal path parameterisation under the joint-velocity limits
   and the torque limits of ``config/limits.yaml``; the torque constraint uses the project's
-  closed-form inverse dynamics (4.14)-(4.29) at the nominal mass (the Pinocchio model of the
-  same robot agrees with it to about 1e-14, see docs/aostp-formulation.md). Two paths: the
-  straight joint-space line theta_0 -> theta_f and the AOSTP solution's own geometric path
-  theta_e(s).
+  closed-form inverse dynamics (4.14)-(4.29) at the nominal mass, or at several masses at
+  once (one constraint each: the equal-guarantee rows of equal_guarantee.py impose both ends
+  of the chance interval) (the Pinocchio model of the same robot agrees with it to about
+  1e-14, see docs/aostp-formulation.md). Two paths: the straight joint-space line theta_0 ->
+  theta_f and the AOSTP solution's own geometric path theta_e(s).
 - Ruckig (``ruckig``): jerk-limited time-optimal motion with kinematic limits only: the
   velocity limits of the config, and acceleration/jerk limits as a user would pick them,
   here the peaks of the deterministic AOSTP trajectory per joint (so Ruckig may accelerate
@@ -128,28 +129,41 @@ def straight_path(config: AostpConfig, theta_0=None, theta_f=None):
     return ta.SplineInterpolator(np.linspace(0.0, 1.0, 5), np.linspace(q0, qf, 5))
 
 
-def toppra_reference(name: str, path: Any, config: AostpConfig, mass: float = NOMINAL_MASS,
-                     gridpoints: int = 400) -> SampledReference:
-    """TOPP-RA on ``path`` with the config's velocity and torque limits at ``mass``."""
+def toppra_reference(name: str, path: Any, config: AostpConfig,
+                     mass: float | Sequence[float] = NOMINAL_MASS, gridpoints: int = 400,
+                     tau_max: Sequence[float] | None = None,
+                     thetadot_max: Sequence[float] | None = None) -> SampledReference:
+    """TOPP-RA on ``path`` with joint-velocity limits and torque limits at every given mass.
+
+    ``mass`` [kg]: one payload mass, or several (e.g. both ends of a chance interval): one
+    JointTorqueConstraint per mass, all imposed at once (tau is affine in m, (4.30), so the
+    two interval ends guard every mass between them). ``tau_max`` [N m] / ``thetadot_max``
+    [rad/s]: the limits (default: the config's). ``gridpoints`` equal steps in s in [0, 1]
+    (Interpolation discretisation, piecewise constant path acceleration). Raises RuntimeError
+    if TOPP-RA finds no parameterisation.
+    """
     ta = _toppra()
     import toppra.algorithm as algo
     import toppra.constraint as constraint
 
     lim = config.limits
-    v = np.asarray(lim.thetadot_max, dtype=float)
-    tau = np.asarray(lim.tau_max, dtype=float)
+    v = np.asarray(lim.thetadot_max if thetadot_max is None else thetadot_max, dtype=float)
+    tau = np.asarray(lim.tau_max if tau_max is None else tau_max, dtype=float)
     robot = config.robot
+    masses = [float(m) for m in np.atleast_1d(np.asarray(mass, dtype=float))]
 
-    def inv_dyn(q, qd, qdd):
-        return np.asarray(inverse_dynamics(robot, np.asarray(q, float), np.asarray(qd, float),
-                                           np.asarray(qdd, float), mass), dtype=float)
+    def inv_dyn_at(m: float):
+        def inv_dyn(q, qd, qdd):
+            return np.asarray(inverse_dynamics(robot, np.asarray(q, float), np.asarray(qd, float),
+                                               np.asarray(qdd, float), m), dtype=float)
+        return inv_dyn
 
-    constraints = [
-        constraint.JointVelocityConstraint(np.stack([-v, v], axis=1)),
+    constraints = [constraint.JointVelocityConstraint(np.stack([-v, v], axis=1))]
+    constraints += [
         constraint.JointTorqueConstraint(
-            inv_dyn, np.stack([-tau, tau], axis=1), np.zeros(3),
-            discretization_scheme=constraint.DiscretizationType.Interpolation),
-    ]
+            inv_dyn_at(m), np.stack([-tau, tau], axis=1), np.zeros(3),
+            discretization_scheme=constraint.DiscretizationType.Interpolation)
+        for m in masses]
     instance = algo.TOPPRA(constraints, path, gridpoints=np.linspace(0.0, 1.0, gridpoints + 1),
                            parametrizer="ParametrizeConstAccel")
     jt = instance.compute_trajectory(0.0, 0.0)

@@ -128,6 +128,12 @@ def add_bench(page: Page, bench: dict[str, Any]) -> None:
     from aostp_bench.suite import format_tables
 
     page.text("Benchmark tables (aostp bench)", format_tables(bench))
+    equal = [r for r in bench.get("equal_guarantee", []) if "t_motion_s" in r]
+    if equal:
+        from aostp_bench.equal_guarantee import page_table
+
+        page.table("Equal guarantee: pure-time plans that keep the limits at both ends of the "
+                   "chance interval", *page_table(equal), html_id="equal_guarantee")
     peers = [p for p in bench.get("peers", []) if "t_motion_s" in p and p.get("sweep")]
     if peers:
         plt = pyplot()
@@ -229,14 +235,21 @@ def register(subparsers: Any) -> None:
     p.add_argument("--summary", type=Path, metavar="JSON", help="the run's `aostp cell` JSON "
                    "summary (default RUN_DIR/summary.json)")
     p.add_argument("--quick", action="store_true", help="run the study in its quick form")
-    p.add_argument("--out", type=Path, help="output folder (default RUN_DIR/report or "
-                   "report-STUDY)")
+    p.add_argument("--reproduction", action="store_true", help="the reproduction page: every "
+                   "table and figure of the dissertation's chapters 8-11 next to ours "
+                   "(docs/results/reproduction/catalogue.yaml)")
+    p.add_argument("--out", type=Path, help="output folder (default RUN_DIR/report, "
+                   "report-STUDY or report-reproduction)")
     p.set_defaults(func=main)
 
 
 def main(args: Any) -> int:
     from aostp_planner.cli.main import UsageError
 
+    if getattr(args, "reproduction", False):
+        from aostp_bench.reproduction import main as reproduction_main
+
+        return reproduction_main(args.out or Path("report-reproduction"))
     if args.study:
         path = study_report(args.study, args.out or Path(f"report-{args.study}"),
                             args.study_json, args.quick)

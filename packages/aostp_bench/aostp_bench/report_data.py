@@ -43,15 +43,16 @@ def get_message(type_name: str) -> Any:
 
 
 def read_run(run_dir: Path | str) -> dict[str, list[tuple[float, Any]]]:
-    """Deserialized messages per topic as (log time [s], message), in log-time order."""
+    """Deserialized messages per topic as (log time [s], message), in log-time order; a run
+    recorded in a namespace (summary.json ``namespace``) under its root-namespace names."""
     from rclpy.serialization import deserialize_message
 
-    from aostp_tools.recording.reader import iter_bag_messages
+    from aostp_tools.recording.reader import iter_cell_messages, recording_namespace
 
     types: dict[str, Any] = {}
     read = (*TOPICS, *EXTRA_TOPICS)
     out: dict[str, list[tuple[float, Any]]] = {t: [] for t in read}
-    for m in iter_bag_messages(run_dir, read):
+    for m in iter_cell_messages(run_dir, read, recording_namespace(run_dir)):
         cls = types.get(m.type)
         if cls is None:
             cls = types[m.type] = get_message(m.type)
@@ -282,6 +283,11 @@ def summary_rows(run: RunData, bags: list[BagRow]) -> list[list[Any]]:
          mean_or_nan([b.report.cycle_time_s for b in moved])),
         ("mean motion time of the moved bags [s]", s.get("mean_motion_time_s"),
          mean_or_nan([b.report.motion_time_s for b in moved])),
+        *((f"mean {label} of the moved bags [s] (cycle budget)",
+           (s.get("mean_cycle_budget_s") or {}).get(key),
+           # a recording made before the CycleReport had the budget: NaN, "not recorded"
+           mean_or_nan([getattr(b.report, key, math.nan) for b in moved]))
+          for key, label in _BUDGET_ROWS),
         ("mean control effort of the moved bags [V^2 s]", s.get("mean_control_effort_V2s"),
          mean_or_nan([b.report.control_effort_total for b in moved])),
         ("final planner methods (moved bags)", _counts(s.get("planner_methods")),
@@ -293,6 +299,13 @@ def summary_rows(run: RunData, bags: list[BagRow]) -> list[list[Any]]:
          "not recorded"),
     ]
     return [[name, a, b, _agree(a, b)] for name, a, b in rows]
+
+
+_BUDGET_ROWS = (("pickup_dwell_s", "pick-up dwell"),
+                ("reference_wait_s", "wait for the stage-0 reference"),
+                ("drop_dwell_s", "drop dwell"), ("return_wait_s", "wait for the return"),
+                ("return_time_s", "return time"))
+"""The CycleReport's cycle budget fields besides the motion time (shown in the summary)."""
 
 
 def _counts(counts: dict[str, int] | None) -> str | None:
@@ -398,11 +411,16 @@ def diagnostics_rows(run: RunData) -> list[list[Any]]:
     """One row per /diagnostics status name: periodic statuses (value ``periodic`` = "true",
     DiagnosticsPublisher.start_periodic) and event statuses counted, the worst level of
     either, the last periodic message and its key values (``key=value``, the marker left out).
-    Names in order of first appearance; an empty list without /diagnostics."""
+    Names in order of first appearance; an empty list without /diagnostics. A run in a
+    namespace (summary ``namespace``) shows only its own nodes' statuses (named ``NS/node``,
+    aostp_common.diagnostics.status_name): /diagnostics is global, other cells' are on it too."""
     rows: dict[str, list[Any]] = {}
     worst: dict[str, int] = {}
+    ns = str((run.summary or {}).get("namespace") or "/").strip("/")
     for _lt, array in run.topics.get("/diagnostics", []):
         for st in array.status:
+            if ns and not st.name.startswith(ns + "/"):
+                continue
             values = {kv.key: kv.value for kv in st.values}
             row = rows.setdefault(st.name, [st.name, 0, 0, "", "", ""])
             level = st.level[0] if isinstance(st.level, bytes) else int(st.level)

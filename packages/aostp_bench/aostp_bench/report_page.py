@@ -27,8 +27,12 @@ def pyplot():
 class Page:
     """Figures and tables collected for one HTML page."""
 
-    def __init__(self, title: str, out_dir: Path) -> None:
+    def __init__(self, title: str, out_dir: Path, *, embed_images: bool = True) -> None:
+        """``embed_images``: True, one self-contained page (PNGs inlined as data URIs); False,
+        the page links OUT/name.png (half the size where the PNGs are kept beside it, e.g. a
+        page checked into docs/results)."""
         self.title = title
+        self.embed_images = embed_images
         self.out = Path(out_dir)
         self.out.mkdir(parents=True, exist_ok=True)
         self.items: list[tuple[str, str, str]] = []  # (kind, title, payload)
@@ -41,7 +45,9 @@ class Page:
         plt.close(fig)
         data = buf.getvalue()
         (self.out / f"{name}.png").write_bytes(data)
-        self.items.append(("img", caption, base64.b64encode(data).decode("ascii")))
+        src = (f"data:image/png;base64,{base64.b64encode(data).decode('ascii')}"
+               if self.embed_images else f"{name}.png")
+        self.items.append(("img", caption, src))
         if note:
             self.items.append(("note", "", f"<p class='note'>{html.escape(note)}</p>"))
 
@@ -72,8 +78,7 @@ class Page:
             if caption:
                 parts.append(f"<h2>{html.escape(caption)}</h2>")
             if kind == "img":
-                parts.append(f"<img alt='{html.escape(caption)}' "
-                             f"src='data:image/png;base64,{payload}'>")
+                parts.append(f"<img alt='{html.escape(caption)}' src='{html.escape(payload)}'>")
             else:
                 parts.append(payload)
         parts.append("</body></html>")

@@ -9,13 +9,16 @@ Studies (printed values from the condensed specification, sections 1.5, 9.6, 11 
 - ``scenario5-cases``: Fig. 10.37/10.38, cases 1-4 (keep theta_0R; switch at t_1 = 0.2 s
   with mean = m; m = mean - 3 sigma; m = mean + 3 sigma);
 - ``weighting``: k_t = 0.9 vs 0.99 and t_1 = 0.2 vs 0.05 s: run times; singularity counts
-  only where a database has been built (the other weightings would need their own builds).
+  only where a database has been built (the other weightings would need their own builds);
+  the time/energy front over k_t with every local optimum the multistart meets (is the
+  published 1.25 s at k_t = 0.99 another optimum of the same problem?).
 
 Each study returns a JSON-ready dict with ``rows`` and ``text`` (the printed table).
 """
 
 from __future__ import annotations
 
+import itertools
 import json
 import sys
 import time
@@ -277,8 +280,82 @@ def study_weighting(quick: bool = False) -> dict[str, Any]:
         ours = (f"{c['total']} of {c['intervals']} ({c['percent']:.2f}%)" if "total" in c
                 else c["note"])
         lines.append(f"  DB {sc}: ours {ours}; dissertation {printed.get(sc, '-')}")
-    return {"study": "weighting", "rows": rows, "singularities": counts,
+    front = _weighting_front(base, quick)
+    lines += _front_lines(front)
+    return {"study": "weighting", "rows": rows, "singularities": counts, "front": front,
             "text": "\n".join(lines), "wall_s": time.perf_counter() - started}
+
+
+#: k_t of the time/energy front (k_e = 1 - k_t); quick: the two ends and one between.
+FRONT_K_T = (0.9, 0.92, 0.94, 0.95, 0.96, 0.97, 0.98, 0.99)
+FRONT_K_T_QUICK = (0.9, 0.95, 0.99)
+PUBLISHED_T_F_099 = 1.25  # s, scenario 5 at k_t = 0.99, t_1 = 0.05 s (section 8, Fig. 8.18)
+
+
+def _distinct(solutions: list[Any], t_offset: float) -> list[dict[str, float]]:
+    """The verified local optima of a multistart, one per distinct objective (1e-6)."""
+    seen: dict[float, dict[str, float]] = {}
+    for sol in solutions:
+        if sol.verified:
+            seen.setdefault(round(sol.objective, 6), {
+                "objective": sol.objective, "t_f": t_offset + sol.duration,
+                "energy": sol.energy})
+    return sorted(seen.values(), key=lambda o: o["objective"])
+
+
+def k_t_at(front: list[tuple[float, float]], t_f: float) -> float | None:
+    """The k_t at which a front [(k_t, t_f [s]), ...] (ascending k_t) takes ``t_f``, by linear
+    interpolation between the first pair that brackets it; None if no pair does."""
+    for (k_a, t_a), (k_b, t_b) in itertools.pairwise(front):
+        if (t_a - t_f) * (t_b - t_f) <= 0.0 and t_a != t_b:
+            return k_a + (t_f - t_a) * (k_b - k_a) / (t_b - t_a)
+    return None
+
+
+def _weighting_front(base: Any, quick: bool) -> dict[str, Any]:
+    """The time/energy front of scenario 5 over k_t (t_1 = 0.05 s, stage 1 at the prior
+    mean with sigma_1): for each k_t every verified local optimum of stage 0 (theta_0R) and
+    of stage 1 that the multistart meets, and the k_t at which the best stage-1 optimum
+    takes the published 1.25 s (linear interpolation along the front)."""
+    nominal = base.problem.nominal
+    points = []
+    for k_t in FRONT_K_T_QUICK if quick else FRONT_K_T:
+        solver = _solver(base.with_problem(k_t=k_t, k_e=1.0 - k_t))
+        cfg = solver.config
+        inp0 = solver.stage0_input(cfg.mass_model(nominal.prior_mean, nominal.prior_sigma))
+        stage0 = solver.local_optima(inp0)
+        verified0 = [sol for sol in stage0 if sol.verified]
+        if not verified0:
+            points.append({"k_t": k_t, "stage0_optima": [], "stage1_optima": []})
+            continue
+        robust = min(verified0, key=lambda sol: sol.objective)
+        inp1 = solver.stage1_input(robust.trajectory, 0.05,
+                                   cfg.mass_model(nominal.prior_mean, SIGMA_1))
+        points.append({"k_t": k_t, "stage0_optima": _distinct(stage0, 0.0),
+                       "stage1_optima": _distinct(solver.local_optima(inp1), 0.05)})
+    best = [(p["k_t"], p["stage1_optima"][0]["t_f"]) for p in points if p["stage1_optima"]]
+    k_at = k_t_at(best, PUBLISHED_T_F_099)
+    near = [o["t_f"] for p in points if p["k_t"] == 0.99 for o in p["stage1_optima"]]
+    return {"t_1": 0.05, "points": points, "k_t_at_published_t_f": k_at,
+            "published_t_f_k_t_099": PUBLISHED_T_F_099,
+            "k_t_099_stage1_t_f_range": [min(near), max(near)] if near else None}
+
+
+def _front_lines(front: dict[str, Any]) -> list[str]:
+    lines = ["time/energy front, scenario 5 (t_1 = 0.05 s): verified local optima of the "
+             "multistart, t_f [s] / energy [V^2 s]",
+             f"{'k_t':>5}  {'stage 0 (theta_0R)':<40} stage 1"]
+    for p in front["points"]:
+        s0 = ", ".join(f"{o['t_f']:.3f}/{o['energy']:.2f}" for o in p["stage0_optima"])
+        s1 = ", ".join(f"{o['t_f']:.3f}/{o['energy']:.2f}" for o in p["stage1_optima"])
+        lines.append(f"{p['k_t']:5.2f}  {s0:<40} {s1}")
+    k_at, span = front["k_t_at_published_t_f"], front["k_t_099_stage1_t_f_range"]
+    if span is not None:
+        lines.append(f"k_t = 0.99: every local optimum met takes {span[0]:.3f}-{span[1]:.3f} s "
+                     f"(published {front['published_t_f_k_t_099']} s)")
+    if k_at is not None:
+        lines.append(f"our front takes {front['published_t_f_k_t_099']} s at k_t = {k_at:.3f}")
+    return lines
 
 
 RUNNERS = {"table-11-1": study_table_11_1, "control-effort": study_control_effort,

@@ -1,7 +1,9 @@
 """``aostp bench``: the benchmark sections, the tables and the JSON.
 
 Sections (top-level JSON keys): ``machine``, ``solve``, ``lookup``, ``service``, ``db_build``,
-``cell``, ``peers``. Every timing is a median over repeated runs with its quartiles (and
+``cell``, ``peers``, ``equal_guarantee`` (pure-time plans of AOSTP, TOPP-RA and Ruckig that
+all keep the torque limits at both ends of the prior's chance interval, equal_guarantee.py).
+Every timing is a median over repeated runs with its quartiles (and
 p99 where latencies are concerned). Planner figures (motion time, energy, peak torque) are
 deterministic: repeated runs give the same value, so they are reported once. ``--quick``
 lowers the repeat counts (and says so in ``machine.mode``) to finish within 3 minutes.
@@ -60,7 +62,7 @@ class Settings:
     estimate_bags: int = 50
     principle1_cases: int = 50
     sections: tuple[str, ...] = ("solve", "principle1", "lookup", "service", "db_build", "cell",
-                                 "peers")
+                                 "peers", "equal_guarantee")
 
     @classmethod
     def make(cls, quick: bool, sections: tuple[str, ...] | None = None) -> Settings:
@@ -875,6 +877,21 @@ def bench_peers(ctx: dict[str, Any], s: Settings) -> list[dict[str, Any]]:
     return rows
 
 
+def bench_equal_guarantee(ctx: dict[str, Any], s: Settings) -> list[dict[str, Any]]:
+    """The equal-guarantee rows (equal_guarantee.py) for both limit sets, executed over the
+    sweep ``s.masses``; each row's ``plan_wall_s`` (in ``details``) is one run, not a median.
+    ``--quick`` solves AOSTP's pure-time NLP without multistart (cold, then from the other
+    limit set's solution; a few minutes less, possibly a slower local optimum)."""
+    from dataclasses import replace
+
+    from aostp_bench.equal_guarantee import equal_guarantee_rows, load_equal_guarantee_config
+
+    settings = load_equal_guarantee_config()
+    if s.quick:
+        settings = replace(settings, aostp=replace(settings.aostp, multistart=False))
+    return equal_guarantee_rows(ctx["solver"].config, s.masses, settings)
+
+
 # -- principle 1 ----------------------------------------------------------------------------------
 def bench_principle1(ctx: dict[str, Any], s: Settings) -> dict[str, Any]:
     """Online solves as the planner runs them when their input arrives (principle 1): scenario
@@ -916,7 +933,10 @@ def bench_principle1(ctx: dict[str, Any], s: Settings) -> dict[str, Any]:
 # -- driver ---------------------------------------------------------------------------------------
 SECTIONS = {"solve": bench_solve, "principle1": bench_principle1, "lookup": bench_lookup,
             "service": bench_service,
-            "db_build": bench_db_build, "cell": bench_cell, "peers": bench_peers}
+            "db_build": bench_db_build, "cell": bench_cell, "peers": bench_peers,
+            "equal_guarantee": bench_equal_guarantee}
+LIST_SECTIONS = ("peers", "equal_guarantee")
+"""Sections whose JSON is a list of rows (skipped: [], failed: one row with ``error``)."""
 
 
 def run(settings: Settings, log=print) -> dict[str, Any]:
@@ -927,16 +947,17 @@ def run(settings: Settings, log=print) -> dict[str, Any]:
     t = time.perf_counter()
     ctx: dict[str, Any] = {"solver": AostpSolver()}
     result["machine"]["solver_load_s"] = time.perf_counter() - t
-    for name in ("solve", "principle1", "lookup", "service", "db_build", "cell", "peers"):
+    for name in SECTIONS:
         if name not in settings.sections:
-            result[name] = {"skipped": True} if name != "peers" else []
+            result[name] = {"skipped": True} if name not in LIST_SECTIONS else []
             continue
         t = time.perf_counter()
         try:
             result[name] = SECTIONS[name](ctx, settings)
         except Exception as exc:  # noqa: BLE001 - one broken section must not lose the rest
-            result[name] = {"error": f"{type(exc).__name__}: {exc}"} if name != "peers" else [
-                {"name": "error", "error": f"{type(exc).__name__}: {exc}"}]
+            result[name] = ({"error": f"{type(exc).__name__}: {exc}"}
+                            if name not in LIST_SECTIONS else
+                            [{"name": "error", "error": f"{type(exc).__name__}: {exc}"}])
         log(f"bench: {name} done in {time.perf_counter() - t:.1f} s")
     result["machine"]["total_wall_s"] = time.perf_counter() - started
     return result
@@ -1074,6 +1095,12 @@ def format_tables(r: dict[str, Any]) -> str:
     peers = r.get("peers", [])
     if peers:
         lines.append(format_peer_table(peers))
+    equal = r.get("equal_guarantee", [])
+    if equal:
+        from aostp_bench.equal_guarantee import format_equal_guarantee_table
+
+        lines.append("")
+        lines.append(format_equal_guarantee_table(equal))
     return "\n".join(lines)
 
 

@@ -2,9 +2,11 @@
 
 Every node reports on ``/diagnostics`` (``diagnostic_msgs/DiagnosticArray``, QoS
 :func:`aostp_common.topics.diagnostics_qos`) one ``DiagnosticStatus`` per message: ``level``
-(``DiagnosticStatus.OK|WARN|ERROR|STALE``), ``name`` (the node, e.g. ``aostp_controller``),
-``message``, ``hardware_id`` and ``values`` (``KeyValue`` pairs, e.g. the bag's
-``tag_number``), and a header stamp on the node's clock.
+(``DiagnosticStatus.OK|WARN|ERROR|STALE``), ``name`` (the node, e.g. ``aostp_controller``;
+``cellA/aostp_controller`` for a node in namespace ``/cellA``, :func:`status_name`: the topic
+is global, one per DDS domain, so two cells' statuses must differ by name), ``message``,
+``hardware_id`` and ``values`` (``KeyValue`` pairs, e.g. the bag's ``tag_number``), and a
+header stamp on the node's clock.
 
 - :func:`diagnostic_array` builds such a message (no node needed).
 - :class:`DiagnosticsPublisher` is a node's publisher of them: name and hardware id once, the
@@ -35,6 +37,14 @@ StatusFn = Callable[[], "tuple[bytes | int, str, Mapping[str, Any]]"]
 """A node's periodic status: ``(level, message, values)``, called once per period."""
 
 
+def status_name(name: str, namespace: str = "/") -> str:
+    """The status ``name`` of a node ``name`` in ``namespace``: ``name`` in the root namespace
+    (as before namespaces existed), else the namespace without its leading ``/`` in front
+    (``"/cellA"`` -> ``"cellA/aostp_planner"``; the diagnostic aggregator's path form)."""
+    ns = namespace.strip("/")
+    return f"{ns}/{name}" if ns else name
+
+
 def _level(level: bytes | int) -> bytes:
     """``DiagnosticStatus.level`` is a ``byte``: rclpy wants ``bytes`` of length 1."""
     return bytes([level]) if isinstance(level, int) else level
@@ -59,7 +69,8 @@ def diagnostic_array(level: bytes | int, name: str, message: str, *, hardware_id
 
 
 class DiagnosticsPublisher:
-    """A node's ``/diagnostics`` publisher (created here) for statuses named ``name``.
+    """A node's ``/diagnostics`` publisher (created here) for statuses named ``name`` (with the
+    node's namespace in front, :func:`status_name`).
 
     ``stamp``: the default header stamp of a message, called at publication (default: the
     node's clock now).
@@ -72,7 +83,8 @@ class DiagnosticsPublisher:
         from aostp_common import topics
 
         self.node = node
-        self.name = name
+        get_namespace = getattr(node, "get_namespace", None)
+        self.name = status_name(name, get_namespace() if get_namespace else "/")
         self.hardware_id = hardware_id
         self._stamp = stamp if stamp is not None else (lambda: node.get_clock().now().to_msg())
         self.publisher = node.create_publisher(DiagnosticArray, topics.DIAGNOSTICS,

@@ -32,6 +32,14 @@ float64 stage0_latency_s               # wall time the planner took for the stag
 uint8 method                           # method of the final trajectory, SplineTrajectory.ORDER0..
 float64 motion_time_s                  # time of the loaded motion t_f - t_0, s
 float64 cycle_time_s                   # time of the whole cycle incl. drop-off and return, s
+# The cycle's time budget per phase, s: cycle_time_s = pickup_dwell_s + reference_wait_s +
+# motion_time_s + drop_dwell_s + return_wait_s + return_time_s. A phase the bag did not reach
+# is 0; the phase it ended in (manual handling, protective stop) lasts until the report.
+float64 pickup_dwell_s                 # strapping at the pick-up point (AT_PICKUP to the end of the dwell), s
+float64 reference_wait_s               # end of the dwell to the motion start t_0 (waiting for the stage-0 reference), s
+float64 drop_dwell_s                   # cutting the straps at the drop-off point, s
+float64 return_wait_s                  # end of the drop dwell to the start of the return (waiting for the return from the bag's target), s
+float64 return_time_s                  # the empty return to theta_0, s
 float64[3] control_effort              # per joint, integral of u_i^2 dt over the motion, V^2 s
 float64 control_effort_total           # sum of control_effort, V^2 s
 float64[3] final_position_error_rad    # theta_i(t_f) - theta_i target per joint, rad

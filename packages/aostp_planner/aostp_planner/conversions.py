@@ -44,10 +44,15 @@ def msg_to_trajectory(msg: Any, config: AostpConfig | None = None,
                       time_origin_s: float = 0.0) -> Trajectory:
     """Trajectory of a SplineTrajectory; t_start = start_time - time_origin_s [s].
 
-    Raises ValueError if the knots or order do not match the configured basis.
+    Raises ValueError if the knots or order do not match the configured basis (the NLP's
+    spline.intervals or the retimed time_optimal.intervals, config/problem.yaml).
     """
     config = config or default_config()
-    k = config.problem.n_coefficients
+    problem = config.problem
+    intervals = len(msg.knots) - 2 * problem.order + 1
+    if intervals not in (problem.intervals, problem.time_optimal.intervals):
+        raise ValueError(f"{len(msg.knots)} knots fit neither configured B-spline basis")
+    k = intervals + problem.order - 1
     beta = np.asarray(list(msg.beta_coefficients), dtype=float)
     theta = np.asarray([list(msg.theta1_coefficients), list(msg.theta2_coefficients),
                         list(msg.theta3_coefficients)], dtype=float)
@@ -105,13 +110,15 @@ def outcome_to_msg(out: PlanOutcome, start_time_s: float, scenario: int, traject
         objective=sol.objective, energy=sol.energy)
 
 
-def return_reference_msg(plan: ReturnPlan, scenario: int, trajectory_id: int):
-    """The SplineTrajectory of the empty return motion (stage STAGE_RETURN, no tag, 0 kg,
-    start_time 0: the controller starts it at the end of each drop dwell)."""
+def return_reference_msg(plan: ReturnPlan, scenario: int, trajectory_id: int, tag: str = ""):
+    """The SplineTrajectory of an empty return motion (stage STAGE_RETURN, 0 kg, start_time
+    0: the controller starts it at the end of the drop dwell). ``tag`` empty: the nominal
+    return (from the nominal end point, after every bag); a bag's tag: the return from that
+    bag's corrected target (its first point)."""
     from aostp_msgs.msg import SplineTrajectory
 
     return _reference_msg(
-        plan.trajectory, 0.0, tag="", trajectory_id=trajectory_id,
+        plan.trajectory, 0.0, tag=tag, trajectory_id=trajectory_id,
         stage=SplineTrajectory.STAGE_RETURN, scenario=scenario,
         mass=MassModel(0.0, 0.0, "normal", 1.0),   # the empty arm; sigma 0: alpha is moot
         method=SplineTrajectory.CACHED_SOLVE if plan.cached else SplineTrajectory.SOLVE,

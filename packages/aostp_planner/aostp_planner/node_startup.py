@@ -19,6 +19,7 @@ from aostp_planner.config import AostpConfig
 from aostp_planner.inputs import ServiceLimits
 from aostp_planner.measured_state import MEASURED, REFERENCE
 from aostp_planner.measured_state import settings as _measured_state_settings
+from aostp_planner.time_optimal import ENERGY_WEIGHTED, PURE_TIME, TIME_MODES
 from aostp_planner.uniform_route import (
     BSM_WEIGHT_MODELS,
     BsmWeightSettings,
@@ -55,6 +56,7 @@ class PlannerParameters:
     bsm_weight_model: str
     bsm_weight_resolution_kg: float
     bsm_weight_tolerance_kg: float
+    time_mode: str
 
     @property
     def bsm_weight(self) -> BsmWeightSettings:
@@ -129,6 +131,10 @@ PARAMETERS: tuple[Parameter, ...] = (
     Parameter("bsm_weight_tolerance_kg", _BSM_WEIGHT.tolerance_kg, "error bound of the check-in "
               "scale beyond its resolution [kg], default config/planner.yaml",
               _number_in(0.0, 15.0), "a number in [0, 15] kg"),
+    Parameter("time_mode", ENERGY_WEIGHTED, f"'{ENERGY_WEIGHTED}' (the weights of "
+              f"config/problem.yaml, k_t 0.9) or '{PURE_TIME}' (every published answer retimed "
+              "time-optimally along its path, aostp_planner/time_optimal.py)",
+              lambda v: v in TIME_MODES, "one of " + ", ".join(TIME_MODES)),
 )
 """The parameter table, in declaration order (the fields of :class:`PlannerParameters`)."""
 

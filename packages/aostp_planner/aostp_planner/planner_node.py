@@ -248,7 +248,7 @@ class PlannerNode(Node):
             service = PlannerService(
                 self.config, p.scenario, databases, t_1=p.t_1, limits=limits,
                 stage0_solve_budget_s=stage0_solve_budget(p.pickup_dwell_s, p.lockstep),
-                bsm_weight=p.bsm_weight)
+                bsm_weight=p.bsm_weight, time_mode=p.time_mode)
         except Exception as exc:  # noqa: BLE001 - refuse with one line
             raise StartupError(f"planner service: {exc}") from exc
         service.warm_up()
@@ -261,8 +261,37 @@ class PlannerNode(Node):
         except ReturnPlanError as exc:
             raise StartupError(f"return motion: {exc}") from exc
         self._trajectory_id += 1
-        self.pub_return.publish(conv.return_reference_msg(plan, self.params.scenario,
-                                                          self._trajectory_id))
+        self._return_msg = conv.return_reference_msg(plan, self.params.scenario,
+                                                     self._trajectory_id)
+        self.pub_return.publish(self._return_msg)
+
+    def _publish_target_returns(self, tag: str, outcomes: list[PlanOutcome]) -> None:
+        """At the bag's DROPPED (no decision of it is pending any more, so the solve delays
+        none): the return from each corrected target of its published references (a vision
+        correction; stage 0 and 1 may differ, the controller takes the one that starts where
+        its arm is), tagged with the bag (return_motion.py: warm from the nominal return,
+        about 0.5-1 s), then the nominal return again, so the last sample a late-joining
+        controller gets is the nominal one. Nothing for references to the nominal end
+        point; a failed plan is logged (the controller then falls back to the nominal
+        return)."""
+        nominal = self.config.problem.nominal.theta_f
+        targets: list[tuple[float, ...]] = []
+        for out in outcomes:
+            target = tuple(float(v) for v in out.solution.input.theta_f)
+            if max(abs(a - b) for a, b in zip(target, nominal, strict=True)) > 1e-9 \
+                    and target not in targets:
+                targets.append(target)
+        for target in targets:
+            try:
+                plan = plan_return(self.config, theta_start=target)
+            except Exception as exc:  # noqa: BLE001 - the controller has a fallback; say why
+                self.get_logger().error(f"tag {tag}: no return from its target: {exc}")
+                continue
+            self._trajectory_id += 1
+            self.pub_return.publish(conv.return_reference_msg(
+                plan, self.params.scenario, self._trajectory_id, tag=tag))
+        if targets:
+            self.pub_return.publish(self._return_msg)
 
     # -- helpers ----------------------------------------------------------------------------
     def _defer(self, work: Callable[[], None]) -> None:
@@ -462,6 +491,11 @@ class PlannerNode(Node):
                 if self.spec.per_bag:  # its mid-motion measurement may have come first
                     self._stage1_when_complete(tag, received, stamp)
         elif msg.event in _TERMINAL_EVENTS:
+            if msg.event == BagEvent.DROPPED:
+                published = [a.outcome for a in (self._answers.get((tag, k)) for k in (0, 1))
+                             if a is not None and a.reference is not None
+                             and a.outcome is not None]
+                self._defer(lambda: self._publish_target_returns(tag, published))
             self._awaiting_sample.pop(tag, None)
             self._estimate_before_picked.pop(tag, None)
             self.timing.forget(tag)

@@ -67,9 +67,11 @@ from collections.abc import Mapping
 from dataclasses import replace
 from typing import Any
 
+import numpy as np
+
 from aostp_common.bsm import counts_in_flight_statistics
 from aostp_common.config_schema import cell_constants
-from aostp_common.scenarios import SCENARIO_TEXT, SCENARIOS, MassKnowledge
+from aostp_common.scenarios import SCENARIO_TEXT, SCENARIOS, MassKnowledge, Stage1Trigger
 from aostp_common.verdicts import Cause, VisionApplies
 from aostp_planner.config import AostpConfig, default_config
 from aostp_planner.errors import AostpError, InputError
@@ -108,6 +110,16 @@ from aostp_planner.request_checks import (
 )
 from aostp_planner.scenario_policies import ESTIMATE_CORRECTS, LookupAnswer, policy_for
 from aostp_planner.solve import AostpSolver, Solution, validate_input, validate_target
+from aostp_planner.time_optimal import (
+    ENERGY_WEIGHTED,
+    PURE_TIME,
+    TIME_MODES,
+    RetimeError,
+    cell_torque_limits,
+    expected_energy,
+    remainder,
+    retime,
+)
 from aostp_planner.uniform_route import (
     BsmWeightSettings,
     WeighedBags,
@@ -126,6 +138,8 @@ STAGE1_SEEDS_KEPT = 50
 """How many stage-1 solutions are kept as warm starts (solve-only mode)."""
 EARLY_SOLVES_KEPT = 1000
 """How many wall times of solves at input arrival the status line summarises (newest)."""
+RETIMED_KEPT = 64
+"""How many retimed solutions pure-time mode memoises (theta_0R's, recent stage-1 answers)."""
 SEEDS_TRIED = 3
 """How many seeds (nearest first) an online solve tries the active-set Newton step from
 before IPOPT runs warm from the nearest."""
@@ -158,9 +172,16 @@ class PlannerService:
                  limits: ServiceLimits | None = None, solver: AostpSolver | None = None,
                  grids: dict[int, Any] | None = None,
                  stage0_solve_budget_s: float | None = None,
-                 bsm_weight: BsmWeightSettings | None = None) -> None:
+                 bsm_weight: BsmWeightSettings | None = None,
+                 time_mode: str = ENERGY_WEIGHTED) -> None:
         if scenario not in tuple(SCENARIOS):
             raise InputError(f"scenario must be one of {SCENARIO_TEXT}, got {scenario!r}")
+        if time_mode not in TIME_MODES:
+            raise InputError(f"time_mode must be one of {', '.join(TIME_MODES)}, got "
+                             f"{time_mode!r}")
+        # pure_time: every published answer retimed along its path (_pure_time)
+        self.time_mode = time_mode
+        self._retimed: dict[int, tuple[Solution, Solution]] = {}
         self._bsms_processed = 0
         # BSM weights received that the flight statistics count (their sample_count is owed
         # them: aostp_common.bsm.counts_in_flight_statistics)
@@ -771,6 +792,8 @@ class PlannerService:
                 out = self.reference_outcome(tag, f"{out.method} answer did not verify: theta_0R",
                                              Cause.NO_VERIFIED_ANSWER)
                 out.latency_s = time.perf_counter() - started
+            out = self._pure_time(out)
+            out.latency_s = time.perf_counter() - started
             self._fill_information(out, None)
             bag.stage0 = out
             if out.publishes:
@@ -808,9 +831,16 @@ class PlannerService:
                                 Cause.NO_VERIFIED_ANSWER)
                 out.latency_s = time.perf_counter() - started
                 return self.counters.record(out)
+            pure_stage1 = (self.time_mode == PURE_TIME
+                           and self.spec.stage1_trigger is Stage1Trigger.MASS_ESTIMATE)
+            if pure_stage1:       # from the stage-0 reference's own state at t_1
+                start, start_note = None, "pure time"
             bag.stage1_start, self._stage1_start = start, start
             try:
-                out = self.policy.stage1(bag, stage0.solution, estimate or MassEstimateInput())
+                out = (self._pure_time_stage1(bag, stage0.solution,
+                                              estimate or MassEstimateInput())
+                       if pure_stage1 else
+                       self.policy.stage1(bag, stage0.solution, estimate or MassEstimateInput()))
             finally:
                 self._stage1_start = None
             if start is not None and out.solution is None and \
@@ -825,6 +855,7 @@ class PlannerService:
                                 Cause.NO_VERIFIED_ANSWER, out.mass_mean, out.mass_sigma)
                 out.latency_s = time.perf_counter() - started
             out = self._stage1_continuity(out, stage0.solution, start, start_note)
+            out = self._pure_time(out)
             out.latency_s = time.perf_counter() - started
             self._fill_information(out, stage0)
             bag.stage1 = out
@@ -889,6 +920,92 @@ class PlannerService:
             out.reason = f"{out.reason}; {note}" if out.reason else note
         return out
 
+    def _pure_time(self, out: PlanOutcome) -> PlanOutcome:
+        """In pure_time mode, ``out`` with its verified solution retimed time-optimally along
+        its path for its chance interval (:func:`aostp_planner.time_optimal.retime`: same
+        start state, path and end, verified on the check grid), the reason saying so; the
+        database, lookup and solve that chose the path are those of the energy-weighted mode.
+        Retimings are memoised per solution object (theta_0R is retimed once). If the
+        retiming fails, ``out`` unchanged with the reason saying why (it is verified).
+        Otherwise (energy_weighted, no solution, not verified) ``out`` unchanged."""
+        sol = out.solution
+        if self.time_mode != PURE_TIME or sol is None or not out.verified:
+            return out
+        memo = self._retimed.get(id(sol))
+        if memo is None or memo[0] is not sol:
+            lo, hi = sol.input.mass.interval
+            try:
+                traj = retime(sol.trajectory, self.config, (max(lo, 0.0), hi),
+                              cell_torque_limits(self.config))
+            except (RetimeError, ValueError) as exc:
+                note = f"pure-time retiming failed ({exc}): the energy-weighted answer"
+                out.reason = f"{out.reason}; {note}" if out.reason else note
+                return out
+            check = traj.verify((max(lo, 0.0), hi))
+            retimed = replace(sol, trajectory=traj, verification=check,
+                              duration=traj.duration, objective=traj.duration,
+                              energy=expected_energy(traj, self.config, sol.input.mass.mean,
+                                                     sol.input.mass.sigma),
+                              status=f"{sol.status} (retimed: pure time)")
+            memo = (sol, retimed)
+            self._retimed[id(sol)] = memo
+            if len(self._retimed) > RETIMED_KEPT:
+                del self._retimed[next(iter(self._retimed))]
+        if memo[0] is memo[1]:      # retimed where it was made (_pure_time_stage1)
+            return out
+        note = (f"pure time: retimed along its path, {memo[0].duration:.4f} s -> "
+                f"{memo[1].duration:.4f} s")
+        return replace(out, solution=memo[1],
+                       reason=f"{out.reason}; {note}" if out.reason else note)
+
+    def _pure_time_stage1(self, bag: BagRecord, stage0: Solution,
+                          estimate: MassEstimateInput) -> PlanOutcome:
+        """Stage 1 of an estimate-triggered scenario in pure_time mode: the rest of the bag's
+        (retimed) stage-0 path from its own state at t_1 (:func:`~aostp_planner.time_optimal.
+        remainder`), retimed time-optimally for the estimate's chance interval
+        (:func:`~aostp_planner.time_optimal.retime`, the planner's torque share), verified.
+        No database or NLP: the path stays theta_0R's, the time law is corrected for the
+        estimated mass. The estimate is checked as in the energy-weighted mode; a refused
+        estimate or a failed retiming keeps stage 0 (principle 2)."""
+        tag, knowledge = bag.tag, "estimate at t_1"
+        started = time.perf_counter()
+        mean, se = estimate.mean_kg, estimate.standard_error_kg
+        cause, why = self.check_estimate(tag, mean, se, bool(estimate.valid),
+                                         bool(estimate.late), estimate.tag_number)
+        if why:
+            return self.keep(tag, why, knowledge, cause,
+                             float(mean) if finite(mean) else math.nan,
+                             float(se) if finite(se) else math.nan)
+        sigma = max(float(se), self.limits.min_standard_error_kg)
+        mass = self.mass(float(mean), sigma)
+        lo, hi = mass.interval
+        interval = (max(lo, 0.0), hi)
+        try:
+            rest = remainder(stage0.trajectory, self.t_1, self.config)
+            traj = retime(rest, self.config, interval, cell_torque_limits(self.config))
+        except (RetimeError, ValueError) as exc:
+            return self.keep(tag, f"pure-time stage 1 failed: {exc}", knowledge,
+                             Cause.NO_VERIFIED_ANSWER, float(mean), sigma, solved=True)
+        check = traj.verify(interval)
+        th, qd, _ = traj.kinematic_state(self.t_1)
+        start = StartState(theta=tuple(float(v) for v in th[:, 0]),
+                           thetadot=tuple(float(v) for v in qd[:, 0]), s=traj.s_start,
+                           beta=float(traj.gamma_beta[0]), t=self.t_1, stage=1)
+        empty = np.zeros(0)
+        sol = Solution(input=PlanningInput(start, stage0.input.theta_f, mass),
+                       status="pure time: the stage-0 path retimed from t_1", success=True,
+                       iterations=0, solve_time_s=time.perf_counter() - started, x=empty,
+                       lam_g=empty, lam_x=empty, objective=traj.duration,
+                       duration=traj.duration,
+                       energy=expected_energy(traj, self.config, mass.mean, mass.sigma),
+                       trajectory=traj, verification=check)
+        self._retimed[id(sol)] = (sol, sol)
+        return PlanOutcome.answer(
+            tag, 1, "SOLVE", sol, mean=float(mean), sigma=sigma, knowledge=knowledge,
+            source="estimate", theta_f=tuple(float(v) for v in stage0.input.theta_f),
+            solved=True, reason=f"pure time: the stage-0 path retimed from t_1 for the "
+            f"estimate, {rest.duration:.4f} s -> {traj.duration:.4f} s")
+
     def _fill_information(self, out: PlanOutcome, stage0: PlanOutcome | None) -> None:
         """The typed information of an outcome whose policy left it to the scenario: a kept
         stage 1 knows what its stage 0 knew; otherwise from its source
@@ -904,7 +1021,11 @@ class PlannerService:
         out.target_info = out.target_info if out.target_info is not None else target
 
     def warm_up(self) -> None:
-        """Pre-compute a stage-1 seed (stage-1 scenarios without a database), seconds."""
+        """Pre-compute a stage-1 seed (stage-1 scenarios without a database), seconds; in
+        pure_time mode theta_0R's retiming."""
+        if self.time_mode == PURE_TIME:
+            with self._lock:
+                self._pure_time(self.reference_outcome("", "", Cause.NONE, fallback=False))
         if self.spec.has_stage1 and self.database is None and not self.stage1_seeds:
             with self._lock:
                 inp = self.stage1_input(self.theta_0r, self.policy.stage1_seed_mass())

@@ -365,23 +365,34 @@ class AostpSolver:
                 return fast
             return self._solve_verified(inp, warm.x, warm.lam_g, warm.lam_x, dict(warm.margins))
         if multistart:
-            best: Solution | None = None
+            started = time.perf_counter()
             guesses = self.problem.multistart_guesses(inp)
             if x0 is not None:
                 guesses.insert(0, np.asarray(x0, dtype=float))
-            started = time.perf_counter()
-            for guess in guesses:
-                sol = self._solve_verified(inp, guess, None, None)
-                if sol.verified and (best is None or sol.objective < best.objective - 1e-12):
-                    best = sol
-            if best is None:
-                best = sol
+            solutions = self.local_optima(inp, guesses)
+            verified = [sol for sol in solutions if sol.verified]
+            best = min(verified, key=lambda sol: sol.objective) if verified else solutions[-1]
             best.starts = len(guesses)
             best.solve_time_s = time.perf_counter() - started
             return best
         if x0 is None:
             x0 = self.problem.initial_guess(inp)
         return self._solve_verified(inp, np.asarray(x0, dtype=float), lam_g0, lam_x0)
+
+    def local_optima(self, inp: PlanningInput,
+                     guesses: list[np.ndarray] | None = None) -> list[Solution]:
+        """One verified-or-not IPOPT solve per start (default: the problem's multistart
+        guesses, problem.py ``multistart_guesses``), in the order of the starts.
+
+        The local optima a multistart meets: :meth:`solve` with ``multistart=True`` keeps
+        the verified one of least objective; the branch studies (``aostp study weighting``)
+        list them all. Starts that reach the same optimum give (numerically) equal
+        solutions; the caller de-duplicates if it needs distinct optima.
+        """
+        validate_input(inp, self.config)
+        starts = guesses if guesses is not None else self.problem.multistart_guesses(inp)
+        return [self._solve_verified(inp, np.asarray(g, dtype=float), None, None)
+                for g in starts]
 
     def _newton_from(self, inp: PlanningInput, warm: Solution) -> Solution | None:
         """Newton on the warm solution's active set; None if it does not pass every test.

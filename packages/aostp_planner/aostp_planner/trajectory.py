@@ -97,6 +97,7 @@ class Trajectory:
     """theta(t) of one stage, from its full coefficient vectors.
 
     gamma_beta: (K,) [1/s^2]; gamma_theta: (3, K) [rad]; t_start [s]; s_start = s_j.
+    K = L + order - 1 on L equal intervals (the NLP's L = spline.intervals, or a refined L).
     """
 
     gamma_beta: np.ndarray
@@ -107,8 +108,11 @@ class Trajectory:
 
     @cached_property
     def basis(self) -> BSplineBasis:
-        p = self.config.problem
-        return shared_basis(p.intervals, p.order)
+        """The basis of the coefficients: the configured order on K - order + 1 equal
+        intervals (K = len(gamma_beta); the NLP's own K gives spline.intervals, a retimed
+        trajectory of :mod:`aostp_planner.time_optimal` its refined knot vector)."""
+        order = self.config.problem.order
+        return shared_basis(len(self.gamma_beta) - order + 1, order)
 
     @property
     def c(self) -> float:
@@ -251,5 +255,6 @@ class Trajectory:
 
     @property
     def gamma(self) -> np.ndarray:
-        """All 32 coefficients: gamma_beta then gamma_theta1..3 (7.2)."""
+        """All 4 K coefficients (32 for the NLP's basis): gamma_beta then gamma_theta1..3
+        (7.2)."""
         return np.concatenate([self.gamma_beta, self.gamma_theta.ravel()])

@@ -38,6 +38,7 @@ from aostp_common.verdicts import Cause
 from aostp_planner.mass_model import MassModel, equal_interval_normal, uniform_mass
 from aostp_planner.outcomes import LOOKUP_METHODS, PlanOutcome
 from aostp_planner.request_checks import database_query
+from aostp_planner.return_motion import ReturnMotionSettings
 from aostp_planner.scenario_policies import LookupAnswer
 from aostp_planner.solve import Solution
 
@@ -73,6 +74,7 @@ class PlannerSettings:
     (not part of the problem hash: the databases stay valid)."""
 
     bsm_weight: BsmWeightSettings = setting()
+    return_motion: ReturnMotionSettings = setting()
 
 
 @lru_cache(maxsize=4)

@@ -297,6 +297,40 @@ def bags_per_hour(moved: int, span_s: float | None) -> float | None:
     return S_PER_H * moved / span_s if span_s and span_s > 0 else None
 
 
+CYCLE_PHASES = ("pickup_dwell_s", "reference_wait_s", "motion_time_s", "drop_dwell_s",
+                "return_wait_s", "return_time_s")
+"""The CycleReport fields that add up to cycle_time_s, in the order of the cycle."""
+_PHASE_LABELS = ("pickup", "wait", "motion", "drop", "return wait", "return")
+
+
+def cycle_budget(reports: list[Any], span_s: float | None) -> dict[str, float] | None:
+    """Mean time per phase [s] of the moved bags' CycleReports (objects or dicts with the
+    :data:`CYCLE_PHASES` fields), and ``idle_s``: the cell time per moved bag outside their
+    cycles (span / moved - mean cycle: gaps between bags, manual bags), so that
+    bags/h = 3600 / (sum of the phases + idle_s). None without reports."""
+    if not reports:
+        return None
+
+    def get(r: Any, key: str) -> float:
+        return float(r[key] if isinstance(r, dict) else getattr(r, key))
+
+    n = len(reports)
+    out = {k: sum(get(r, k) for r in reports) / n for k in CYCLE_PHASES}
+    mean_cycle = sum(get(r, "cycle_time_s") for r in reports) / n
+    out["idle_s"] = span_s / n - mean_cycle if span_s and span_s > 0 else math.nan
+    return out
+
+
+def cycle_budget_text(budget: dict[str, float] | None) -> str:
+    """'pickup 1.250 + wait 0.000 + motion 1.330 + ... s (+ idle 0.002 s)', or '-'."""
+    if not budget:
+        return "-"
+    text = " + ".join(f"{label} {budget[k]:.3f}" for label, k in zip(_PHASE_LABELS,
+                                                                     CYCLE_PHASES, strict=True))
+    idle = budget.get("idle_s", math.nan)
+    return f"{text} s" + (f" (+ idle {idle:.3f} s)" if math.isfinite(idle) else "")
+
+
 def latency_table(latencies: dict[str, list[float]]) -> dict[str, dict[str, Any]]:
     """Per method: n, p50, p99, max and the samples [ms]."""
     return {k: {"n": len(v), "p50": _percentile(v, 50), "p99": _percentile(v, 99),
@@ -322,6 +356,7 @@ def summary_lines(s: dict[str, Any]) -> list[str]:
         ("bags/h (moved bags, cell time span)", fmt(s["bags_per_hour"], "", 0)),
         ("mean cycle time", fmt(s["mean_cycle_time_s"], " s")),
         ("mean motion time", fmt(s["mean_motion_time_s"], " s")),
+        ("mean cycle budget", cycle_budget_text(s.get("mean_cycle_budget_s"))),
         ("mean control effort", fmt(s["mean_control_effort_V2s"], " V^2 s")),
         ("planner methods", counts(s["planner_methods"]) or "-"),
         ("planner latency p50/p99",
@@ -454,7 +489,9 @@ def _report_dict(b: BagLine, verdicts: list[VerdictLine]) -> dict[str, Any]:
         "stage0_mass_information": enum_name(MassInformation, r.stage0_mass_information),
         "stage0_latency_ms": _finite_ms(r.stage0_latency_s),
         "method": method_name(r.method), "motion_time_s": r.motion_time_s,
-        "cycle_time_s": r.cycle_time_s, "control_effort": list(r.control_effort),
+        "cycle_time_s": r.cycle_time_s, **{k: getattr(r, k) for k in CYCLE_PHASES
+                                           if k != "motion_time_s"},
+        "control_effort": list(r.control_effort),
         "control_effort_total": r.control_effort_total,
         "final_position_error_rad": list(r.final_position_error_rad),
         "peak_torque_ratio": r.peak_torque_ratio, "late_correction": r.late_correction,

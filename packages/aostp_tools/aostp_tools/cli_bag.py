@@ -227,6 +227,8 @@ def run_replay_check(args: argparse.Namespace, stdout: TextIO | None = None) -> 
         data = {"run_dir": str(args.run_dir), "planner_parameters": result.parameters,
                 "overrides": dict(overrides), "abs_tol": tol.abs_tol, "rel_tol": tol.rel_tol,
                 "wall_time_s": result.wall_s, "messages_published": result.messages_published,
+                "messages_published_early": result.published_early,
+                "recording_gaps": [dataclasses.asdict(g) for g in result.gaps],
                 "timeouts": [{"tag": t, "stage": s} for t, s in result.timeouts],
                 "planner_exit_code": result.planner_exit, "planner_log": str(result.planner_log),
                 "notes": result.notes, **comparison.to_dict()}

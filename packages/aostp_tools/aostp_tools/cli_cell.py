@@ -83,10 +83,19 @@ def register(subparsers: Any) -> None:
                    help="where the planner starts stage 1 at t_1: the measured arm state "
                    "(/r3/joint_states, (8.64)-(8.66)) or theta_0R(t_1) (default: the planner's "
                    "config/measured_state.yaml)")
+    p.add_argument("--pure-time", action="store_true",
+                   help="the planner in pure-time mode (its parameter time_mode:=pure_time): "
+                   "every reference it publishes is its usual verified answer retimed "
+                   "time-optimally along its path (aostp_planner/time_optimal.py), verified")
     p.add_argument("--mixed-shares", default="", metavar="W/V",
                    help="scenario 8 (mixed): shares of the bags per weight case "
                    "EARLY,LATE,NEVER and per vision case NONE,BEFORE_T0,MID_MOTION, e.g. "
                    "0.15,0.35,0.5/0.6,0.2,0.2 (default: checkin.yaml's mixed_flight)")
+    p.add_argument("--namespace", default="/", metavar="NAME",
+                   help="run every node of the cell, the launcher's monitor and the recorder "
+                   "in the ROS namespace /NAME (topics /NAME/cell/bsm ..., clock /NAME/clock; "
+                   "/diagnostics stays global, its statuses named NAME/<node>), so several "
+                   "cells share one ROS_DOMAIN_ID (default: the root namespace)")
     p.add_argument("--respawn", action="store_true",
                    help="restart a planner, estimator, vision or recorder process that died "
                    "(the run still fails if one died unexpectedly)")
@@ -135,7 +144,9 @@ def run(args: argparse.Namespace) -> int:
                       mixed_shares=args.mixed_shares,
                       bsm_weight_uniform=args.bsm_weight_uniform,
                       bsm_weight_resolution_kg=args.bsm_weight_resolution,
-                      bsm_weight_tolerance_kg=args.bsm_weight_tolerance)
+                      bsm_weight_tolerance_kg=args.bsm_weight_tolerance,
+                      namespace=args.namespace,
+                      time_mode="pure_time" if args.pure_time else None)
     try:
         return CellLauncher(options).run()
     except LaunchError as exc:

@@ -3,6 +3,7 @@ fault barriers (docs/reliability.md; scripts/soak.py draws such schedules)."""
 
 from __future__ import annotations
 
+from aostp_common.cell_nodes import BAG_EVENT_LISTENERS, SPECS
 from aostp_tools.errors import LaunchError
 
 FAULT_ROLES = ("checkin", "estimator", "vision")
@@ -11,8 +12,7 @@ KILLABLE = ("planner", "estimator", "vision")
 """Roles a ``kill:BAG:ROLE`` item may SIGKILL."""
 RESPAWNABLE = ("planner", "estimator", "vision", "recorder")
 """Roles the launcher restarts with ``respawn``."""
-NODE_NAMES = {"recorder": "aostp_recorder", "planner": "aostp_planner",
-              "estimator": "aostp_estimator", "vision": "aostp_vision"}
+NODE_NAMES = {role: SPECS[role].node_name for role in BAG_EVENT_LISTENERS}
 """ROS node names of the roles that listen to /cell/bag_event (the controller waits for them)."""
 
 

@@ -14,7 +14,13 @@ then stops them in reverse order: SIGINT, then SIGTERM, then SIGKILL after timeo
 SIGTERM from the kernel if the launcher itself dies (PR_SET_PDEATHSIG), so no orphans are left.
 
 DDS scope: ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST and the caller's ROS_DOMAIN_ID, or a random
-one (1..200) when none is set.
+one (1..200) when none is set. Which nodes run with which parameters and remappings is the node
+table :func:`aostp_common.cell_nodes.cell_node_specs` (the launch file
+``baggage_cell_sim/launch/cell.launch.py`` starts the same). ``Options.namespace``
+(``--namespace``): every node, the launcher's own monitoring node and the recorder run in that
+namespace with the clock remapping (``-r __ns:=/NS -r /clock:=clock``), so several cells share
+one domain; the summary names it (``namespace``), and the tools that read a recording take it
+from there (:func:`aostp_tools.recording.reader.recording_namespace`).
 
 Clock (docs/lockstep.md): in sim time the run is *lockstep* by default (``Options.lockstep``;
 controller and planner parameter ``lockstep``): sim time never passes a moment at which a node
@@ -85,6 +91,18 @@ from importlib.metadata import entry_points
 from pathlib import Path
 from typing import Any
 
+from aostp_common import topics
+from aostp_common.cell_nodes import (
+    CHECKIN_DEFAULT_SEED,
+    NODES,
+    SPECS,
+    CellNode,
+    CellRun,
+    NodeSpec,
+    cell_node_specs,
+    cell_roles,
+)
+from aostp_common.cell_nodes import controller_waits_for as controller_waits_for  # re-export
 from aostp_common.node_params import TEARDOWN_HUNG_SIGNAL
 from aostp_common.scenarios import SCENARIO_TEXT, SCENARIOS
 from aostp_common.verdicts import (
@@ -98,6 +116,7 @@ from aostp_tools.cell_monitor import (
     _clean,
     _report_dict,
     bags_per_hour,
+    cycle_budget,
     deadline_summary,
     information_cases,
     judge_run,
@@ -160,34 +179,14 @@ class Options:
     bsm_weight_uniform: bool = False
     bsm_weight_resolution_kg: float | None = None
     bsm_weight_tolerance_kg: float | None = None
+    # the planner's time_mode ("energy_weighted" / "pure_time"); None: its default
+    time_mode: str | None = None
+    # ROS namespace of every node of the cell, the launcher's own and the recorder ("/": none)
+    namespace: str = "/"
 
     def __post_init__(self) -> None:
         lockstep = self.sim_time and (self.lockstep is None or bool(self.lockstep))
         object.__setattr__(self, "lockstep", lockstep)
-
-
-@dataclass(frozen=True)
-class NodeSpec:
-    role: str
-    module: str
-
-
-#: role -> module whose console script starts it, in start order.
-
-NODES = (
-    NodeSpec("recorder", "aostp_tools.recorder_node"),
-    NodeSpec("planner", "aostp_planner.planner_node"),
-    NodeSpec("estimator", "aostp_estimator.estimator_node"),
-    NodeSpec("vision", "baggage_cell_sim.vision_node"),
-    NodeSpec("checkin", "baggage_cell_sim.checkin_node"),
-    NodeSpec("controller", "baggage_cell_sim.controller_node"),
-)
-
-
-CHECKIN_NODE = "aostp_checkin"
-"""ROS node name of the check-in node (awaited by the controller in a per-bag scenario)."""
-CHECKIN_DEFAULT_SEED = 0
-"""The check-in node's ``seed`` when the run names none (its parameter default)."""
 
 
 def awaited_bsms(scenario: int, bags: int, seed: int | None, mixed_shares: str = "") -> int:
@@ -204,16 +203,6 @@ def awaited_bsms(scenario: int, bags: int, seed: int | None, mixed_shares: str =
     shares = parse_shares(mixed_shares) if mixed_shares else \
         default_checkin_config().mixed_flight
     return bsms_at_start(CHECKIN_DEFAULT_SEED if seed is None else seed, bags, shares)
-
-
-def controller_waits_for(scenario: int, roles: list[str]) -> list[str]:
-    """The controller's ``wait_for_nodes``: every started role that listens to the bag events
-    and, in a per-bag scenario, the check-in node (it publishes a LATE bag's BSM at the bag's
-    AT_PICKUP, so it must hear the first one)."""
-    names = [NODE_NAMES[r] for r in roles if r in NODE_NAMES]
-    if SCENARIOS[scenario].per_bag and "checkin" in roles:
-        names.append(CHECKIN_NODE)
-    return names
 
 
 def console_script(module: str) -> Path:
@@ -270,6 +259,10 @@ class CellLauncher:
                 parse_shares(options.mixed_shares)
             except ValueError as exc:
                 raise LaunchError(f"--mixed-shares: {exc}") from exc
+        try:
+            self.namespace = topics.namespace(options.namespace)
+        except ValueError as exc:
+            raise LaunchError(f"--namespace: {exc}") from exc
         self.o = options
         self.roles: list[str] = []
         domain = os.environ.get("ROS_DOMAIN_ID", "").strip()
@@ -299,57 +292,46 @@ class CellLauncher:
         self.timeout_s = options.timeout_s or 60.0 + 30.0 * options.bags
 
     # -- processes ------------------------------------------------------------------------------
-    def _ros_args(self, role: str, shift: int = 0) -> list[str]:
+    def _cell_run(self, shift: int = 0) -> CellRun:
+        """The run as the node table (:mod:`aostp_common.cell_nodes`) takes it; ``shift``: bags
+        already taken, for a restarted node's rest of its fault schedule."""
         o = self.o
-        params: dict[str, Any] = {"scenario": o.scenario}
-        if role != "controller" and role != "recorder":
-            params["use_sim_time"] = o.sim_time
-        if role == "planner":
-            params.update(pickup_dwell_s=float(self.cell.cycle.pickup_dwell_s),
-                          t_1=float(self.cell.cycle.t_1_s),
-                          require_databases=o.require_databases, lockstep=bool(o.lockstep))
-            if o.bsm_weight_uniform:
-                params["bsm_weight_model"] = "uniform"
-            for name in ("bsm_weight_resolution_kg", "bsm_weight_tolerance_kg"):
-                if getattr(o, name) is not None:
-                    params[name] = float(getattr(o, name))
-        if role == "estimator":
-            params["t_1"] = float(self.cell.cycle.t_1_s)
-        if role == "checkin":
-            params["bags"] = o.bags
-        if role == "controller":
-            params.update(sim_time=o.sim_time, lockstep=bool(o.lockstep), bags=o.bags,
-                          enforce_wall_deadlines=o.enforce_wall_deadlines,
-                          wait_for_nodes=",".join(controller_waits_for(o.scenario, self.roles)))
-            barriers = fault_barriers(self.kills)
-            if barriers:  # an empty string is no valid -p value
-                params["fault_barriers"] = barriers
-        if role == "planner" and o.stage1_start:
-            params["stage1_start"] = o.stage1_start
-        if role == "controller" and o.cell_config is not None:
-            params["cell_config"] = str(Path(o.cell_config).resolve())
-        if o.mixed_shares and role in ("checkin", "vision"):
-            params["mixed_shares"] = o.mixed_shares
-        if o.seed is not None and role in ("checkin", "controller", "vision", "estimator"):
-            params["seed"] = int(o.seed)
-        if self.node_faults.get(role):
-            text = _schedule_text(self.node_faults[role], shift)
-            if text:
-                params["faults"] = text
-        out = ["--ros-args"]
-        for k, v in params.items():
-            text = ("true" if v else "false") if isinstance(v, bool) else str(v)
-            out += ["-p", f"{k}:={text}"]
-        return out
+        faults = {role: _schedule_text(schedule, shift)
+                  for role, schedule in self.node_faults.items()}
+        return CellRun(
+            scenario=o.scenario, bags=o.bags,
+            pickup_dwell_s=float(self.cell.cycle.pickup_dwell_s),
+            t_1_s=float(self.cell.cycle.t_1_s), sim_time=o.sim_time, lockstep=bool(o.lockstep),
+            seed=o.seed, namespace=self.namespace,
+            record=str(o.record) if o.record is not None else None,
+            require_databases=o.require_databases,
+            enforce_wall_deadlines=o.enforce_wall_deadlines, stage1_start=o.stage1_start,
+            cell_config=(str(Path(o.cell_config).resolve()) if o.cell_config is not None
+                         else None),
+            mixed_shares=o.mixed_shares, bsm_weight_uniform=o.bsm_weight_uniform,
+            bsm_weight_resolution_kg=o.bsm_weight_resolution_kg,
+            bsm_weight_tolerance_kg=o.bsm_weight_tolerance_kg, time_mode=o.time_mode,
+            faults={r: t for r, t in faults.items() if t},
+            fault_barriers=fault_barriers(self.kills))
+
+    def _cell_node(self, role: str, shift: int = 0) -> CellNode:
+        """``role``'s entry of the node table; LaunchError if ``role`` does not run."""
+        for node in cell_node_specs(self._cell_run(shift)):
+            if node.spec.role == role:
+                return node
+        raise LaunchError(f"no {role} node runs in scenario {self.o.scenario}")
+
+    def _ros_args(self, role: str, shift: int = 0) -> list[str]:
+        """``role``'s ``--ros-args`` (namespace, remappings, parameters)."""
+        return self._cell_node(role, shift).ros_args()
 
     def _start(self, spec: NodeSpec, shift: int = 0) -> Child:
         exe = console_script(spec.module)
-        cmd = [str(exe)]
-        if spec.role == "recorder":
-            cmd += ["-o", str(self.o.record)]
-            if self.restarts[spec.role]:
-                cmd[-1] = str(self.o.record / f"restart{self.restarts[spec.role]}")
-        cmd += self._ros_args(spec.role, shift)
+        node = self._cell_node(spec.role, shift)
+        cmd = [str(exe), *node.arguments]
+        if spec.role == "recorder" and self.restarts[spec.role]:
+            cmd[-1] = str(self.o.record / f"restart{self.restarts[spec.role]}")
+        cmd += node.ros_args()
         n = self.restarts[spec.role]
         log = self.log_dir / (f"{spec.role}.log" if not n else f"{spec.role}.{n}.log")
         stderr = open(log, "w", encoding="utf-8")  # noqa: SIM115 - closed after the fork
@@ -391,7 +373,6 @@ class CellLauncher:
     def _make_node(self, context: Any) -> Any:
         from rclpy.node import Node
 
-        from aostp_common import topics
         from aostp_msgs.msg import (
             BagEvent,
             BaggageSourceMessage,
@@ -401,7 +382,11 @@ class CellLauncher:
             PlannerVerdict,
         )
 
-        node = Node("aostp_cell_launcher", context=context)
+        # in the cell's namespace, with the cell's clock remapping (as every node of the cell)
+        remaps = [a for src, dst in self._cell_node("planner").remappings
+                  for a in ("-r", f"{src}:={dst}")]
+        node = Node("aostp_cell_launcher", context=context, namespace=self.namespace,
+                    cli_args=["--ros-args", *remaps] if remaps else None)
         m = self.monitor
 
         def on_event(msg: Any) -> None:
@@ -527,14 +512,9 @@ class CellLauncher:
         from rclpy.executors import SingleThreadedExecutor
 
         o = self.o
-        specs = {s.role: s for s in NODES}
-        roles = ["planner", "estimator"]
-        if o.record is not None:
-            roles.insert(0, "recorder")
+        specs = SPECS
+        roles = cell_roles(o.scenario, o.record is not None)
         spec = SCENARIOS[o.scenario]
-        if spec.needs_vision:
-            roles.append("vision")
-        roles += ["checkin", "controller"]
         self.roles = roles
         for role in roles:  # fail early, before anything starts
             console_script(specs[role].module)
@@ -548,7 +528,9 @@ class CellLauncher:
                      "sim time, lockstep" if o.lockstep else "sim time, free-running")
             print(f"cell: scenario {o.scenario}, {o.bags} bag(s), {clock}"
                   + (", wall deadlines enforced" if o.enforce_wall_deadlines else "")
-                  + f", ROS_DOMAIN_ID={self.domain}" + (f", recording to {o.record}"
+                  + f", ROS_DOMAIN_ID={self.domain}"
+                  + (f", namespace {self.namespace}" if self.namespace != "/" else "")
+                  + (f", recording to {o.record}"
                                                         if o.record else ""), flush=True)
         context = Context()
         rclpy.init(context=context, domain_id=self.domain)
@@ -690,7 +672,7 @@ class CellLauncher:
             "scenario": self.o.scenario, "bags_requested": self.o.bags,
             "bags_finished": finished, "sim_time": self.o.sim_time, "lockstep": self.o.lockstep,
             "enforce_wall_deadlines": self.o.enforce_wall_deadlines,
-            "seed": self.o.seed, "ros_domain_id": self.domain,
+            "seed": self.o.seed, "ros_domain_id": self.domain, "namespace": self.namespace,
             "exit_code": code, "failure": reason, "lost_bags": lost,
             "nodes_died": list(self.died), "teardown_hangs": list(self.teardown_hangs),
             "wall_time_s": wall_s,
@@ -702,6 +684,7 @@ class CellLauncher:
             "deadline_misses": deadline_summary(m, self.o.enforce_wall_deadlines),
             "mean_cycle_time_s": mean([r.cycle_time_s for r in moved]),
             "mean_motion_time_s": mean([r.motion_time_s for r in moved]),
+            "mean_cycle_budget_s": cycle_budget(moved, span),
             "mean_control_effort_V2s": mean([r.control_effort_total for r in moved]),
             "planner_methods": dict(Counter(method_name(r.method) for r in moved)),
             "knowledge": dict(Counter(r.knowledge for r in moved)),

@@ -27,6 +27,13 @@ discovers topics as they appear, so READY means "every cell topic (:data:`CELL_T
 names those it has not subscribed yet (at most one discovery period) or cannot record. It says
 nothing about topics outside the cell's table, nor about messages already lost.
 
+Namespace: a recorder in the root namespace records every topic it discovers (as always); one
+started in a cell's namespace (``-r __ns:=/cellA``, ``aostp cell --namespace cellA``) records
+only the topics below that namespace and the table's absolute ones
+(:data:`aostp_common.topics.ABSOLUTE_NAMES`: /diagnostics, whose statuses name their node's
+namespace), so two cells in one domain do not record each other. Names are kept fully
+qualified as discovered (``/cellA/cell/bsm``); relative ``topics`` resolve in the namespace.
+
 ROS parameters (the command-line options override them): ``output`` (str), ``topics``
 (str[]; empty = all), ``exclude`` (str[], regular expressions matched against the full topic
 name), ``include_hidden`` (bool), ``discovery_period`` (s), ``flush_period`` (s),
@@ -228,11 +235,16 @@ class Recorder(Node):
             return []
 
     def _full_name(self, topic: str) -> str:
-        return topic if topic.startswith("/") else f"/{topic}"
+        return topics.qualified(topic, self.get_namespace())
 
     def wanted(self, topic: str) -> bool:
-        """True if ``topic`` passes the topic list, the exclude patterns and the hidden rule."""
+        """True if ``topic`` passes the topic list, the namespace rule (module docstring), the
+        exclude patterns and the hidden rule."""
         if self.only_topics and topic not in self.only_topics:
+            return False
+        ns = self.get_namespace()
+        if (not self.only_topics and ns != "/" and not topic.startswith(ns + "/")
+                and topic not in topics.ABSOLUTE_NAMES):
             return False
         if not self.include_hidden and is_hidden(topic) and topic not in self.only_topics:
             return False
@@ -245,7 +257,8 @@ class Recorder(Node):
 
     def _readiness(self) -> str:
         """'' when every wanted cell topic with a publisher is subscribed, else which are not."""
-        waiting = [t for t in CELL_TOPICS if self.wanted(t) and t not in self._recorded
+        cell = [self._full_name(t) for t in CELL_TOPICS]
+        waiting = [t for t in cell if self.wanted(t) and t not in self._recorded
                    and self.count_publishers(t) > 0]
         pending = [t for t in waiting if t not in self._skipped]
         unknown = [t for t in waiting if t in self._skipped]

@@ -19,13 +19,36 @@ compared.
 Edge cases: a decision recorded but not replayed is ``missing``; one replayed but not recorded
 is ``extra``; a repeated verdict for the same (tag, stage) (a re-sent request) counts once,
 the first one.
+
+The replay's order (:func:`replay_schedule`, pure, used by the replaying node): the recorder
+logs messages of different topics in the order its executor takes them, so an input the
+planner had before a decision can be logged after the decision's verdict, and a message sent
+in reaction to the decision before it. The schedule publishes in log order, except:
+
+- stamps: the sim time of a recorded decision, T_d, is its verdict's ``header.stamp`` (the
+  planner's ROS time when it decided); the stamp of an input is its ``header.stamp``, of a
+  /clock message the clock value; an input without a stamp keeps its log place. The publish
+  time of a message is its MCAP ``publish_time`` (the writer's source timestamp, wall clock of
+  the recording machine; 0: unknown);
+- a decision is awaited (the replay waits until the fresh planner made it) at the earliest of:
+  its verdict's log place; before a /clock value > T_d (sim time never passes a decision's
+  time before it is made: the lockstep rule); before a message published after the verdict
+  (which the recorded planner cannot have had). Decisions are awaited in T_d order;
+- right before a decision is awaited, every input and /clock message not yet published whose
+  stamp is <= T_d *and* which was published no later than the verdict is published, in log
+  order (early). The stamp rule keeps everything stamped after the decision invisible before
+  it; the publish-time rule keeps out what was stamped at T_d but sent in reaction to the
+  decision (the controller's PICKED and its next joint-state sample carry the held time).
+  With an unknown publish time only the stamp rule applies.
 """
 
 from __future__ import annotations
 
+import bisect
 import math
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import asdict, dataclass, field
+from enum import IntEnum
 from typing import Any
 
 from aostp_common.verdicts import Cause, MassInformation, TargetInformation, Verdict, method_name
@@ -277,3 +300,175 @@ def summary_line(comparison: Comparison, wall_s: float | None = None) -> str:
                 f"recorded decision(s) replayed the same{tail}")
     return (f"replay-check: {len(keys)} of {comparison.recorded} recorded decision(s) differ "
             f"({len(comparison.differences)} field(s); {comparison.replayed} replayed){tail}")
+
+
+# -- the replay's order (module doc) ------------------------------------------------------------
+class RecordKind(IntEnum):
+    """What a recorded message is to the replay."""
+
+    INPUT = 0      # a planner input, published to the fresh planner
+    CLOCK = 1      # a /clock message (published; its value is the replay's sim time)
+    DECISION = 2   # the first recorded verdict of a (tag, stage): awaited, not published
+
+
+class StepAction(IntEnum):
+    """What the replaying node does at a :class:`Step`."""
+
+    PUBLISH = 0    # publish record ``index``
+    AWAIT = 1      # wait until the fresh planner made decision ``index``
+
+
+@dataclass(frozen=True)
+class ReplayRecord:
+    """One recorded message as the schedule sees it (log order = list order).
+
+    stamp_ns: an input's ``header.stamp``, a /clock's value, a decision's verdict
+    ``header.stamp`` (ns of ROS time); None: no stamp (an input keeps its log place; a
+    decision takes the largest /clock value logged before it). publish_ns: the MCAP
+    ``publish_time`` (wall ns of the publisher; 0 unknown).
+    """
+
+    kind: RecordKind
+    stamp_ns: int | None = None
+    publish_ns: int = 0
+    key: Key | None = None
+
+
+@dataclass(frozen=True)
+class Step:
+    """``PUBLISH`` or ``AWAIT`` record ``index``; ``early``: published before its log place."""
+
+    action: StepAction
+    index: int
+    early: bool = False
+
+
+def _published_by(record: ReplayRecord, decision: ReplayRecord) -> bool:
+    """Whether ``record`` was published no later than ``decision`` (unknown times: True)."""
+    return not record.publish_ns or not decision.publish_ns \
+        or record.publish_ns <= decision.publish_ns
+
+
+def replay_schedule(records: Sequence[ReplayRecord]) -> list[Step]:
+    """The replay's steps for ``records`` (module doc): every INPUT and CLOCK published once,
+    every DECISION awaited once.
+
+    Edge cases: decisions with equal T_d are awaited in log order; decisions left when the log
+    ends are awaited at its end; a decision without a stamp takes the largest /clock value
+    logged before it (-1 before any).
+    """
+    n = len(records)
+    times: dict[int, int] = {}
+    clock = -1
+    for i, r in enumerate(records):
+        if r.kind == RecordKind.CLOCK and r.stamp_ns is not None:
+            clock = max(clock, r.stamp_ns)
+        elif r.kind == RecordKind.DECISION:
+            times[i] = r.stamp_ns if r.stamp_ns is not None else clock
+    decisions = sorted(times, key=lambda i: (times[i], i))
+    # inputs and clocks with a stamp, by stamp: the candidates to publish early
+    stamped = sorted((i for i, r in enumerate(records) if r.kind != RecordKind.DECISION
+                      and r.stamp_ns is not None), key=lambda i: (records[i].stamp_ns, i))
+    stamps = [records[i].stamp_ns for i in stamped]
+    done = [False] * n
+    steps: list[Step] = []
+    scanned = 0                 # stamped[:scanned] were candidates of an earlier decision
+    left: list[int] = []        # of those, the ones not yet published
+    pointer = 0                 # decisions[:pointer] are awaited
+
+    def await_next() -> None:
+        """Publish the next decision's early inputs, then await it."""
+        nonlocal pointer, scanned, left
+        d = decisions[pointer]
+        pointer += 1
+        done[d] = True
+        end = max(scanned, bisect.bisect_right(stamps, times[d]))
+        candidates = [j for j in left + stamped[scanned:end] if not done[j]]
+        scanned = end
+        early = sorted(j for j in candidates if _published_by(records[j], records[d]))
+        taken = set(early)
+        left = [j for j in candidates if j not in taken]
+        for j in early:
+            done[j] = True
+            steps.append(Step(StepAction.PUBLISH, j, early=True))
+        steps.append(Step(StepAction.AWAIT, d))
+
+    def due(d: int, r: ReplayRecord) -> bool:
+        """Must decision ``d`` be made before ``r`` is published?"""
+        if r.kind == RecordKind.CLOCK and r.stamp_ns is not None and r.stamp_ns > times[d]:
+            return True
+        v = records[d]
+        return bool(v.publish_ns and r.publish_ns and r.publish_ns > v.publish_ns)
+
+    for i, r in enumerate(records):
+        if done[i]:
+            continue
+        if r.kind == RecordKind.DECISION:
+            while not done[i]:
+                await_next()
+            continue
+        while pointer < len(decisions) and due(decisions[pointer], r):
+            await_next()
+        done[i] = True
+        steps.append(Step(StepAction.PUBLISH, i))
+    while pointer < len(decisions):
+        await_next()
+    return steps
+
+
+@dataclass(frozen=True)
+class RecordingGap:
+    """A decision before which the recording lacks samples of a periodic input: the newest
+    sample stamped <= T_d and published by the verdict is ``age_s`` old, more than
+    :data:`GAP_PERIODS` sample periods (``period_s``). A planner that waits for such a sample
+    cannot decide as recorded (it ends with its input timeout)."""
+
+    tag: str
+    stage: int
+    topic: str
+    decision_time_s: float
+    newest_sample_s: float | None
+    period_s: float
+
+    def text(self) -> str:
+        newest = (f"its newest sample before is {self.newest_sample_s:.4f} s"
+                  if self.newest_sample_s is not None else "none before it")
+        return (f"{self.tag}/{_STAGE_NAMES.get(self.stage, self.stage)}: the recording lacks "
+                f"{self.topic} samples before the decision at {self.decision_time_s:.4f} s "
+                f"({newest}; period {1e3 * self.period_s:.1f} ms): lost by the recorder, so "
+                "this decision cannot replay as recorded")
+
+
+GAP_PERIODS = 1.5
+"""A periodic input's newest sample more than this many periods before a decision is a gap."""
+
+
+def recording_gaps(records: Sequence[ReplayRecord], periodic: Sequence[int], topic: str,
+                   stages: Sequence[int] = (1,)) -> list[RecordingGap]:
+    """Decisions of ``stages`` in ``records`` before which the periodic input (record indices
+    ``periodic``, e.g. every /r3/joint_states, which a stage 1 from the measured arm state
+    waits for) has a gap (:class:`RecordingGap`). The period is the median spacing of its
+    stamps; fewer than 3 samples: no check (empty list)."""
+    samples = sorted((records[i].stamp_ns, records[i].publish_ns) for i in periodic
+                     if records[i].stamp_ns is not None)
+    if len(samples) < 3:
+        return []
+    spacing = sorted(b[0] - a[0] for a, b in zip(samples, samples[1:], strict=False))
+    period = spacing[len(spacing) // 2]
+    if period <= 0:
+        return []
+    out: list[RecordingGap] = []
+    for r in records:
+        if r.kind != RecordKind.DECISION or r.stamp_ns is None or r.key is None \
+                or r.key[1] not in stages:
+            continue
+        end = bisect.bisect_right(samples, (r.stamp_ns, math.inf))
+        newest = next((s for s, p in reversed(samples[max(0, end - 64):end])
+                       if not p or not r.publish_ns or p <= r.publish_ns), None)
+        if newest is None and end == 0:
+            continue   # the stream starts after the decision: not an input it had
+        if newest is None or r.stamp_ns - newest > GAP_PERIODS * period:
+            out.append(RecordingGap(r.key[0], r.key[1], topic, r.stamp_ns / 1e9,
+                                    newest / 1e9 if newest is not None else None,
+                                    period / 1e9))
+    return out

@@ -4,26 +4,35 @@ planner process, and the fresh planner's decisions back (compared by
 
 What is replayed: the planner's inputs (:func:`input_topics`: /cell/bsm, /cell/bag_event,
 /cell/flight_stats, /estimator/mass, /vision/end_position, /r3/joint_states) and /clock, as the
-recorded CDR bytes in recorded (log-time) order, on publishers with the cell's QoS
-(:mod:`aostp_common.topics`); the stamps inside the messages are the recorded ones. The fresh
-planner runs in sim time on that /clock. Nothing the planner publishes is fed back: the run is
-open loop, the controller's, estimator's and vision node's messages are those of the recording
-(a changed planner is asked "what would you have decided on exactly these inputs").
+recorded CDR bytes, on publishers with the cell's QoS (:mod:`aostp_common.topics`); the stamps
+inside the messages are the recorded ones. The order is the log order except where
+:func:`aostp_tools.replay_check.replay_schedule` publishes an input early (logged after a
+decision it was stamped and sent before). The fresh planner runs in sim time on that /clock.
+Nothing the planner publishes is fed back: the run is open loop, the controller's, estimator's
+and vision node's messages are those of the recording (a changed planner is asked "what would
+you have decided on exactly these inputs").
+
+Names: the topic names are :mod:`aostp_common.topics`'s (relative). A recording of a cell in a
+namespace (``summary.json`` field ``namespace``, default the root) holds them qualified in that
+namespace (:func:`aostp_common.topics.qualified`; read with
+:func:`aostp_tools.recording.reader.iter_cell_messages`); the replay runs the fresh planner and
+its own publishers in the root namespace, on ``ROS_DOMAIN_ID`` (random in 1..200 when unset).
+That domain must be free of other cells: their messages would reach the fresh planner.
 
 Barriers (docs/lockstep.md, the same moments the controller and the launcher wait at):
 
 - before the first message: the planner is READY (``NodeReady`` of ``aostp_planner``);
-- at each recorded ``PlannerVerdict`` of a (tag, stage) not seen before: before /clock next
-  advances past the time at which the verdict was recorded, the replay waits (wall time, at
-  most ``decision_timeout_s``) until the fresh planner has decided the same (tag, stage) - its
-  verdict and, for a REFERENCE, its reference. This is the lockstep rule itself (sim time
-  does not pass a moment at which the planner must act until it has acted), so before every
-  decision the planner has seen the inputs the recorded one had, on any machine. Waiting at
-  the verdict's own place in the recording would not do: the recorder logs messages of
-  different topics in the order its executor takes them, so a verdict can be logged just
-  before the AT_PICKUP that triggered it (seen in a 20-bag scenario-5 run). While it waits
-  the last /clock is re-sent every :data:`CLOCK_RESEND_S` (rclpy's /clock subscription is
-  best effort, depth 1);
+- at each recorded ``PlannerVerdict`` of a (tag, stage) not seen before - at its log place,
+  or earlier: before /clock passes the verdict's stamp (the decision's sim time), before a
+  message sent after the verdict - the replay publishes the inputs stamped and sent by then
+  that are logged later, and waits (wall time, at most ``decision_timeout_s``)
+  until the fresh planner has decided the same (tag, stage) - its verdict and, for a
+  REFERENCE, its reference (:func:`aostp_tools.replay_check.replay_schedule`). This is the
+  lockstep rule itself (sim time does not pass a moment at which the planner must act until it
+  has acted), so before every decision the planner has seen the inputs the recorded one had,
+  on any machine, whatever order the recorder logged them in. While it waits the last /clock
+  is re-sent every :data:`CLOCK_RESEND_S` (rclpy's /clock subscription is best effort, depth
+  1);
 - before each /cell/bag_event: the fresh planner has read (``PlannerStatus.bsms_planned``) as
   many BSMs as the recorded one had by then (the launcher's wait before the first bag).
 
@@ -31,6 +40,11 @@ Messages are not paced between the barriers: the planner's reader queues (reliab
 100 bag events, 1000 joint states, :mod:`aostp_common.topics`) hold more than one bag's worth,
 and in lockstep a decision depends only on the inputs it waits for (a DDS acknowledgement per
 message would cost a heartbeat period, about 3 s, each).
+
+A recording that lost samples of /r3/joint_states (the recorder's reader queue overflowed, or
+it subscribed after the stream began) cannot replay a decision that waited for a lost one:
+such decisions are named (:func:`aostp_tools.replay_check.recording_gaps`, in the notes) and
+compared as any other (the fresh planner ends them with its input timeout).
 
 The planner's command line is the recorded one (``summary.json``: ``planner_ros_args``,
 written by ``aostp cell``); for a run recorded before that field existed it is rebuilt from
@@ -52,7 +66,16 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from aostp_tools.replay_check import Decision, first_per_key
+from aostp_tools.replay_check import (
+    Decision,
+    RecordingGap,
+    RecordKind,
+    ReplayRecord,
+    StepAction,
+    first_per_key,
+    recording_gaps,
+    replay_schedule,
+)
 
 CLOCK_RESEND_S = 0.2
 """Wall period [s] at which the last /clock is re-sent while the replay waits."""
@@ -175,6 +198,8 @@ class ReplayResult:
     timeouts: list[tuple[str, int]] = field(default_factory=list)
     planner_exit: int | None = None
     notes: list[str] = field(default_factory=list)
+    published_early: int = 0
+    gaps: list[RecordingGap] = field(default_factory=list)
 
 
 def _verdict_key(msg: Any) -> tuple[str, int] | None:
@@ -183,7 +208,9 @@ def _verdict_key(msg: Any) -> tuple[str, int] | None:
 
 
 def recorded_decisions(messages: Sequence[Any]) -> dict[tuple[str, int], Decision]:
-    """The first decision per (tag, stage) of the recorded verdicts and references."""
+    """The first decision per (tag, stage) of the recorded verdicts and references
+    (``messages`` with the table's topic names, as
+    :func:`aostp_tools.recording.reader.iter_cell_messages` gives them)."""
     from rclpy.serialization import deserialize_message
 
     from aostp_common import topics
@@ -208,9 +235,60 @@ def _decision(verdict: Any, references: dict[int, Any]) -> Decision:
     return Decision.from_messages(verdict, ref)
 
 
-def _clock_ns(msg: Any) -> int:
-    """Time of a ``rosgraph_msgs/Clock``, ns."""
-    return int(msg.clock.sec) * 1_000_000_000 + int(msg.clock.nanosec)
+def _time_ns(t: Any) -> int:
+    return int(t.sec) * 1_000_000_000 + int(t.nanosec)
+
+
+def input_stamp_ns(msg: Any) -> int | None:
+    """The stamp the replay orders an input by (ns): ``header.stamp``, or a
+    ``rosgraph_msgs/Clock``'s value; None for a message with neither."""
+    header = getattr(msg, "header", None)
+    if header is not None:
+        return _time_ns(header.stamp)
+    clock = getattr(msg, "clock", None)
+    return _time_ns(clock) if clock is not None else None
+
+
+def schedule_records(messages: Sequence[Any]
+                     ) -> tuple[list[ReplayRecord], list[Any], list[int]]:
+    """The :class:`ReplayRecord` of every replayed input, /clock and first verdict per (tag,
+    stage) of ``messages`` (table names, log order), the message of each, and the recorded
+    ``bsms_planned`` at each one's log place (the BSM barrier before a bag event)."""
+    from rclpy.serialization import deserialize_message
+
+    from aostp_common import topics
+    from aostp_msgs.msg import PlannerStatus, PlannerVerdict
+
+    spec = input_topics()
+    records: list[ReplayRecord] = []
+    sources: list[Any] = []
+    bsms: list[int] = []
+    seen: set[tuple[str, int]] = set()
+    recorded_bsms = 0
+    for m in messages:
+        if m.topic == topics.PLANNER_STATUS:
+            recorded_bsms = max(recorded_bsms, int(deserialize_message(
+                m.data, PlannerStatus).bsms_planned))
+            continue
+        if m.topic == topics.PLANNER_VERDICT:
+            verdict = deserialize_message(m.data, PlannerVerdict)
+            key = _verdict_key(verdict)
+            if key is None or key in seen:
+                continue
+            seen.add(key)
+            record = ReplayRecord(RecordKind.DECISION, _time_ns(verdict.header.stamp),
+                                  int(m.publish_time), key)
+        elif m.topic in spec:
+            record = ReplayRecord(
+                RecordKind.CLOCK if m.topic == topics.CLOCK else RecordKind.INPUT,
+                input_stamp_ns(deserialize_message(m.data, spec[m.topic][0])),
+                int(m.publish_time))
+        else:
+            continue
+        records.append(record)
+        sources.append(m)
+        bsms.append(recorded_bsms)
+    return records, sources, bsms
 
 
 def _domain() -> int:
@@ -241,9 +319,7 @@ def replay(run_dir: Path, overrides: Sequence[tuple[str, str]] = (), *,
     from rclpy.context import Context
     from rclpy.executors import SingleThreadedExecutor
     from rclpy.node import Node
-    from rclpy.serialization import deserialize_message
     from rclpy.signals import SignalHandlerOptions
-    from rosgraph_msgs.msg import Clock as ClockMsg
 
     from aostp_common import topics
     from aostp_common.verdicts import NodeState, Verdict
@@ -251,7 +327,12 @@ def replay(run_dir: Path, overrides: Sequence[tuple[str, str]] = (), *,
     from aostp_tools.errors import LaunchError
     from aostp_tools.launcher import console_script, die_with_parent
     from aostp_tools.processes import child_env
-    from aostp_tools.recording.reader import BagError, iter_bag_messages, read_bag_info
+    from aostp_tools.recording.reader import (
+        BagError,
+        iter_cell_messages,
+        read_bag_info,
+        recording_namespace,
+    )
 
     say = log or (lambda _text: None)
     run_dir = Path(run_dir)
@@ -262,14 +343,24 @@ def replay(run_dir: Path, overrides: Sequence[tuple[str, str]] = (), *,
     wanted = set(pubs_spec) | {topics.PLANNER_VERDICT, topics.REFERENCE, topics.PLANNER_STATUS}
     try:
         info = read_bag_info(run_dir)
-        messages = list(iter_bag_messages(run_dir, wanted))
+        namespace = recording_namespace(run_dir)   # names below it read as the root's
+        messages = list(iter_cell_messages(run_dir, wanted, namespace))
     except BagError as exc:
         raise ReplayError(str(exc)) from None
-    if topics.CLOCK not in info.topics:
+    if topics.qualified(topics.CLOCK, namespace) not in info.topics:
         raise ReplayError(f"{run_dir}: no /clock recorded (not a sim-time run)")
     recorded = recorded_decisions(messages)
     if not recorded:
         raise ReplayError(f"{run_dir}: no planner decision (/planner/verdict) recorded")
+    records, sources, recorded_bsms = schedule_records(messages)
+    steps = replay_schedule(records)
+    # a stage 1 from the measured arm state waits for a joint-state sample (the default)
+    measured = params.get("stage1_start", "measured") != "reference"
+    gaps = recording_gaps(records, [i for i, m in enumerate(sources)
+                                    if m.topic == topics.JOINT_STATES],
+                          topics.qualified(topics.JOINT_STATES, namespace),
+                          (1,) if measured else ())
+    notes += [gap.text() for gap in gaps]
     if not info.complete:
         notes.append("the recording ends in a cut-off record (recorder killed): replayed up "
                      "to its last complete chunk")
@@ -348,45 +439,27 @@ def replay(run_dir: Path, overrides: Sequence[tuple[str, str]] = (), *,
             raise ReplayError(f"the planner did not become READY ({' '.join(cmd[1:])}): {tail}")
         say(f"replay-check: planner READY after {time.monotonic() - started:.1f} s; replaying "
             f"{len(messages)} message(s), {len(recorded)} recorded decision(s)")
-        recorded_bsms = 0
-        awaited: set[tuple[str, int]] = set()
-        pending: list[tuple[str, int]] = []   # recorded decisions not yet awaited
-        clock_ns = -1
-
-        def await_pending() -> bool:
-            """Wait for every pending decision; False if the planner has exited."""
-            for key in pending:
+        early = 0
+        for n, step in enumerate(steps):
+            if step.action == StepAction.AWAIT:
+                key = records[step.index].key
+                assert key is not None
                 if not wait(lambda k=key: decided(k), decision_timeout_s):
                     timeouts.append(key)
-            pending.clear()
-            return proc.poll() is None
-
-        for i, m in enumerate(messages):
-            if m.topic == topics.PLANNER_STATUS:
-                recorded_bsms = max(recorded_bsms, int(deserialize_message(
-                    m.data, PlannerStatus).bsms_planned))
-                continue
-            if m.topic == topics.REFERENCE:
-                continue
-            if m.topic == topics.PLANNER_VERDICT:
-                key = _verdict_key(deserialize_message(m.data, PlannerVerdict))
-                if key is not None and key not in awaited:
-                    awaited.add(key)
-                    pending.append(key)
-                continue
-            if m.topic == topics.CLOCK:
-                stamp = _clock_ns(deserialize_message(m.data, ClockMsg))
-                if stamp > clock_ns and pending and not await_pending():
+                if proc.poll() is not None:
                     break
-                clock_ns = max(clock_ns, stamp)
+                continue
+            m = sources[step.index]
+            if m.topic == topics.BAG_EVENT and recorded_bsms[step.index] > state["bsms"]:
+                wait(lambda b=recorded_bsms[step.index]: state["bsms"] >= b,
+                     decision_timeout_s)
+            if m.topic == topics.CLOCK:
                 last_clock = m.data
-            elif m.topic == topics.BAG_EVENT and recorded_bsms > state["bsms"]:
-                wait(lambda n=recorded_bsms: state["bsms"] >= n, decision_timeout_s)
             publishers[m.topic].publish(m.data)
             sent += 1
-            if i % SPIN_EVERY == 0:
+            early += step.early
+            if n % SPIN_EVERY == 0:
                 executor.spin_once(timeout_sec=0.0)
-        await_pending()
         wait(lambda: False, 1.0)   # late answers, e.g. extra decisions of a changed planner
     finally:
         _stop(proc)
@@ -399,4 +472,4 @@ def replay(run_dir: Path, overrides: Sequence[tuple[str, str]] = (), *,
     replayed = first_per_key(_decision(v, fresh_refs) for v in fresh_verdicts
                              if _verdict_key(v))
     return ReplayResult(recorded, replayed, params, time.monotonic() - started, sent,
-                        log_path, timeouts, exit_code, notes)
+                        log_path, timeouts, exit_code, notes, early, gaps)

@@ -27,7 +27,13 @@ freezes it (``freeze``: a node restart); the caller enforces a wall-clock failur
 without a reference while the planner is not available waits at the pick-up and gets a new
 dwell once it is back (:attr:`planner_available`).
 4. DROPPED at t_f; ``drop`` dwell holding theta_f with the bag; release; ``return`` empty along
-   theta_R; the :class:`BagReport`.
+   theta_R; the :class:`BagReport`. The return starts where the arm is: after a bag whose
+   final target is the nominal end point, the planner's nominal return; after a corrected
+   target (a vision correction), the return the planner published with the bag's tag from
+   that target at DROPPED (:meth:`offer_return`). Until it is there the arm holds the target empty
+   (lockstep: the simulation waits; real time: at most ``grace_s``); without one (the
+   lockstep failure timeout, or the grace) the nominal return runs from the arm's point, an
+   anomaly.
 5. A protective stop brakes the arm to rest; PROTECTIVE_STOP, the report (protective_stop and
    manual_handling set: the bag is taken off by hand), then the arm is recovered to theta_0 at
    rest (simulated operator recovery) and the cell goes on.
@@ -59,6 +65,7 @@ from aostp_common.verdicts import (
     Verdict,
 )
 from aostp_planner.config import AostpConfig
+from aostp_planner.model.dynamics import motor_torque_limits
 from aostp_planner.trajectory import Trajectory
 from baggage_cell_sim.controller import JointController, ReferencePoint, ReferenceSchedule
 from baggage_cell_sim.cycle import CellConfig
@@ -75,6 +82,14 @@ _EPS = 1e-9
 
 AT_PICKUP, PICKED, DROPPED, MANUAL_HANDLING, PROTECTIVE_STOP = range(5)
 """Event codes, equal to the BagEvent constants."""
+
+SAME_TARGET_RAD = 1e-7
+"""A final target within this of the nominal end point [rad, per joint] takes the nominal
+return (the planner plans a per-target return beyond 1e-9 rad: return_motion.py)."""
+RETURN_MATCH_RAD = 1e-6
+"""A bag's return must start at its final target within this [rad, per joint]."""
+STAGE_RETURN = 2
+"""SplineTrajectory.STAGE_RETURN."""
 
 STAGE1_WINDOW_AFTER_S = 0.15
 """The stage-1 window lasts this long past t_1 [s]: late estimates and the planner's
@@ -118,6 +133,13 @@ class BagReport:
     method: int = 0
     motion_time_s: float = 0.0
     cycle_time_s: float = 0.0
+    # the time budget: cycle_time_s = pickup_dwell_s + reference_wait_s + motion_time_s
+    # + drop_dwell_s + return_wait_s + return_time_s (:meth:`CellRuntime._fill_budget`)
+    pickup_dwell_s: float = 0.0
+    reference_wait_s: float = 0.0
+    drop_dwell_s: float = 0.0
+    return_wait_s: float = 0.0
+    return_time_s: float = 0.0
     control_effort: list[float] = field(default_factory=lambda: [0.0, 0.0, 0.0])
     control_effort_total: float = 0.0
     final_position_error_rad: list[float] = field(default_factory=lambda: [0.0, 0.0, 0.0])
@@ -200,7 +222,11 @@ class _Bag:
     schedule: ReferenceSchedule | None = None
     report: BagReport | None = None
     switched: bool = False
+    t_release: float = math.nan      # end of the drop dwell (the bag is released)
+    t_return_start: float = math.nan
     t_return_end: float = math.nan
+    returns: list[Any] = field(default_factory=list)   # tagged return messages for this bag
+    return_given_up: bool = False    # lockstep failure timeout while waiting for its return
 
 
 class _HoldSchedule(ReferenceSchedule):
@@ -250,8 +276,7 @@ class CellRuntime:
         self.return_trajectory = return_trajectory
         self.return_missing = False   # lockstep failure timeout: bags go to manual handling
         self.tau_limit = np.minimum(resolve_torque_limit(cell.plant.torque_limit, config),
-                                    np.abs(np.asarray(config.robot.tau_per_volt))
-                                    * cell.controller.u_max)
+                                    motor_torque_limits(config.robot, cell.controller.u_max))
         self.sensors = MeasurementSimulator(seed=seed) if noise else None
         self.queue: deque[tuple[str, float]] = deque()
         self.queued: set[str] = set()
@@ -290,8 +315,51 @@ class CellRuntime:
         return _HoldSchedule(held, 0.0)
 
     def set_return_trajectory(self, trajectory: Trajectory) -> None:
-        """The planner's return motion (checked by the caller; t_start is ignored)."""
+        """The planner's nominal return motion (checked by the caller; t_start is ignored)."""
         self.return_trajectory = trajectory
+
+    def offer_return(self, msg: Any) -> str:
+        """A return motion with a bag's tag (from its corrected target) arrived: kept for the
+        bag in hand, checked when its return starts; returns what was done (a note)."""
+        bag = self.bag
+        if bag is None or msg.tag_number != bag.tag or bag.phase == "return":
+            return "ignored: not the bag in hand"
+        bag.returns.append(msg)
+        return "return for the bag's target kept"
+
+    def _needs_own_return(self, bag: _Bag) -> bool:
+        """True if the bag's final target is not the nominal end point (a vision correction)."""
+        assert bag.schedule is not None
+        nominal = np.asarray(self.config.problem.nominal.theta_f, dtype=float)
+        return bool(np.max(np.abs(bag.schedule.theta_f - nominal)) > SAME_TARGET_RAD)
+
+    def _own_return(self, bag: _Bag) -> Trajectory | None:
+        """The bag's tagged return that passes the checks from its final target, or None."""
+        assert bag.schedule is not None
+        target = bag.schedule.theta_f
+        for msg in list(reversed(bag.returns)):
+            try:
+                checked = check_reference(msg, config=self.config, tag_number=bag.tag,
+                                          stage=STAGE_RETURN, theta_start=target)
+            except ReferenceRejected as exc:
+                self._anomaly(bag, f"return reference rejected: {exc}")
+                bag.returns.remove(msg)
+                continue
+            traj = checked.trajectory
+            start = traj.kinematic_state(traj.t_start)[0][:, 0]
+            if np.max(np.abs(start - target)) <= RETURN_MATCH_RAD:
+                return traj
+        return None
+
+    @property
+    def awaits_return(self) -> bool:
+        """True while the bag in hand's drop dwell is over and its own return is missing."""
+        bag = self.bag
+        if bag is None or bag.phase != "drop" or bag.return_given_up:
+            return False
+        if self.now < bag.t_f + self.cell.cycle.drop_dwell_s - _EPS:
+            return False
+        return self._needs_own_return(bag) and self._own_return(bag) is None
 
     def _start_phase(self, schedule: ReferenceSchedule | None, t_until: float | None) -> None:
         self._flush_samples()
@@ -477,6 +545,8 @@ class CellRuntime:
             if self.enforce_wall_deadlines and bag.stage1 is not None \
                     and bag.stage1_verdict is None:
                 return "stage-1 verdict (wall deadline enforced)"
+        if self.awaits_return:
+            return "return reference for the bag's target"
         return ""
 
     @property
@@ -505,6 +575,8 @@ class CellRuntime:
             self._report(bag).late_correction = True
         elif bag.phase == "motion":
             bag.stage1_verdict = Verdict.REFERENCE
+        elif bag.phase == "drop":
+            bag.return_given_up = True
 
     # -- stepping --------------------------------------------------------------------------------
     def step(self) -> tuple[list[Event], list[JointSample], list[BagReport]]:
@@ -651,14 +723,34 @@ class CellRuntime:
             if self.now >= bag.schedule.t_end - _EPS:
                 self._end_motion(bag, events)
         elif bag.phase == "drop":
-            if self.now >= bag.t_f + self.cell.cycle.drop_dwell_s - _EPS:
+            release = bag.t_f + self.cell.cycle.drop_dwell_s
+            if self.now < release - _EPS:
+                return
+            if not math.isfinite(bag.t_release):     # release the bag, hold the target empty
+                bag.t_release = self.now
                 self.plant.set_payload(0.0)
-                bag.phase = "return"
-                ret = self.return_trajectory
-                traj = Trajectory(ret.gamma_beta, ret.gamma_theta, self.now, 0.0, self.config)
                 self._collect_stats(bag)
-                self._start_phase(ReferenceSchedule(traj, 0.0), traj.t_end)
-                bag.t_return_end = traj.t_end
+                final = bag.schedule.segments[-1] if bag.schedule is not None else None
+                if final is not None:
+                    self._start_phase(_HoldSchedule(final.trajectory, 0.0), None)
+            ret = self.return_trajectory
+            if self._needs_own_return(bag):
+                own = self._own_return(bag)
+                if own is None and not bag.return_given_up and (
+                        self.lockstep or self.now < bag.t_release + self.grace_s - _EPS):
+                    return                          # wait (lockstep: paused)
+                if own is None:
+                    self._anomaly(bag, "no return from the bag's target: the nominal return "
+                                       "ran from the arm's point")
+                else:
+                    ret = own
+            bag.phase = "return"
+            bag.returns = []
+            bag.t_return_start = self.now
+            traj = Trajectory(ret.gamma_beta, ret.gamma_theta, self.now, 0.0, self.config)
+            self._collect_stats(bag)
+            self._start_phase(ReferenceSchedule(traj, 0.0), traj.t_end)
+            bag.t_return_end = traj.t_end
         elif bag.phase == "return":
             if self.now >= bag.t_return_end - _EPS:
                 self._collect_stats(bag)
@@ -772,9 +864,31 @@ class CellRuntime:
             if self.per_bag and not report.manual_handling:
                 report.knowledge = knowledge_text(final)
 
+    def _fill_budget(self, bag: _Bag, report: BagReport) -> None:
+        """The cycle's time per phase from the bag's phase boundaries (t_pickup <= end of the
+        dwell, t_0, t_f, release, return start, now); a phase not reached is 0, the phase the
+        bag ended in lasts until now. The phases add up to now - t_pickup (cycle_time_s)."""
+        end = self.now
+
+        def at(t: float, fallback: float) -> float:
+            return min(t, end) if math.isfinite(t) else fallback
+
+        t0 = at(bag.t0, end)
+        dwell_end = min(bag.t_pickup + self.cell.cycle.pickup_dwell_s, t0)
+        t_f = at(bag.t_f, end) if math.isfinite(bag.t0) else t0
+        release = at(bag.t_release, end) if math.isfinite(bag.t_f) else t_f
+        ret0 = at(bag.t_return_start, end) if math.isfinite(bag.t_release) else release
+        report.pickup_dwell_s = max(0.0, dwell_end - bag.t_pickup)
+        report.reference_wait_s = t0 - bag.t_pickup - report.pickup_dwell_s
+        report.motion_time_s = t_f - t0
+        report.drop_dwell_s = release - t_f
+        report.return_wait_s = ret0 - release
+        report.return_time_s = end - ret0
+
     def _finish(self, bag: _Bag, reports: list[BagReport]) -> None:
         report = self._report(bag)
         self._fill_information(bag, report)
+        self._fill_budget(bag, report)
         report.cycle_time_s = self.now - bag.t_pickup
         report.t_end = self.now
         reports.append(report)

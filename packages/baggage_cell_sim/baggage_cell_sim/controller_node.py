@@ -259,8 +259,13 @@ class ControllerNode(Node):
             self._diagnose(DiagnosticStatus.WARN, note, msg.tag_number)
 
     def _on_return_reference(self, msg: SplineTrajectory) -> None:
-        """The planner's empty return motion: checked like every reference (from the nominal
-        end point, 0 kg), then run after every drop; a rejected one is not used."""
+        """The planner's empty return motion: the nominal one (no tag) checked like every
+        reference (from the nominal end point, 0 kg), then run after every drop to the nominal
+        end point; a rejected one is not used. One with a bag's tag (from its corrected
+        target) goes to the runtime, which checks it when that bag's return starts."""
+        if msg.tag_number:
+            self.runtime.offer_return(msg)
+            return
         nominal = self.config.problem.nominal
         try:
             checked = check_reference(msg, config=self.config, tag_number="",
@@ -504,7 +509,10 @@ class ControllerNode(Node):
             stage0_mass_information=int(r.stage0_mass_information),
             stage0_latency_s=float(r.stage0_latency_s),
             method=r.method, motion_time_s=r.motion_time_s,
-            cycle_time_s=r.cycle_time_s, control_effort=list(r.control_effort),
+            cycle_time_s=r.cycle_time_s, pickup_dwell_s=r.pickup_dwell_s,
+            reference_wait_s=r.reference_wait_s, drop_dwell_s=r.drop_dwell_s,
+            return_wait_s=r.return_wait_s, return_time_s=r.return_time_s,
+            control_effort=list(r.control_effort),
             control_effort_total=r.control_effort_total,
             final_position_error_rad=list(r.final_position_error_rad),
             peak_torque_ratio=r.peak_torque_ratio, late_correction=r.late_correction,

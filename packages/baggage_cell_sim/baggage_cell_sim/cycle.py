@@ -37,6 +37,7 @@ from aostp_common.config_schema import (
     setting,
 )
 from aostp_planner.config import AostpConfig, default_config
+from aostp_planner.model.dynamics import motor_torque_limits
 from aostp_planner.model.kinematics import tcp_position
 from aostp_planner.trajectory import Trajectory
 from baggage_cell_sim.controller import (
@@ -277,9 +278,8 @@ def run_cycle(
         initial_state = PlantState(0.0, theta_0, np.zeros(3))
     plant = Plant(0.0, initial_state.q, initial_state.qd, rate_hz=cell.plant.rate_hz,
                   torque_limit=cell.plant.torque_limit, config=config)
-    tau_limit = resolve_torque_limit(cell.plant.torque_limit, config)
-    tau_limit = np.minimum(tau_limit, np.abs(np.asarray(config.robot.tau_per_volt))
-                           * cell.controller.u_max)
+    tau_limit = np.minimum(resolve_torque_limit(cell.plant.torque_limit, config),
+                           motor_torque_limits(config.robot, cell.controller.u_max))
     anomalies: list[str] = []
     phases: dict[str, PhaseResult] = {}
 

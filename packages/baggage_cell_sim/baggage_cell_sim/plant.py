@@ -29,15 +29,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from aostp_planner.config import AostpConfig, RobotParameters, default_config
+from aostp_planner.config import AostpConfig, default_config
 from aostp_planner.model import pinocchio_model as pm
+from aostp_planner.model.dynamics import motor_torque_limits
 
 TORQUE_LIMIT_CHOICES = ("motor", "planning")
-
-
-def motor_torque_limit(robot: RobotParameters) -> np.ndarray:
-    """|rho_i V_i| u_max [N m]: the torque a +-u_max voltage can produce, (6.14)/(6.15)."""
-    return np.abs(np.asarray(robot.tau_per_volt, dtype=float)) * robot.u_max
 
 
 def resolve_torque_limit(
@@ -47,7 +43,7 @@ def resolve_torque_limit(
     config = config or default_config()
     if isinstance(choice, str):
         if choice == "motor":
-            return motor_torque_limit(config.robot)
+            return motor_torque_limits(config.robot)
         if choice == "planning":
             return np.asarray(config.limits.tau_max, dtype=float)
         raise ValueError(f"torque limit must be one of {TORQUE_LIMIT_CHOICES} or 3 numbers, "

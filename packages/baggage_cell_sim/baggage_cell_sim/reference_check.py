@@ -10,8 +10,10 @@ reason. The controller executes nothing that did not pass every check (docs/reli
    <= :data:`MAX_VIOLATION` (relative, as :meth:`Verification.ok`) and ``peak_torque_ratio``
    finite in [0, 1 + MAX_VIOLATION];
 2. identity: tag number and stage are the ones the controller waits for;
-3. shape: spline order and knots equal the configured basis (config/problem.yaml), every
-   coefficient array has K entries, all finite; the stage's path parameter s_j in [0, 1);
+3. shape: spline order and knots equal the configured basis (config/problem.yaml: the NLP's
+   spline.intervals, or ProblemSettings.refined_intervals of a pure-time retimed reference), every
+   coefficient array has K = intervals + order - 1 entries, all finite; the stage's path
+   parameter s_j in [0, 1);
 4. the controller's own re-check: :meth:`Trajectory.verify` on the message's coefficients
    with the configured limits, over the chance interval of the mass the reference was
    planned for (mean, stddev, distribution) - figures on the message are not trusted;
@@ -36,7 +38,7 @@ import numpy as np
 from aostp_common.stamps import stamp_to_s
 from aostp_planner.config import AostpConfig
 from aostp_planner.mass_model import DISTRIBUTION_NAMES, chance_interval
-from aostp_planner.trajectory import Trajectory
+from aostp_planner.trajectory import Trajectory, shared_basis
 
 MAX_VIOLATION = 1e-6
 """Largest relative limit violation a reference may carry (and the re-check may find)."""
@@ -143,12 +145,16 @@ def check_reference(msg: Any, *, config: AostpConfig, tag_number: str, stage: in
     problem = config.problem
     if int(msg.spline_order) != problem.order:
         raise ReferenceRejected(f"spline_order {msg.spline_order} != configured {problem.order}")
-    basis_knots = Trajectory(np.zeros(problem.n_coefficients),
-                             np.zeros((3, problem.n_coefficients)), config=config).basis.knots
     knots = np.asarray(list(msg.knots), dtype=float)
-    if knots.shape != basis_knots.shape or not np.allclose(knots, basis_knots, atol=1e-12):
+    # clamped, equal intervals: order zeros, L - 1 inner knots, order ones
+    intervals = knots.size - 2 * problem.order + 1
+    if intervals not in (problem.intervals, problem.refined_intervals):
+        raise ReferenceRejected(f"{knots.size} knots: neither the NLP's {problem.intervals} nor "
+                                f"the retimed {problem.refined_intervals} intervals")
+    basis_knots = shared_basis(intervals, problem.order).knots
+    if not np.allclose(knots, basis_knots, atol=1e-12):
         raise ReferenceRejected("knots differ from the configured B-spline basis")
-    k = problem.n_coefficients
+    k = intervals + problem.order - 1
     beta = _array(msg, "beta_coefficients", k)
     theta = np.stack([_array(msg, f"theta{i}_coefficients", k) for i in (1, 2, 3)])
     s_j = float(msg.start_path_parameter)

@@ -52,7 +52,10 @@ def register(subparsers: Any) -> None:
     p.add_argument("--stage", type=int, choices=(0, 1), default=None)
     p.add_argument("--t1", type=_finite, default=None,
                    help="stage 1: correction time [s] on the robust stage-0 trajectory")
-    p.add_argument("--kt", type=_finite, default=None, help="time weight k_t (k_e = 1 - k_t)")
+    p.add_argument("--kt", type=_finite, default=None,
+                   help="time weight k_t (k_e = 1 - k_t); --kt 1 (k_e = 0, pure time) returns "
+                   "the NLP's optimal path retimed time-optimally along it (config/problem.yaml "
+                   "time_optimal; JSON: time_optimal_retimed true, nlp_t_f the NLP's t_f)")
     p.add_argument("--ke", type=_finite, default=None, help="energy weight k_e")
     p.add_argument("--np", dest="n_points", type=int, default=None,
                    help="number of collocation points n_p")
@@ -184,6 +187,11 @@ def run(args: argparse.Namespace) -> int:
         inp = solver.stage1_input(robust.trajectory, t_1, mass, theta_f=target)
         solution = solver.solve(inp, x0=robust.x, multistart=args.multistart)
     out = solution.summary()
+    trajectory, verified = solution.trajectory, solution.verified
+    out["time_optimal_retimed"] = False
+    if config.problem.k_e == 0.0 and verified:
+        trajectory = _retimed(solution, mass, config, out)
+        verified = bool(out["verified"])
     out["stage"] = stage
     out["input"] = {
         "mass_mean": mass.mean, "mass_sigma": mass.sigma, "distribution": mass.distribution,
@@ -197,7 +205,7 @@ def run(args: argparse.Namespace) -> int:
 
         out["input"]["uniform_bounds"] = list(uniform_bounds(mass))
     if args.sample:
-        samples = solution.trajectory.sample(args.sample, mass.mean)
+        samples = trajectory.sample(args.sample, mass.mean)
         out["samples"] = [
             {key: (samples[key][:, i].tolist() if samples[key].ndim == 2 else
                    float(samples[key][i]))
@@ -206,4 +214,37 @@ def run(args: argparse.Namespace) -> int:
         ]
     json.dump(out, sys.stdout, indent=2)
     sys.stdout.write("\n")
-    return 0 if solution.verified else 1
+    return 0 if verified else 1
+
+
+def _retimed(solution: Any, mass: Any, config: Any, out: dict[str, Any]) -> Any:
+    """Pure time (k_e = 0): the time-optimal retiming along the NLP's path
+    (:func:`aostp_planner.time_optimal.retime`), verified; ``out`` gets its figures (t_f,
+    duration, energy, objective = duration, verification, gamma on the refined knots) and
+    the NLP's own (nlp_t_f, nlp_duration, nlp_energy). InputError if no verified retiming."""
+    import time
+
+    from aostp_planner.time_optimal import RetimeError, expected_energy, retime
+
+    lo, hi = mass.interval
+    started = time.perf_counter()
+    try:
+        traj = retime(solution.trajectory, config, (max(lo, 0.0), hi))
+    except RetimeError as exc:
+        raise InputError(f"pure-time retiming failed: {exc}") from exc
+    elapsed = time.perf_counter() - started
+    check = traj.verify((max(lo, 0.0), hi))
+    out.update({
+        "time_optimal_retimed": True,
+        "nlp_t_f": solution.t_f, "nlp_duration": solution.duration,
+        "nlp_energy": solution.energy,
+        "t_f": traj.t_end, "duration": traj.duration,
+        "energy": expected_energy(traj, config, mass.mean, mass.sigma),
+        "objective": traj.duration,
+        "verified": check.ok, "max_violation": check.max_violation,
+        "peak_torque_ratio": check.peak_torque_ratio,
+        "retime_time_s": elapsed,
+        "knots": traj.basis.knots.tolist(), "spline_order": traj.basis.order,
+        "gamma": traj.gamma.tolist(),
+    })
+    return traj

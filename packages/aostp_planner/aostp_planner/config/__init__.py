@@ -35,7 +35,8 @@ if TYPE_CHECKING:
     from aostp_planner.mass_model import MassModel
 
 __all__ = ["CONFIG_DIR", "AostpConfig", "ConfigError", "InertiaTensor", "Limits", "Nominal",
-           "ProblemSettings", "RobotParameters", "SolverSettings", "default_config",
+           "ProblemSettings", "RobotParameters", "SolverSettings", "TimeOptimalSettings",
+           "default_config",
            "load_config"]
 
 CONFIG_DIR = Path(__file__).resolve().parent
@@ -127,6 +128,27 @@ class SolverSettings:
 
 
 @dataclass(frozen=True)
+class TimeOptimalSettings:
+    """The pure-time retiming along a fixed path (``time_optimal`` of ``problem.yaml``,
+    :mod:`aostp_planner.time_optimal`): a finer beta spline on a refined knot vector."""
+
+    intervals: int = setting("", at_least(4), doc="equal subintervals of the refined knot "
+                             "vector, rounded up to a multiple of spline.intervals (the path "
+                             "is exact on it: ProblemSettings.refined_intervals)")
+    collocation_points: int = setting("", at_least(10), doc="points in s (both ends "
+                                      "included) where the limits are imposed")
+    tol: float = setting("1", POSITIVE, doc="relative optimality tolerance of the "
+                         "interior-point method")
+    max_iter: int = setting("", at_least(1), doc="interior-point iterations per round")
+    tightening_rounds: int = setting("", Range(0, 20), doc="re-solves with the check-grid "
+                                     "points that exceeded a limit added (and, in the second "
+                                     "half, those limits tightened)")
+    planner_torque_share: float = setting("1", Range(0.1, 1.0), doc="share of each joint's "
+                                          "usable torque min(tau_max, |rho V| u_max) the planner "
+                                          "node's pure-time references use")
+
+
+@dataclass(frozen=True)
 class ProblemSettings:
     """Discretisation and weights of the AOSTP NLP (chapter 7), from ``problem.yaml``."""
 
@@ -146,11 +168,19 @@ class ProblemSettings:
     screening_band: float = setting("1", NONNEGATIVE)
     nominal: Nominal = setting()
     solver: SolverSettings = setting(compare=False)
+    time_optimal: TimeOptimalSettings = setting()
 
     @property
     def n_coefficients(self) -> int:
         """K = L + M - 1 coefficients per spline function."""
         return self.intervals + self.order - 1
+
+    @property
+    def refined_intervals(self) -> int:
+        """Intervals of a pure-time retimed reference: time_optimal.intervals rounded up to
+        a multiple of ``intervals`` (knot insertion keeps the path exact only onto a knot
+        vector that contains the NLP's; 128 with the shipped 4)."""
+        return -(-self.time_optimal.intervals // self.intervals) * self.intervals
 
     def check_config(self) -> None:
         if abs(self.k_t + self.k_e - 1.0) > 1e-12:
@@ -161,6 +191,7 @@ class ProblemSettings:
 
 
 _SPEED_ONLY = ("solver", "screening_stride", "screening_band")
+_NOT_NLP = ("time_optimal",)   # the retiming after the NLP: no NLP solution depends on it
 
 
 @dataclass(frozen=True)
@@ -175,7 +206,8 @@ class AostpConfig:
         """SHA-256 over every value that changes a solution.
 
         Excluded: solver verbosity and iteration limits, and the row-screening knobs, which
-        change how fast a solution is found, not which.
+        change how fast a solution is found, not which; the pure-time retiming settings
+        (``time_optimal``), which act after the NLP (databases hold NLP solutions).
         """
         payload = {
             "robot": asdict(self.robot),
@@ -183,7 +215,7 @@ class AostpConfig:
             "problem": {
                 f.name: getattr(self.problem, f.name)
                 for f in fields(self.problem)
-                if f.name not in _SPEED_ONLY
+                if f.name not in _SPEED_ONLY + _NOT_NLP
             },
             "solver_tol": [self.problem.solver.tol, self.problem.solver.linear_solver],
         }

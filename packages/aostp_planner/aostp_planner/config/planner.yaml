@@ -13,3 +13,17 @@ bsm_weight:
                        # the true mass to 0.1 kg (baggage_cell_sim/flights.py)
   tolerance_kg: 0.0    # kg, the scale's error bound beyond its rounding (the simulated
                        # scale has none)
+return_motion:
+  # The empty return theta_f -> theta_0 after each drop (aostp_planner/return_motion.py,
+  # schema ReturnMotionSettings there): planned for 0 kg and verified like every reference.
+  k_t: 1.0             # time weight [1], energy weight k_e = 1 - k_t (1: time-optimal)
+  torque_limit: motor  # motor = min(tau_max, |rho V| u_max) per joint (945 N m for joint 1,
+                       # what its motor gives); planning = limits.yaml tau_max
+  torque_margin: 0.05  # share of the torque limit kept free for the controller's feedback
+                       # (0: the feed-forward alone reaches the limit and the controller clips)
+  retime: false        # true: the nominal return's NLP path retimed time-optimally within the
+                       # same limits (aostp_planner/time_optimal.py; kept only if verified on
+                       # the check grid and faster; per-target returns stay NLP solves). Off:
+                       # measured 0.928 s against the NLP's 0.944 s, but 1.2e-5 (relative)
+                       # over joint 1's velocity limit between the check points, where the
+                       # NLP return stays within every limit on a 40001-point grid

@@ -24,6 +24,22 @@ nominal:
   theta_f: [2.35, 1.047, 0.785]   # rad, drop-off (section 8.1)
   # t_1 (correction time of stage 1) and prior_mean / prior_sigma (category prior):
   # t_1_s, prior_mean_kg, prior_sigma_kg of aostp_common/config/cell_constants.yaml
+# Pure-time retiming (aostp_planner/time_optimal.py, k_e = 0): along the NLP's optimal path,
+# the time-optimal beta(s) = sdot^2 on a refined knot vector (the path inserted exactly),
+# a convex problem (time convex in beta, torques (7.15)-(7.19) and velocities linear in beta).
+time_optimal:
+  intervals: 128             # equal subintervals; a multiple of spline.intervals
+  collocation_points: 900    # limits imposed here (both ends included; half equidistant in s,
+                             # half at equidistant times), then the check grid
+  tol: 1.0e-9                # relative optimality tolerance of the interior-point method
+  max_iter: 100              # interior-point iterations per round
+  tightening_rounds: 6       # re-solves with the check-grid points that exceeded a limit
+                             # added (in the second half also those limits tightened)
+  # The planner node's pure-time references (time_mode pure_time) use this share of each
+  # joint's usable torque min(limits.tau_max, |rho V| u_max) (945 N m on joint 1, not 1134):
+  # a time-optimal reference uses its limits up, the joint controller needs headroom.
+  # aostp plan --kt 1 and retime() without torque_limits use the full limits.tau_max.
+  planner_torque_share: 0.9
 solver:
   tol: 1.0e-9
   acceptable_tol: 1.0e-6

@@ -263,6 +263,16 @@ def forward_dynamics(p: RobotParameters, q: Any, qd: Any, tau: Any, m: float) ->
     return np.linalg.solve(mass_matrix(p, q, m), rhs)
 
 
+def motor_torque_limits(p: RobotParameters, u_max: float | None = None) -> np.ndarray:
+    """|rho_i V_i| u_max per joint (5.6) [N m]: the torque each motor can apply at the voltage
+    limit ``u_max`` [V] (default the robot's). With the printed parameters 945/1890/540 N m;
+    joint 1's planning limit tau_max (1134 N m) lies above its motor's, so whatever is to be
+    executed by the simulated controller is planned or checked against
+    min(tau_max, motor_torque_limits) (the empty return, pure-time references, the plant)."""
+    volts = p.u_max if u_max is None else u_max
+    return np.abs(np.asarray(p.tau_per_volt, dtype=float)) * float(volts)
+
+
 def motor_voltage(p: RobotParameters, tau: Any) -> Any:
     """u_i = tau_i / (rho_i V_i) (5.6) [V]; tau of shape (3,) or (3, N)."""
     k = p.tau_per_volt

@@ -23,10 +23,11 @@ deserializes them with rclpy into the installed message classes.
 from __future__ import annotations
 
 import heapq
+import json
 import struct
 import time
 from collections.abc import Iterable, Iterator
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any, BinaryIO
 
@@ -39,6 +40,7 @@ from mcap.records import Message as McapMessage
 from mcap.stream_reader import StreamReader, breakup_chunk
 from mcap.writer import MCAP0_MAGIC
 
+from aostp_common import topics
 from aostp_tools.recording.metadata import METADATA_FILE, TopicRecord
 
 
@@ -302,6 +304,41 @@ def iter_bag_messages(path: Path | str,
         yield from iterators[0]
     else:
         yield from heapq.merge(*iterators, key=lambda m: m.log_time)
+
+
+SUMMARY_FILE = "summary.json"
+"""The run summary ``aostp cell --record DIR`` writes beside the bag, in DIR."""
+
+
+def recording_namespace(path: Path | str) -> str:
+    """The ROS namespace of the cell that made the recording ``path`` (a bag directory or one of
+    its files): ``namespace`` of the run's ``summary.json``; ``"/"`` when the summary or the
+    field is missing (a run without namespace, or one recorded before namespaces existed) or
+    unreadable."""
+    path = Path(path)
+    folder = path if path.is_dir() else path.parent
+    try:
+        summary = json.loads((folder / SUMMARY_FILE).read_text(encoding="utf-8"))
+        return topics.namespace(str(summary.get("namespace") or "/"))
+    except (OSError, ValueError, AttributeError):
+        return "/"
+
+
+def iter_cell_messages(path: Path | str, names: Iterable[str],
+                       namespace: str = "/") -> Iterator[BagMessage]:
+    """The messages of the cell's topics ``names`` in a recording of a cell in ``namespace``,
+    in log-time order, each with ``topic`` set to the name asked for: ``names`` are table
+    names (:mod:`aostp_common.topics`), relative (``topics.BSM``) or in their root-namespace
+    form (``"/cell/bsm"``); a relative name is looked up below ``namespace``
+    (``/cellA/cell/bsm``), an absolute one of the table (``/diagnostics``) as it is. So a
+    reader of a cell's topics reads a namespaced recording as one without namespace."""
+    recorded: dict[str, str] = {}
+    for name in names:
+        root = topics.qualified(name)
+        full = root if root in topics.ABSOLUTE_NAMES else topics.qualified(root[1:], namespace)
+        recorded.setdefault(full, name)
+    for m in iter_bag_messages(path, recorded):
+        yield replace(m, topic=recorded[m.topic])
 
 
 def format_time_ns(ns: int) -> str:
