@@ -352,3 +352,20 @@ def test_a_wait_for_a_missing_input_is_not_planning_latency(make_launcher) -> No
     assert m.take_verdict(_verdict(TAGS[1], 1, Method.ORDER1, 0.004, 0.05))
     assert m.latencies == {"ORDER1": [4.0]}
     assert not m.deadline_misses and TAGS[0] in m.no_correction
+
+
+def test_cell_time_span_starts_at_the_first_cycle_even_if_its_pickup_was_not_heard() -> None:
+    """The first AT_PICKUP (volatile) can reach a monitor that joined late: the span then
+    starts where the first report's cycle began (its stamp minus its cycle time)."""
+    from builtin_interfaces.msg import Time
+
+    m = Monitor()
+    first = CycleReport(tag_number="0000000001", cycle_time_s=4.0)
+    first.header.stamp = Time(sec=104, nanosec=0)
+    m.take_report(first)
+    m.take_event(BagEvent(tag_number="0000000002", event=BagEvent.AT_PICKUP,
+                          stamp=Time(sec=104, nanosec=0)))
+    second = CycleReport(tag_number="0000000002", cycle_time_s=4.0)
+    second.header.stamp = Time(sec=108, nanosec=0)
+    m.take_report(second)
+    assert m.first_pickup_s == 100.0 and m.last_end_s == 108.0

@@ -134,8 +134,8 @@ class Monitor:
     def take_event(self, msg: Any) -> bool:
         """One BagEvent; True if it finished its bag (MANUAL_HANDLING before any report)."""
         b = self.bag(msg.tag_number)
-        if msg.event == AT_PICKUP and self.first_pickup_s is None:
-            self.first_pickup_s = stamp_to_s(msg.stamp)
+        if msg.event == AT_PICKUP:
+            self._cell_started_at(stamp_to_s(msg.stamp))
         if msg.event == PICKED:
             self.picked += 1
         if msg.event != MANUAL_HANDLING:
@@ -154,7 +154,15 @@ class Monitor:
         b.report = msg
         b.reports += 1
         self.last_end_s = stamp_to_s(msg.header.stamp)
+        # the report's own cycle began at its AT_PICKUP: the span does not depend on having
+        # heard the first (volatile) AT_PICKUP, which a monitor that joined late misses
+        self._cell_started_at(self.last_end_s - float(msg.cycle_time_s))
         return first
+
+    def _cell_started_at(self, t: float) -> None:
+        """The cell time span starts at the earliest AT_PICKUP seen or implied [s]."""
+        if math.isfinite(t) and (self.first_pickup_s is None or t < self.first_pickup_s):
+            self.first_pickup_s = t
 
     def take_status(self, msg: Any) -> None:
         self.status = msg
