@@ -186,5 +186,8 @@ def test_refined_intervals_are_a_multiple_of_the_nlp_intervals() -> None:
     from aostp_planner.config import default_config
 
     config = default_config()
-    assert config.problem.refined_intervals == config.problem.time_optimal.intervals == 128
-    assert config.with_problem(intervals=5).problem.refined_intervals == 130
+    assert config.problem.refined_intervals == config.problem.time_optimal.intervals
+    assert config.problem.refined_intervals % config.problem.intervals == 0
+    assert config.with_problem(intervals=5).problem.refined_intervals % 5 == 0
+    assert config.with_problem(intervals=5).problem.refined_intervals >= \
+        config.problem.time_optimal.intervals

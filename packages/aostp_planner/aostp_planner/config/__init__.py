@@ -179,7 +179,7 @@ class ProblemSettings:
     def refined_intervals(self) -> int:
         """Intervals of a pure-time retimed reference: time_optimal.intervals rounded up to
         a multiple of ``intervals`` (knot insertion keeps the path exact only onto a knot
-        vector that contains the NLP's; 128 with the shipped 4)."""
+        vector that contains the NLP's; 256 with the shipped 4)."""
         return -(-self.time_optimal.intervals // self.intervals) * self.intervals
 
     def check_config(self) -> None:

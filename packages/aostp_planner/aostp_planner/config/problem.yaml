@@ -28,7 +28,10 @@ nominal:
 # the time-optimal beta(s) = sdot^2 on a refined knot vector (the path inserted exactly),
 # a convex problem (time convex in beta, torques (7.15)-(7.19) and velocities linear in beta).
 time_optimal:
-  intervals: 128             # equal subintervals; a multiple of spline.intervals
+  intervals: 256             # equal subintervals (rounded up to a multiple of spline.intervals);
+                             # robust 7.5/2.5 kg, k_t 1: 128 -> 0.94906 s, 256 -> 0.94783 s,
+                             # 512 -> 0.94728 s; TOPP-RA on the path at 2000/4000/8000 grid
+                             # points 0.94913/0.94797/0.94739 s (first order, limit ~0.9468)
   collocation_points: 900    # limits imposed here (both ends included; half equidistant in s,
                              # half at equidistant times), then the check grid
   tol: 1.0e-9                # relative optimality tolerance of the interior-point method
