@@ -152,25 +152,51 @@ def test_scenario_7_resent_at_pickup_same_correction_no_new_draw(make_node, ros_
         node.destroy_node()
 
 
-def test_scenario_6_resent_picked_pending_ignored_published_repeated(make_node, ros_context,
-                                                                     ros_executor):
+def test_scenario_6_resent_picked_pending_ignored(ros_context):
+    """A PICKED re-sent while its correction is pending schedules nothing new (called
+    directly: the node's own clock, which no /clock advances, holds the due time off)."""
+    from builtin_interfaces.msg import Time
+    from rclpy.parameter import Parameter
+
+    from aostp_msgs.msg import BagEvent
+    from baggage_cell_sim.vision_node import VisionNode
+
+    node = VisionNode(context=ros_context, parameter_overrides=[
+        Parameter("scenario", value=6), Parameter("seed", value=3),
+        Parameter("offset_s", value=0.1), Parameter("use_sim_time", value=True)])
+    try:
+        picked = BagEvent(tag_number=TAG, event=BagEvent.PICKED, stamp=Time(sec=10))
+        node._on_event(picked)
+        node._on_event(picked)                   # re-sent while pending: ignored
+        assert node.pending == [(10.1, TAG)]
+        assert not node.answers                  # sim time 0 < 10.1: nothing published yet
+    finally:
+        node.destroy_node()
+
+
+def test_scenario_6_resent_picked_answered_with_the_same_correction(make_node, ros_context,
+                                                                    ros_executor):
+    """Every answer to a bag's (re-sent) PICKED is its one correction; the next bag gets the
+    model's next draw. How many answers the first bag gets depends on whether its re-send
+    came while the correction was pending (ignored) or after it (repeated): both are right."""
     node, got, event = _setup(make_node, ros_context, ros_executor, scenario=6, seed=3,
                               offset_s=0.1)
     try:
         event(0, TAG)
         event(1, TAG)
-        event(1, TAG)                            # re-sent while pending: ignored
-        assert spin_until(ros_executor, lambda: len(got) == 1, 5.0)
+        event(1, TAG)                            # re-sent: pending (ignored) or repeated
+        assert spin_until(ros_executor, lambda: len(got) >= 1, 5.0)
         event(1, TAG)                            # re-sent after the correction: the same again
-        assert spin_until(ros_executor, lambda: len(got) == 2, 5.0)
+        assert spin_until(ros_executor, lambda: len(got) >= 2, 5.0)
         event(0, TAG_2)
         event(1, TAG_2)
-        assert spin_until(ros_executor, lambda: len(got) == 3, 5.0)
-        assert [c.tag_number for c in got] == [TAG, TAG, TAG_2]
-        assert got[1] == got[0]
+        assert spin_until(ros_executor, lambda: any(c.tag_number == TAG_2 for c in got), 5.0)
+        tags = [c.tag_number for c in got]
+        assert tags[-1] == TAG_2 and set(tags[:-1]) == {TAG} and len(tags) in (3, 4)
+        assert all(c == got[0] for c in got[:-1])
         first, second = _draws(3, 2)
         assert np.allclose(got[0].joint_target, first, rtol=0.0, atol=1e-12)
-        assert np.allclose(got[2].joint_target, second, rtol=0.0, atol=1e-12)
+        assert np.allclose(got[-1].joint_target, second, rtol=0.0, atol=1e-12)
     finally:
         node.destroy_node()
 
