@@ -20,7 +20,6 @@ work_items:
   active-set-shares: the per-scenario shares of active / inactive inequality constraints from the stored active
     sets of the databases
   error-curves: the approximation-error curves over the grid (e_0, e_1 outside, Delta gamma inside)
-  end-angle-error: the final joint-angle error column in the control-effort study
 # Every caption "Tabelle N.M:" / "Abbildung N.M:" of chapters 8-11 in the text, extracted once.
 caption_ids: [
   table-8.1, table-8.2, table-8.3, table-8.4, fig-8.1, fig-8.2, fig-8.3, fig-8.4, fig-8.5,
@@ -2677,12 +2676,39 @@ entries:
   shows: 'end-position error of joint 3 when executing a plan with another mass: smaller with larger sigma, but
     larger than the deterministic plan''s'
   published: the end error decreases with sigma_0 but stays above the deterministic one
-  status: NOT_YET
-  reason: the control-effort study does not record the final joint-angle error; needs that column (the plant simulation
-    of aostp_bench/studies.py has the end state)
-  work: end-angle-error
+  status: DIFFERS
+  reason: 'the control-effort study (the cell''s gains Kp 400 / Kd 40, not the printed ones) records theta_3(t_f)
+    - theta_3f per realised mass: it decreases with sigma_0 from 5 to 15 kg as published, but lies below the
+    deterministic plan''s for every mean (the dissertation: above); at sigma_0 = 20 kg the robust optimum jumps to a
+    much slower one (t_f 1.76-1.81 s) whose end error is as large as the deterministic one again'
   evidence:
   - docs/results/studies/control-effort.json
+  command: aostp study control-effort --json docs/results/studies/control-effort.json
+  values:
+  - label: theta_3 end error at m = 0, deterministic m_0 = 7.5 kg
+    published: null
+    unit: rad
+    ours:
+      path: docs/results/studies/control-effort.json
+      key: rows[mean=7.5,sigma=0.0].final_error_theta3_rad.0
+  - label: theta_3 end error at m = 0, robust 7.5 / 5 kg
+    published: null
+    unit: rad
+    ours:
+      path: docs/results/studies/control-effort.json
+      key: rows[mean=7.5,sigma=5.0].final_error_theta3_rad.0
+  - label: theta_3 end error at m = 0, robust 7.5 / 15 kg
+    published: null
+    unit: rad
+    ours:
+      path: docs/results/studies/control-effort.json
+      key: rows[mean=7.5,sigma=15.0].final_error_theta3_rad.0
+  - label: theta_3 end error at m = 0, robust 7.5 / 20 kg
+    published: null
+    unit: rad
+    ours:
+      path: docs/results/studies/control-effort.json
+      key: rows[mean=7.5,sigma=20.0].final_error_theta3_rad.0
 - id: fig-10.21
   kind: figure
   chapter: 10

@@ -262,6 +262,8 @@ def execute(reference: Any, true_mass: float, config: AostpConfig,
         "peak_command_ratio": float(r.peak_torque_ratio),
         "max_tracking_error_rad": float(np.max(np.abs(r.max_tracking_error))),
         "final_error_rad": float(np.max(np.abs(r.final_position_error))),
+        # theta_3(t_f) - theta_3f, signed (Fig. 10.20 plots the third joint's end error)
+        "final_error_theta3_rad": float(r.final_position_error[2]),
     }
 
 

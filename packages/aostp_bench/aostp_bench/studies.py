@@ -3,9 +3,9 @@
 Studies (printed values from the condensed specification, sections 1.5, 9.6, 11 and 12):
 
 - ``table-11-1``: run time, energy and objective of the seven scenarios (Table 11.1);
-- ``control-effort``: Fig. 10.19, deterministic m_0 = 5/7.5/10 kg against robust means
-  5/7.5/10 kg with sigma 5/10/15/20 kg over realised masses (pure simulated controller,
-  feed-forward at the planned mean);
+- ``control-effort``: Figs. 10.19/10.20, deterministic m_0 = 5/7.5/10 kg against robust
+  means 5/7.5/10 kg with sigma 5/10/15/20 kg over realised masses (pure simulated controller,
+  feed-forward at the planned mean): control effort and the third joint's end error;
 - ``scenario5-cases``: Fig. 10.37/10.38, cases 1-4 (keep theta_0R; switch at t_1 = 0.2 s
   with mean = m; m = mean - 3 sigma; m = mean + 3 sigma);
 - ``weighting``: k_t = 0.9 vs 0.99 and t_1 = 0.2 vs 0.05 s: run times; singularity counts
@@ -150,10 +150,11 @@ def study_control_effort(quick: bool = False) -> dict[str, Any]:
                                    multistart=True)
             plans.append((sigma, sol))
         for sigma, sol in plans:
-            efforts = [P.execute(sol.trajectory, m, cfg, mean, cell)["control_effort"]
-                       for m in masses]
+            runs = [P.execute(sol.trajectory, m, cfg, mean, cell) for m in masses]
             rows.append({"mean": mean, "sigma": sigma, "t_f": sol.t_f, "verified": sol.verified,
-                         "status": sol.status, "masses": list(masses), "effort": efforts})
+                         "status": sol.status, "masses": list(masses),
+                         "effort": [r["control_effort"] for r in runs],
+                         "final_error_theta3_rad": [r["final_error_theta3_rad"] for r in runs]})
     lines = [f"{'plan':<22} {'t_f [s]':>8}  {'control effort [V^2 s] at realised masses':<41}"
              + " ".join(f"{m:>6g}" for m in masses) + "   saving vs det. at the extremes"]
     for r in rows:
@@ -168,6 +169,12 @@ def study_control_effort(quick: bool = False) -> dict[str, Any]:
                      + " ".join(f"{e:6.3f}" for e in r["effort"])
                      + f"   {saving[0]:+5.1f}% / {saving[1]:+5.1f}%"
                      + ("" if r["verified"] else f"  (not verified: {r['status']})"))
+    lines.append("Fig. 10.20: end error theta_3(t_f) - theta_3f [mrad] at the realised masses")
+    for r in rows:
+        label = (f"det. m_0 = {r['mean']:g}" if r["sigma"] == 0 else
+                 f"robust {r['mean']:g}/{r['sigma']:g}")
+        lines.append(f"{label:<22} {r['t_f']:8.3f}  {'':<41}"
+                     + " ".join(f"{1e3 * e:6.3f}" for e in r["final_error_theta3_rad"]))
     best = max((max(r["saving_percent_at_extremes"]) for r in rows if r["sigma"] > 0),
                default=float("nan"))
     lines.append(f"largest saving of a robust plan against the deterministic one with the same "
