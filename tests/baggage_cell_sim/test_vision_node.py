@@ -155,7 +155,6 @@ def test_scenario_7_resent_at_pickup_same_correction_no_new_draw(make_node, ros_
 def test_scenario_6_resent_picked_pending_ignored(ros_context):
     """A PICKED re-sent while its correction is pending schedules nothing new (called
     directly: the node's own clock, which no /clock advances, holds the due time off)."""
-    from builtin_interfaces.msg import Time
     from rclpy.parameter import Parameter
 
     from aostp_msgs.msg import BagEvent
@@ -165,7 +164,8 @@ def test_scenario_6_resent_picked_pending_ignored(ros_context):
         Parameter("scenario", value=6), Parameter("seed", value=3),
         Parameter("offset_s", value=0.1), Parameter("use_sim_time", value=True)])
     try:
-        picked = BagEvent(tag_number=TAG, event=BagEvent.PICKED, stamp=Time(sec=10))
+        picked = BagEvent(tag_number=TAG, event=BagEvent.PICKED)
+        picked.stamp.sec = 10
         node._on_event(picked)
         node._on_event(picked)                   # re-sent while pending: ignored
         assert node.pending == [(10.1, TAG)]
