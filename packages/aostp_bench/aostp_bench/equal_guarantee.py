@@ -49,8 +49,7 @@ from aostp_bench import peers as P
 from aostp_common.config_schema import POSITIVE, Range, load, setting
 from aostp_planner import time_optimal
 from aostp_planner.config import AostpConfig, default_config
-from aostp_planner.model.dynamics import torque_split
-from aostp_planner.trajectory import Trajectory, Verification
+from aostp_planner.trajectory import Trajectory, Verification, check_limits
 
 CONFIG_FILE = Path(__file__).resolve().parent / "config" / "equal_guarantee.yaml"
 VERIFY_TOLERANCE = 1e-6
@@ -152,25 +151,7 @@ def verify_reference(reference: Any, config: AostpConfig, interval: tuple[float,
     torque limits (``tau_max`` [N m], default the config's) at both interval ends [kg] on
     ``points`` (default ``problem.check_points``) equal time steps. min_beta: 0 (a sampled
     plan has no beta; its time runs forward by construction)."""
-    lim = config.limits
-    n = points or config.problem.check_points
-    times = np.linspace(reference.t_start, reference.t_end, n)
-    th, qd, qdd = reference.kinematic_state(times)
-    tau0, tau1 = torque_split(config.robot, th, qd, qdd)
-    tau = np.asarray(lim.tau_max if tau_max is None else tau_max, dtype=float)[:, None]
-    ratios = np.maximum(np.abs(tau0 + interval[0] * tau1),
-                        np.abs(tau0 + interval[1] * tau1)) / tau
-    per_joint = {
-        "theta": np.max(np.abs(th), axis=1) / np.asarray(lim.theta_max) - 1.0,
-        "thetadot": np.max(np.abs(qd), axis=1) / np.asarray(lim.thetadot_max) - 1.0,
-        "tau": np.max(ratios, axis=1) - 1.0,
-    }
-    by_kind = {kind: float(np.max(v)) for kind, v in per_joint.items()}
-    by_joint = {(kind, i): float(v[i]) for kind, v in per_joint.items() for i in range(3)}
-    finite = all(np.isfinite(v) for v in by_kind.values())
-    return Verification(max_violation=max(0.0, *by_kind.values()) if finite else math.inf,
-                        by_kind=by_kind, by_joint=by_joint,
-                        peak_torque_ratio=float(np.max(ratios)), check_points=n, min_beta=0.0)
+    return check_limits(reference, config, interval, tau_max=tau_max, points=points)
 
 
 def peak_ratio_at(reference: Any, config: AostpConfig, mass: float,

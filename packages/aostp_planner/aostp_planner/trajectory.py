@@ -15,6 +15,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from functools import cached_property, lru_cache
+from typing import Any
 
 import numpy as np
 
@@ -224,37 +225,50 @@ class Trajectory:
 
     def verify(self, mass_interval: tuple[float, float], points: int | None = None) -> Verification:
         """Check angle, velocity and torque limits (at both chance masses) on a fine time grid."""
-        lim = self.config.limits
         n = points or self.config.problem.check_points
-        times = np.linspace(self.t_start, self.t_end, n)
-        th, qd, qdd = self.kinematic_state(times)
-        tau0, tau1 = torque_split(self.config.robot, th, qd, qdd)
-        tau_max = np.asarray(lim.tau_max)[:, None]
-        ratios = np.maximum(
-            np.abs(tau0 + mass_interval[0] * tau1), np.abs(tau0 + mass_interval[1] * tau1)
-        ) / tau_max
-        per_joint = {
-            "theta": np.max(np.abs(th), axis=1) / np.asarray(lim.theta_max) - 1.0,
-            "thetadot": np.max(np.abs(qd), axis=1) / np.asarray(lim.thetadot_max) - 1.0,
-            "tau": np.max(ratios, axis=1) - 1.0,
-        }
-        by_kind = {kind: float(np.max(v)) for kind, v in per_joint.items()}
-        by_joint = {(kind, i): float(v[i]) for kind, v in per_joint.items() for i in range(3)}
         s_fine = np.linspace(0.0, 1.0, n)
         min_beta = float(np.min(self.basis.evaluate(s_fine, 0)[:-1] @ self.gamma_beta))
-        finite = all(np.isfinite(v) for v in by_kind.values()) and np.isfinite(self.duration)
-        max_violation = max(0.0, *by_kind.values()) if finite else float("inf")
-        return Verification(
-            max_violation=max_violation,
-            by_kind=by_kind,
-            by_joint=by_joint,
-            peak_torque_ratio=float(np.max(ratios)),
-            check_points=n,
-            min_beta=min_beta,
-        )
+        return check_limits(self, self.config, mass_interval, points=n, min_beta=min_beta)
 
     @property
     def gamma(self) -> np.ndarray:
         """All 4 K coefficients (32 for the NLP's basis): gamma_beta then gamma_theta1..3
         (7.2)."""
         return np.concatenate([self.gamma_beta, self.gamma_theta.ravel()])
+
+
+def check_limits(reference: Any, config: AostpConfig, mass_interval: tuple[float, float],
+                 tau_max: Any = None, points: int | None = None,
+                 min_beta: float = 0.0) -> Verification:
+    """The verification of any plan with ``t_start``, ``t_end`` and ``kinematic_state``
+    (a :class:`Trajectory`, or a sampled peer plan): angle, velocity and torque limits
+    (``tau_max`` [N m], default limits.tau_max) at both ends of ``mass_interval`` [kg] on
+    ``points`` (default problem.check_points) equal time steps. ``min_beta``: the caller's
+    smallest beta on the path (a sampled plan has none: 0). A non-finite value or duration
+    is an infinite violation."""
+    lim = config.limits
+    n = points or config.problem.check_points
+    times = np.linspace(reference.t_start, reference.t_end, n)
+    th, qd, qdd = reference.kinematic_state(times)
+    tau0, tau1 = torque_split(config.robot, th, qd, qdd)
+    tau = np.asarray(lim.tau_max if tau_max is None else tau_max, dtype=float)[:, None]
+    ratios = np.maximum(
+        np.abs(tau0 + mass_interval[0] * tau1), np.abs(tau0 + mass_interval[1] * tau1)
+    ) / tau
+    per_joint = {
+        "theta": np.max(np.abs(th), axis=1) / np.asarray(lim.theta_max) - 1.0,
+        "thetadot": np.max(np.abs(qd), axis=1) / np.asarray(lim.thetadot_max) - 1.0,
+        "tau": np.max(ratios, axis=1) - 1.0,
+    }
+    by_kind = {kind: float(np.max(v)) for kind, v in per_joint.items()}
+    by_joint = {(kind, i): float(v[i]) for kind, v in per_joint.items() for i in range(3)}
+    finite = (all(np.isfinite(v) for v in by_kind.values())
+              and bool(np.isfinite(reference.t_end - reference.t_start)))
+    return Verification(
+        max_violation=max(0.0, *by_kind.values()) if finite else float("inf"),
+        by_kind=by_kind,
+        by_joint=by_joint,
+        peak_torque_ratio=float(np.max(ratios)),
+        check_points=n,
+        min_beta=min_beta,
+    )
