@@ -168,7 +168,13 @@ def test_validate_finds_each_kind_of_problem(doc):
         _entry(d, "table-8.1")["values"][0]["ours"]["key"] = "no_such_field"
 
     def work(d):
-        _entry(d, "fig-9.2")["work"] = "someday"
+        _entry(d, "fig-9.2").update(status="NOT_YET", work="someday")
+
+    def image_missing(d):
+        _entry(d, "fig-8.1")["images"] = ["docs/results/reproduction/figures/no_such.png"]
+
+    def image_outside(d):
+        _entry(d, "fig-8.1")["images"] = ["README.md"]
 
     def order(d):
         d["entries"][0], d["entries"][1] = d["entries"][1], d["entries"][0]
@@ -177,7 +183,8 @@ def test_validate_finds_each_kind_of_problem(doc):
                 evidence: "does not exist", missing: "caption without an entry",
                 not_a_caption: "not a caption", gap: "not contiguous",
                 tolerance: "outside the tolerance", key: "no field", work: "needs a work item",
-                order: "not in the dissertation's order"}
+                order: "not in the dissertation's order", image_missing: "does not exist",
+                image_outside: "is not a PNG under docs/results/reproduction/"}
     for change, text in expected.items():
         problems = _problems_after(doc, change)
         assert any(text in p for p in problems), (change.__name__, problems)

@@ -319,6 +319,7 @@ def validate(doc: dict[str, Any], root: Path = REPO_ROOT) -> list[str]:
             problems.extend(f"{cid}: {p}" for p in _check_db_line(e["db_line"], e, root))
         if e.get("figure") is not None and e["figure"] not in FIGURES:
             problems.append(f"{cid}: figure {e['figure']!r} is not one of {', '.join(FIGURES)}")
+        problems.extend(f"{cid}: {p}" for p in _check_images(e.get("images"), root))
         for v in e.get("values") or []:
             ours = v.get("ours") if isinstance(v, dict) else None
             if not isinstance(ours, dict) or "path" not in ours or "key" not in ours:
@@ -360,6 +361,23 @@ def validate(doc: dict[str, Any], root: Path = REPO_ROOT) -> list[str]:
                                     f"{row.published:.4g} ({100 * row.rel:+.2f} %) is outside "
                                     f"the tolerance {100 * row.tolerance_rel:.1f} % of a "
                                     "REPRODUCED entry")
+    return problems
+
+
+def _check_images(images: Any, root: Path) -> list[str]:
+    """Problems of an entry's ``images``: repository-relative PNGs under docs/results/
+    reproduction/ that a study's ``--figures`` wrote (none: no images)."""
+    if images is None:
+        return []
+    if not isinstance(images, list) or not all(isinstance(i, str) for i in images):
+        return [f"images {images!r} is not a list of paths"]
+    problems = []
+    for img in images:
+        path = Path(img)
+        if path.suffix != ".png" or path.parts[:3] != ("docs", "results", "reproduction"):
+            problems.append(f"image {img} is not a PNG under docs/results/reproduction/")
+        elif not (root / path).is_file():
+            problems.append(f"image {img} does not exist")
     return problems
 
 
@@ -631,7 +649,8 @@ def _catalogue_table(results: list[EntryResult], out_dir: Path, root: Path) -> s
             ours = [f"ERROR {res.line_error}"]
         if e.get("figure"):
             ours.append(f"figure: {e['figure']}.png")
-        if not ours:
+        images = [_link(str(i), out_dir, root) for i in e.get("images") or []]
+        if not ours and not images:
             ours = ["see values" if res.values else "-"]
         evidence = [_link(str(p), out_dir, root) for p in e.get("evidence") or []]
         if e.get("command"):
@@ -647,7 +666,8 @@ def _catalogue_table(results: list[EntryResult], out_dir: Path, root: Path) -> s
             f"<td>{html.escape(res.id)}</td><td>{html.escape(str(e['section']))}</td>"
             f"<td>{title}</td><td>{html.escape(str(e['shows']))}</td>"
             f"<td>{html.escape(str(e.get('published') or ''))}</td>"
-            f"<td>{'<br>'.join(html.escape(x) for x in ours)}</td><td>{_value_table(res)}</td>"
+            f"<td>{'<br>'.join([html.escape(x) for x in ours] + images)}</td>"
+            f"<td>{_value_table(res)}</td>"
             f"<td style='background:{colour}'>{html.escape(res.status)}</td>"
             f"<td>{reason}</td><td>{'<br>'.join(evidence)}</td></tr>")
     return "<table id='catalogue'>" + "".join(rows) + "</table>"

@@ -22,6 +22,7 @@ import itertools
 import json
 import sys
 import time
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -369,6 +370,10 @@ RUNNERS = {"table-11-1": study_table_11_1, "control-effort": study_control_effor
            "scenario5-cases": study_scenario5_cases, "weighting": study_weighting}
 
 
+#: Studies that draw their own figures: name -> draw(result, out_dir) -> the PNGs written.
+DRAWERS: dict[str, Callable[[dict[str, Any], Path], list[Path]]] = {}
+
+
 def run_study(name: str, quick: bool = False) -> dict[str, Any]:
     return RUNNERS[name](quick)
 
@@ -381,10 +386,28 @@ def register(subparsers: Any) -> None:
     p.add_argument("name", choices=STUDIES)
     p.add_argument("--quick", action="store_true", help="fewer masses / plans")
     p.add_argument("--json", dest="json_out", type=Path, metavar="OUT", help="write JSON here")
+    p.add_argument("--figures", type=Path, metavar="DIR",
+                   help="write the study's PNGs here (studies that draw figures)")
+    p.add_argument("--redraw", type=Path, metavar="JSON",
+                   help="no run: draw the figures (--figures) from this study's JSON")
     p.set_defaults(func=main)
 
 
 def main(args: Any) -> int:
+    if args.redraw is not None:
+        from aostp_planner.cli.main import UsageError
+
+        if args.figures is None or args.name not in DRAWERS:
+            raise UsageError(f"--redraw needs --figures DIR and a study that draws figures "
+                             f"({', '.join(DRAWERS) or 'none registered'})")
+        try:
+            result = json.loads(args.redraw.read_text())
+        except (OSError, ValueError) as exc:
+            raise UsageError(f"--redraw: cannot read {args.redraw}: {exc}") from exc
+        args.figures.mkdir(parents=True, exist_ok=True)
+        for png in DRAWERS[args.name](result, args.figures):
+            print(f"study: figure {png}", file=sys.stderr)
+        return 0
     result = run_study(args.name, args.quick)
     print(f"study {args.name} ({result['wall_s']:.0f} s)")
     print(result["text"])
@@ -392,4 +415,12 @@ def main(args: Any) -> int:
         args.json_out.parent.mkdir(parents=True, exist_ok=True)
         args.json_out.write_text(json.dumps(result, indent=2, default=str))
         print(f"study: JSON written to {args.json_out}", file=sys.stderr)
+    if args.figures is not None:
+        draw = DRAWERS.get(args.name)
+        if draw is None:
+            print(f"study {args.name} draws no figures of its own", file=sys.stderr)
+        else:
+            args.figures.mkdir(parents=True, exist_ok=True)
+            for png in draw(result, args.figures):
+                print(f"study: figure {png}", file=sys.stderr)
     return 0
