@@ -22,6 +22,7 @@ ROOT = {"BSM": "/cell/bsm", "BAG_TRUTH": "/sim/bag_truth", "BAG_EVENT": "/cell/b
         "JOINT_TRAJECTORY": "/planner/joint_trajectory", "PLANNER_STATUS": "/planner/status",
         "PLANNER_VERDICT": "/planner/verdict", "NODE_READY": "/cell/node_ready",
         "CYCLE_REPORT": "/cell/cycle_report", "CLOCK": "/clock",
+        "RECORDER_PROGRESS": "/recorder/progress",
         "DIAGNOSTICS": "/diagnostics", "PLAN_SERVICE": "/planner/plan"}
 """The absolute names of the cell before namespaces: recordings and tools use them."""
 

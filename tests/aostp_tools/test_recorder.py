@@ -414,3 +414,44 @@ def test_writer_ends_a_chunk_every_chunk_size_bytes(tmp_path: Path) -> None:
     info = read_bag_info(tmp_path / "c.mcap")
     assert info.has_summary and info.chunk_count == 3 and info.message_count == 12
     assert size_before_close > 12 * 300  # every chunk was on disk before close()
+
+
+def test_progress_is_the_stamp_of_the_newest_joint_state_written(
+        make_node: Callable[[str], Any], ros_context: Any, ros_executor: Any,
+        tmp_path: Path) -> None:
+    """/recorder/progress (what a lockstep controller paces on): the header stamp of the newest
+    /r3/joint_states message the recorder wrote, 0 before the first; itself not recorded."""
+    from rclpy.parameter import Parameter
+    from rosgraph_msgs.msg import Clock
+    from sensor_msgs.msg import JointState
+
+    from aostp_common import topics
+    from aostp_tools.recorder_node import Recorder
+
+    probe = make_node("recorder_progress_probe")
+    progress: list[float] = []
+    probe.create_subscription(Clock, topics.RECORDER_PROGRESS,
+                              lambda m: progress.append(m.clock.sec + 1e-9 * m.clock.nanosec),
+                              topics.recorder_progress_qos())
+    pub = probe.create_publisher(JointState, topics.JOINT_STATES, topics.joint_states_qos())
+    recorder = Recorder(context=ros_context, parameter_overrides=[
+        Parameter("output", value=str(tmp_path / "progress")),
+        Parameter("discovery_period", value=3600.0)])
+    ros_executor.add_node(recorder)
+    try:
+        assert spin_until(ros_executor, lambda: bool(progress), 10.0)
+        assert progress[-1] == 0.0                      # nothing written yet
+        recorder.discover()
+        _wait_matched(ros_executor, [pub])
+        stamps = [100.0 + 0.004 * i for i in range(50)]
+        for t in stamps:
+            msg = _joint_state(JointState, 0)
+            msg.header.stamp.sec, msg.header.stamp.nanosec = int(t), round((t % 1) * 1e9)
+            pub.publish(msg)
+        assert spin_until(ros_executor,
+                          lambda: bool(progress) and abs(progress[-1] - stamps[-1]) < 1e-6, 10.0)
+        recorder.discover()                 # the progress topic has a publisher: not recorded
+        assert topics.qualified(topics.JOINT_STATES) in recorder.recorded_topics
+        assert topics.qualified(topics.RECORDER_PROGRESS) not in recorder.recorded_topics
+    finally:
+        recorder.destroy_node()

@@ -3,8 +3,9 @@
 Every node runs in its own OS process (check-in, estimator, planner, controller, recorder);
 the run must exit 0 with one CycleReport per bag, a summary.json, no node left running, and an
 MCAP file that the ``mcap`` library reads back independently of the recorder, every message
-decoded with its embedded schema. Until database 5 is committed the planner runs solve-only
-(``--allow-missing-databases``; a present database is used as it is).
+decoded with its embedded schema, its joint states without a gap. Until database 5 is
+committed the planner runs solve-only (``--allow-missing-databases``; a present database is
+used as it is).
 """
 
 from __future__ import annotations
@@ -15,6 +16,7 @@ import sys
 from collections import Counter
 from pathlib import Path
 
+import numpy as np
 from mcap.reader import make_reader
 from mcap_ros2.decoder import DecoderFactory
 
@@ -47,6 +49,7 @@ def test_cell_scenario5_three_bags(tmp_path: Path) -> None:
     assert files, list(record.iterdir())
     counts: Counter[str] = Counter()
     reports = []
+    stamps: list[float] = []
     with files[0].open("rb") as f:
         reader = make_reader(f, decoder_factories=[DecoderFactory()])
         for schema, channel, _message, decoded in reader.iter_decoded_messages():
@@ -54,6 +57,8 @@ def test_cell_scenario5_three_bags(tmp_path: Path) -> None:
             counts[channel.topic] += 1
             if channel.topic == "/cell/cycle_report":
                 reports.append(decoded)
+            if channel.topic == "/r3/joint_states":
+                stamps.append(decoded.header.stamp.sec + 1e-9 * decoded.header.stamp.nanosec)
     assert len(reports) == BAGS and len({r.tag_number for r in reports}) == BAGS
     for r in reports:     # the cycle's time budget, read back from the recording
         parts = (r.pickup_dwell_s, r.reference_wait_s, r.motion_time_s, r.drop_dwell_s,
@@ -62,5 +67,9 @@ def test_cell_scenario5_three_bags(tmp_path: Path) -> None:
     for topic in ("/cell/bsm", "/cell/bag_event", "/planner/reference", "/estimator/mass",
                   "/r3/joint_states", "/planner/status"):
         assert counts[topic] > 0, counts
+    # no joint-state sample lost between the first and the last recorded one: the controller
+    # paces sim time on the recorder's progress (baggage_cell_sim/recorder_pacing.py); 250 Hz
+    steps = np.diff(np.sort(stamps))
+    assert len(stamps) > 1000 and steps.max() < 1.5 * 0.004, (len(stamps), steps.max())
     # one stage-0 reference per bag at least
     assert counts["/planner/reference"] >= BAGS

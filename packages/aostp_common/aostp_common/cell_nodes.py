@@ -159,6 +159,8 @@ def node_parameters(role: str, run: CellRun, roles: list[str]) -> dict[str, Para
         params.update(sim_time=run.sim_time, lockstep=bool(run.lockstep), bags=run.bags,
                       enforce_wall_deadlines=run.enforce_wall_deadlines,
                       wait_for_nodes=",".join(controller_waits_for(run.scenario, roles)))
+        if run.record is not None and run.sim_time and run.lockstep:
+            params["pace_on_recorder"] = True   # a recording without lost joint states
         if run.fault_barriers:  # an empty string is no valid -p value
             params["fault_barriers"] = run.fault_barriers
     if role == "planner" and run.stage1_start:

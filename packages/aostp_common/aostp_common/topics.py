@@ -43,12 +43,15 @@ in the root namespace (``NS/`` in front of every one but /diagnostics in namespa
     /cell/node_ready            NodeReady (every node -> controller, launcher)           R TL 1 (**)
     /cell/cycle_report          CycleReport (controller -> launcher, recorder)           R TL 1000
     /clock                      rosgraph_msgs/Clock (controller, sim time -> all)        R V 1 (*)
+    /recorder/progress          rosgraph_msgs/Clock (recorder -> controller, sim time)   R V 1 (***)
     /diagnostics (absolute)     diagnostic_msgs/DiagnosticArray (all nodes)              R V 100
     /planner/plan (service)     PlanTrajectory (planner)                                 default
 
 (*) rclpy's own /clock subscription (the time source) is best effort, depth 1: it matches.
 (**) each writer keeps its latest announcement for late joiners; readers keep 100 (many nodes
 share the topic).
+(***) the header stamp of the newest /r3/joint_states sample the recorder has written; a lockstep
+controller keeps sim time close to it (docs/lockstep.md) so the recorder's queue cannot overflow.
 
 /planner/reference carries one message per (tag_number, stage); with transient local and
 depth 10 a controller that (re)joins gets the last few and must match tag and stage itself.
@@ -83,6 +86,8 @@ CYCLE_REPORT = "cell/cycle_report"
 CLOCK = "clock"
 """Relative: each sim-time cell's controller drives its own clock. rclpy's time source
 subscribes the absolute ``/clock``; :data:`CLOCK_REMAP` points it at this one."""
+RECORDER_PROGRESS = "recorder/progress"
+"""The recorder's progress on /r3/joint_states (see the table's note (***)); not recorded."""
 DIAGNOSTICS = "/diagnostics"
 """Absolute: by convention one bus for a whole site; each status names its node's namespace
 (:mod:`aostp_common.diagnostics`)."""
@@ -111,6 +116,7 @@ NODE_READY_WRITER_DEPTH = 1
 NODE_READY_READER_DEPTH = 100
 CYCLE_REPORT_DEPTH = 1000
 CLOCK_DEPTH = 1
+RECORDER_PROGRESS_DEPTH = 1
 DIAGNOSTICS_DEPTH = 100
 
 JOINT_NAMES = ("joint_1", "joint_2", "joint_3")
@@ -249,6 +255,11 @@ def clock_qos() -> QoSProfile:
     """/clock publisher: reliable, volatile, depth 1. rclpy's own /clock subscription (the
     time source) is best effort depth 1, which matches a reliable publisher."""
     return _profile(CLOCK_DEPTH, latched=False)
+
+
+def recorder_progress_qos() -> QoSProfile:
+    """/recorder/progress: reliable, volatile, depth 1 (only the newest stamp matters)."""
+    return _profile(RECORDER_PROGRESS_DEPTH, latched=False)
 
 
 def diagnostics_qos() -> QoSProfile:

@@ -34,10 +34,18 @@ only the topics below that namespace and the table's absolute ones
 namespace), so two cells in one domain do not record each other. Names are kept fully
 qualified as discovered (``/cellA/cell/bsm``); relative ``topics`` resolve in the namespace.
 
+Progress (/recorder/progress, rosgraph_msgs/Clock, every :data:`PROGRESS_PERIOD_S` of wall time):
+the header stamp of the newest message written on ``progress_topic`` (default /r3/joint_states;
+0 until the first; read from the CDR bytes, :mod:`aostp_tools.recording.cdr`). A lockstep
+controller started with ``pace_on_recorder`` keeps sim time within ``recorder_lag_s`` of it, so
+on a loaded machine the recorder's 1000-deep queue cannot overflow (docs/lockstep.md). The
+progress topic itself is not recorded.
+
 ROS parameters (the command-line options override them): ``output`` (str), ``topics``
 (str[]; empty = all), ``exclude`` (str[], regular expressions matched against the full topic
 name), ``include_hidden`` (bool), ``discovery_period`` (s), ``flush_period`` (s),
-``chunk_size`` (bytes), ``compression`` (zstd | lz4 | none).
+``chunk_size`` (bytes), ``compression`` (zstd | lz4 | none), ``progress_topic`` (str; empty:
+no progress).
 """
 
 from __future__ import annotations
@@ -65,12 +73,14 @@ from rclpy.qos import (
     ReliabilityPolicy,
 )
 from rclpy.signals import SignalHandlerOptions
+from rosgraph_msgs.msg import Clock as ClockMsg
 
 from aostp_common import topics
 from aostp_common.diagnostics import DiagnosticsPublisher
 from aostp_common.node_cli import handle_node_cli
 from aostp_common.node_params import STOP_POLL_S, StopRequest
 from aostp_common.readiness import ReadinessAnnouncer
+from aostp_tools.recording.cdr import header_stamp_ns
 from aostp_tools.recording.metadata import write_metadata_yaml
 from aostp_tools.recording.qos import INFINITE_NS, QosSpec
 from aostp_tools.recording.schemas import message_definition
@@ -84,6 +94,8 @@ CELL_TOPICS = (topics.BSM, topics.BAG_TRUTH, topics.BAG_EVENT, topics.FLIGHT_STA
                topics.NODE_READY, topics.CYCLE_REPORT, topics.CLOCK, topics.DIAGNOSTICS)
 """The cell's topics (aostp_planner/topics.py; not the /planner/plan service) whose recording
 the recorder's readiness covers."""
+PROGRESS_PERIOD_S = 0.1
+"""Wall time between two /recorder/progress messages, s (also while the clock stands still)."""
 """Longest wait of one executor turn, s: how soon a SIGINT/SIGTERM is seen (see :func:`main`)."""
 
 
@@ -188,6 +200,7 @@ class Recorder(Node):
         self.declare_parameter("flush_period", DEFAULT_FLUSH_PERIOD_S)
         self.declare_parameter("chunk_size", DEFAULT_CHUNK_SIZE)
         self.declare_parameter("compression", "zstd")
+        self.declare_parameter("progress_topic", topics.JOINT_STATES)
 
         output = str(self.get_parameter("output").value) or datetime.now().strftime(
             "rosbag2_%Y_%m_%d-%H_%M_%S")
@@ -209,12 +222,21 @@ class Recorder(Node):
                              compression=str(self.get_parameter("compression").value))
         self._use_sim_time = bool(self.get_parameter("use_sim_time").value)
         self._recorded: dict[str, Any] = {}
+        progress = str(self.get_parameter("progress_topic").value)
+        self._progress_topic = self._full_name(progress) if progress else ""
+        self._progress_name = self._full_name(topics.RECORDER_PROGRESS)
+        self._progress_channel: int | None = None
+        self._progress_ns = 0
         self._skipped: set[str] = set()
         self.announcer: ReadinessAnnouncer | None = None
         self._write_metadata()
         self.get_logger().info(f"recording to {self.output_dir}")
         self.create_timer(discovery_period, self.discover)
         self.create_timer(flush_period, self.flush)
+        if self._progress_topic:
+            self._progress_pub = self.create_publisher(
+                ClockMsg, topics.RECORDER_PROGRESS, topics.recorder_progress_qos())
+            self.create_timer(PROGRESS_PERIOD_S, self.publish_progress)
         self.discover()
         self.announcer = ReadinessAnnouncer(self, self._readiness)
         self.diagnostics = DiagnosticsPublisher(self, NODE_NAME, "recorder")
@@ -248,6 +270,8 @@ class Recorder(Node):
             return False
         if not self.include_hidden and is_hidden(topic) and topic not in self.only_topics:
             return False
+        if topic == self._progress_name:
+            return False   # the recorder's own bookkeeping (module docstring)
         return not any(p.fullmatch(topic) for p in self.exclude)
 
     @property
@@ -305,6 +329,9 @@ class Recorder(Node):
                                          _type_hash(infos), definition)
             qos = subscription_qos(offered)
 
+            if topic == self._progress_topic:
+                self._progress_channel = channel
+
             def callback(data: bytes, info: dict[str, Any], channel: int = channel) -> None:
                 self._on_message(channel, data, info)
 
@@ -325,6 +352,17 @@ class Recorder(Node):
         if self.bag.write(channel, bytes(data), log_time=received,
                           publish_time=source or received):
             self._write_metadata()
+        if channel == self._progress_channel:
+            stamp = header_stamp_ns(data)
+            if stamp is not None and stamp > self._progress_ns:
+                self._progress_ns = stamp
+
+    def publish_progress(self) -> None:
+        """/recorder/progress: the stamp of the newest ``progress_topic`` message written."""
+        sec, nanosec = divmod(self._progress_ns, 1_000_000_000)
+        msg = ClockMsg()
+        msg.clock.sec, msg.clock.nanosec = int(sec), int(nanosec)
+        self._progress_pub.publish(msg)
 
     def flush(self) -> None:
         """Write the open chunk (if any) and then ``metadata.yaml`` matching it."""

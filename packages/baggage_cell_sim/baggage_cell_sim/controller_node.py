@@ -17,6 +17,10 @@ the wait and the planner's READY) is the failure timeout after which the bag tak
 fallback. The planner's answers are typed (/planner/verdict, ``PlannerVerdict``); nothing here
 parses prose.
 
+Recording (``pace_on_recorder``, lockstep only): the controller does not step while its newest
+joint state is more than ``recorder_lag_s`` of sim time ahead of the recorder's
+/recorder/progress, so a loaded recorder loses no sample (baggage_cell_sim/recorder_pacing.py).
+
 Readiness (sim and real time): the first bag, and every bag after a node restart, is taken
 only once every node in ``wait_for_nodes`` (less the recorder, after the start) is READY and
 live (heard within ``planner_timeout_s`` of wall time); the bag in hand finishes on its
@@ -65,6 +69,7 @@ from baggage_cell_sim.cell_runtime import (
     JointSample,
 )
 from baggage_cell_sim.cycle import load_cell_config
+from baggage_cell_sim.recorder_pacing import RecorderPacing
 from baggage_cell_sim.reference_check import ReferenceRejected, check_reference
 
 PLANNER = "aostp_planner"
@@ -101,6 +106,9 @@ class ControllerNode(Node):
         self._last_clock = -math.inf
         self._last_clock_wall = -math.inf   # wall time of the last /clock sent while waiting
         self.lockstep_timeout_s = p["lockstep_timeout_s"]
+        self.pacing = RecorderPacing(p["recorder_lag_s"], p["recorder_stale_s"]) \
+            if p["pace_on_recorder"] and self.lockstep else None
+        self._last_sample_t: float | None = None   # stamp of the newest joint state sent [s]
         self.resend_period_s = p["resend_period_s"]
         self.startup_timeout_s = p["startup_timeout_s"]
         self.wait_for_planner = p["wait_for_planner"]
@@ -154,6 +162,9 @@ class ControllerNode(Node):
                                  topics.planner_verdict_qos())
         self.create_subscription(NodeReady, topics.NODE_READY, self._on_node_ready,
                                  topics.node_ready_reader_qos())
+        if self.pacing is not None:
+            self.create_subscription(ClockMsg, topics.RECORDER_PROGRESS, self._on_recorder_progress,
+                                     topics.recorder_progress_qos())
         self.create_timer(0.001, self._on_timer, clock=Clock(clock_type=ClockType.STEADY_TIME))
         self._publish_clock()
         self.get_logger().info(
@@ -215,6 +226,13 @@ class ControllerNode(Node):
           "the first bag, wall s", float_range=(0.0, 3600.0))
         d("planner_timeout_s", 3.0, "an awaited node not heard for this long is not live: "
           "no new bag until it is READY again, wall s", float_range=(0.1, 600.0))
+        d("pace_on_recorder", False, "lockstep: do not step while the newest joint state is "
+          "more than recorder_lag_s ahead of the recorder's /recorder/progress (a recording "
+          "without lost samples; set by aostp cell --record)")
+        d("recorder_lag_s", 0.5, "lockstep: how far sim time may run ahead of the recorder, "
+          "sim s", float_range=(0.01, 3.0))
+        d("recorder_stale_s", 10.0, "lockstep: stop waiting for a recorder whose progress "
+          "has not advanced for this long, wall s", float_range=(0.5, 600.0))
         d("cell_config", "", "path of a cell.yaml ('' = the packaged one)")
         try:
             cell = load_cell_config(p["cell_config"] or None)
@@ -286,6 +304,10 @@ class ControllerNode(Node):
                                 mass_information=msg.mass_information,
                                 target_information=msg.target_information,
                                 wall_latency_s=msg.wall_latency_s)
+
+    def _on_recorder_progress(self, msg: ClockMsg) -> None:
+        assert self.pacing is not None
+        self.pacing.on_progress(msg.clock.sec + 1e-9 * msg.clock.nanosec, time.monotonic())
 
     def _on_node_ready(self, msg: NodeReady) -> None:
         became_ready = self.readiness.update(msg.node_name, msg.instance_id, msg.state,
@@ -442,6 +464,13 @@ class ControllerNode(Node):
         wall = time.monotonic()
         if not self.sim_time:
             return rt.now + rt.dt <= time.time()
+        if self.pacing is not None and not self.pacing.given_up:
+            if self.pacing.holds(self._last_sample_t, wall):
+                return False
+            if self.pacing.given_up:
+                self.get_logger().warning(
+                    f"the recorder's progress has not advanced for {self.pacing.stale_s:g} s: "
+                    "sim time no longer waits for it (its recording may lose samples)")
         rtf = self.rtf if rt.busy else 1.0
         if self.real_time_stage1 and rt.in_stage1_window:
             # free-running sim time: the estimator and planner get the wall time of a real cell
@@ -477,6 +506,7 @@ class ControllerNode(Node):
                             velocity=s.qd.tolist(), effort=s.tau.tolist())
             js.header.stamp = s_to_stamp(s.t)
             self.pub_js.publish(js)
+            self._last_sample_t = s.t
         for e in events:
             self._publish_event(e)
             self._arm_fault_barrier(e)
