@@ -101,8 +101,13 @@ def test_known_facts(doc):
                                                 "table-8.4")] == [29, 96, 223, 64]
     assert all(by[c].status == Status.DIFFERS for c in ("table-8.1", "table-8.2", "table-8.3",
                                                         "table-8.4"))
-    # k_t = 0.99 or t_1 = 0.05 s: those databases were not built; 8.12/8.14/8.16 (k_t = 0.9) are
-    assert all(by[f"fig-8.{n}"].status == Status.NOT_YET for n in (13, 15, 17, 18))
+    # k_t = 0.99 or t_1 = 0.05 s: the variant databases (aostp study variants) are the evidence,
+    # read without error; 8.12/8.14/8.16 (k_t = 0.9) are drawn from the shipped databases
+    for n in (13, 15, 17, 18):
+        res = by[f"fig-8.{n}"]
+        assert "docs/results/reproduction/variants.json" in res.entry["evidence"], n
+        assert res.values and not any(v.error for v in res.values), n
+    assert by["fig-8.17"].status == Status.REPRODUCED          # k_t 0.99: many more (8.7)
     assert all(by[f"fig-8.{n}"].lines for n in (12, 14, 16))
     assert by["fig-10.38"].status == Status.REPRODUCED
 

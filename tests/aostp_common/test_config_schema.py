@@ -210,9 +210,15 @@ def test_units_of_loader_fields() -> None:
 
 # -- every YAML file of the project --------------------------------------------------------------
 def _loaders() -> dict[str, Callable[[Path], object]]:
+    from aostp_bench.control_effort_gains import load_control_effort_config
     from aostp_bench.equal_guarantee import load_equal_guarantee_config
+    from aostp_bench.study_as_published import load_as_published_config
+    from aostp_bench.study_branches import load_branches_config
+    from aostp_bench.study_families import load_families_config
+    from aostp_bench.study_variants import load_variants_config
     from aostp_estimator.config import load_estimator_config
     from aostp_planner.config import load_config
+    from aostp_planner.database.jump_curves import load_jump_curve_config
     from aostp_planner.database.spec import load_grids
     from aostp_planner.measured_state import load_settings as load_measured_state
     from aostp_planner.uniform_route import load_planner_settings
@@ -226,12 +232,18 @@ def _loaders() -> dict[str, Callable[[Path], object]]:
         "aostp_planner/aostp_planner/config/limits.yaml": planner,
         "aostp_planner/aostp_planner/config/problem.yaml": planner,
         "aostp_planner/aostp_planner/config/grids.yaml": load_grids,
+        "aostp_planner/aostp_planner/config/jump_curves.yaml": load_jump_curve_config,
         "aostp_planner/aostp_planner/config/measured_state.yaml": load_measured_state,
         "aostp_planner/aostp_planner/config/planner.yaml": load_planner_settings,
         "aostp_estimator/aostp_estimator/config/estimator.yaml": load_estimator_config,
         "baggage_cell_sim/baggage_cell_sim/config/cell.yaml": load_cell_config,
         "baggage_cell_sim/baggage_cell_sim/config/checkin.yaml": load_checkin_config,
         "aostp_bench/aostp_bench/config/equal_guarantee.yaml": load_equal_guarantee_config,
+        "aostp_bench/aostp_bench/config/variants.yaml": load_variants_config,
+        "aostp_bench/aostp_bench/config/families.yaml": load_families_config,
+        "aostp_bench/aostp_bench/config/control_effort.yaml": load_control_effort_config,
+        "aostp_bench/aostp_bench/config/as_published.yaml": load_as_published_config,
+        "aostp_bench/aostp_bench/config/branches.yaml": load_branches_config,
     }
 
 
@@ -253,6 +265,7 @@ def test_every_yaml_file_of_the_project_has_a_schema_loader_and_loads() -> None:
     "aostp_planner/aostp_planner/config/limits.yaml",
     "aostp_planner/aostp_planner/config/problem.yaml",
     "aostp_planner/aostp_planner/config/grids.yaml",
+    "aostp_planner/aostp_planner/config/jump_curves.yaml",
     "aostp_planner/aostp_planner/config/measured_state.yaml",
     "aostp_planner/aostp_planner/config/planner.yaml",
     "aostp_estimator/aostp_estimator/config/estimator.yaml",

@@ -4,14 +4,21 @@ Studies (printed values from the condensed specification, sections 1.5, 9.6, 11 
 
 - ``table-11-1``: run time, energy and objective of the seven scenarios (Table 11.1);
 - ``control-effort``: Figs. 10.19/10.20, deterministic m_0 = 5/7.5/10 kg against robust
-  means 5/7.5/10 kg with sigma 5/10/15/20 kg over realised masses (pure simulated controller,
-  feed-forward at the planned mean): control effort and the third joint's end error;
+  means 5/7.5/10 kg with sigma 5/10/15/20 kg (continued in sigma_0 in the steps of
+  config/control_effort.yaml) over realised masses (pure simulated controller,
+  feed-forward at the planned mean): control effort and the third joint's end error, with
+  the cell's controller gains; ``control-effort-published-gains``: the same with the printed
+  gains of section 5.1.2 (aostp_bench/control_effort_gains.py);
+- ``families``: the trajectory families of chapter 10 (aostp_bench/study_families.py);
 - ``scenario5-cases``: Fig. 10.37/10.38, cases 1-4 (keep theta_0R; switch at t_1 = 0.2 s
   with mean = m; m = mean - 3 sigma; m = mean + 3 sigma);
 - ``weighting``: k_t = 0.9 vs 0.99 and t_1 = 0.2 vs 0.05 s: run times; singularity counts
   only where a database has been built (the other weightings would need their own builds);
   the time/energy front over k_t with every local optimum the multistart meets (is the
-  published 1.25 s at k_t = 0.99 another optimum of the same problem?).
+  published 1.25 s at k_t = 0.99 another optimum of the same problem?);
+- ``variants``: the k_t = 0.99 and t_1 = 0.05 s databases (built with ``aostp db build
+  --k-t/--t1/--axis``) against the shipped ones, the sigma_0 sweep of Figs. 8.4/8.34/8.35
+  and the active-set shares of Figs. 8.28/8.29 (aostp_bench/study_variants.py).
 
 Each study returns a JSON-ready dict with ``rows`` and ``text`` (the printed table).
 """
@@ -20,6 +27,7 @@ from __future__ import annotations
 
 import itertools
 import json
+import math
 import sys
 import time
 from collections.abc import Callable
@@ -29,8 +37,17 @@ from typing import Any
 import numpy as np
 
 from aostp_bench import peers as P
+from aostp_bench import (
+    study_as_published,
+    study_branches,
+    study_families,
+    study_jump_curves,
+    study_variants,
+)
 
-STUDIES = ("table-11-1", "control-effort", "scenario5-cases", "weighting")
+STUDIES = ("table-11-1", "control-effort", "scenario5-cases", "weighting",
+           "control-effort-published-gains", "families", "variants", "as-published",
+           "jump-curves", "branches")
 
 #: Table 11.1 as printed: (run time s, energy, objective).
 TABLE_11_1 = {1: (1.349, 8.691, 2.084), 2: (1.349, 8.691, 2.084), 3: (1.350, 8.720, 2.088),
@@ -131,31 +148,41 @@ def study_table_11_1(quick: bool = False) -> dict[str, Any]:
 
 
 # -- Fig. 10.19 -------------------------------------------------------------------------------
-def study_control_effort(quick: bool = False) -> dict[str, Any]:
+def study_control_effort(quick: bool = False, gains: str = "cell") -> dict[str, Any]:
+    """Figs. 10.19/10.20; ``gains``: the controller gain set (control_effort_gains.GAIN_SETS:
+    the cell's or the published (5.25)/(5.26)), recorded under "gains"."""
+    from aostp_bench.control_effort_gains import gain_cell, load_control_effort_config
+
     solver = _solver()
     cfg = solver.config
     started = time.perf_counter()
     means = (7.5,) if quick else (5.0, 7.5, 10.0)
     sigmas = (5.0, 20.0) if quick else (5.0, 10.0, 15.0, 20.0)
     masses = P.QUICK_SWEEP if quick else P.FULL_SWEEP
-    cell = P.motion_only_cell()
+    cell, gain_record = gain_cell(gains, P.motion_only_cell())
     rows = []
+    step = load_control_effort_config().plans.sigma_step_kg
     for mean in means:
         prev = solver.solve(solver.stage0_input(cfg.mass_model(mean)))
         plans = [(0.0, prev)]
-        for sigma in sigmas:
-            sol = solver.solve(solver.stage0_input(cfg.mass_model(mean, sigma)),
-                               x0=plans[-1][1].x)
-            if not sol.verified:
-                sol = solver.solve(solver.stage0_input(cfg.mass_model(mean, sigma)),
-                                   multistart=True)
-            plans.append((sigma, sol))
+        for sigma in sigmas:   # continuation in sigma_0 (a jump of 5 kg left the fast branch)
+            n = max(1, math.ceil((sigma - plans[-1][0]) / step - 1e-9))
+            for k in range(1, n + 1):
+                s_k = plans[-1][0] + (sigma - plans[-1][0]) * k / n
+                sol = solver.solve(solver.stage0_input(cfg.mass_model(mean, s_k)), warm=prev)
+                if not sol.verified:
+                    sol = solver.solve(solver.stage0_input(cfg.mass_model(mean, s_k)),
+                                       multistart=True)
+                prev = sol
+            plans.append((sigma, prev))
         for sigma, sol in plans:
             runs = [P.execute(sol.trajectory, m, cfg, mean, cell) for m in masses]
             rows.append({"mean": mean, "sigma": sigma, "t_f": sol.t_f, "verified": sol.verified,
                          "status": sol.status, "masses": list(masses),
                          "effort": [r["control_effort"] for r in runs],
-                         "final_error_theta3_rad": [r["final_error_theta3_rad"] for r in runs]})
+                         "final_error_theta3_rad": [r["final_error_theta3_rad"] for r in runs],
+                         "protective_stop": [r["protective_stop"] for r in runs],
+                         "saturated": [r["saturated"] for r in runs]})
     lines = [f"{'plan':<22} {'t_f [s]':>8}  {'control effort [V^2 s] at realised masses':<41}"
              + " ".join(f"{m:>6g}" for m in masses) + "   saving vs det. at the extremes"]
     for r in rows:
@@ -182,8 +209,11 @@ def study_control_effort(quick: bool = False) -> dict[str, Any]:
                  f"mean under mismatch: {best:.1f}% (dissertation: up to 14% at sigma = 20 kg);"
                  " dissertation: effort parabolic in the realised mass, ~0 at the nominal "
                  "mass, decreasing with sigma")
-    return {"study": "control-effort", "rows": rows, "text": "\n".join(lines),
-            "wall_s": time.perf_counter() - started}
+    lines.append(f"controller gains ({gain_record['set']}, {gain_record['source']}): K_p "
+                 f"{gain_record['kp']} 1/s^2, K_d {gain_record['kd']} 1/s, watchdog "
+                 f"{'on' if gain_record['protective_stop'] else 'off'}")
+    return {"study": "control-effort", "gains": gain_record, "rows": rows,
+            "text": "\n".join(lines), "wall_s": time.perf_counter() - started}
 
 
 # -- scenario 5 cases -----------------------------------------------------------------------------
@@ -368,10 +398,21 @@ def _front_lines(front: dict[str, Any]) -> list[str]:
 
 RUNNERS = {"table-11-1": study_table_11_1, "control-effort": study_control_effort,
            "scenario5-cases": study_scenario5_cases, "weighting": study_weighting}
+RUNNERS["control-effort-published-gains"] = lambda quick: study_control_effort(quick, "published")
+RUNNERS["families"] = study_families.run
+RUNNERS["variants"] = study_variants.run
+RUNNERS["as-published"] = study_as_published.run
+RUNNERS["jump-curves"] = study_jump_curves.run
+RUNNERS["branches"] = study_branches.run
 
 
 #: Studies that draw their own figures: name -> draw(result, out_dir) -> the PNGs written.
 DRAWERS: dict[str, Callable[[dict[str, Any], Path], list[Path]]] = {}
+DRAWERS["families"] = study_families.draw
+DRAWERS["variants"] = study_variants.draw
+DRAWERS["as-published"] = study_as_published.draw
+DRAWERS["jump-curves"] = study_jump_curves.draw
+DRAWERS["branches"] = study_branches.draw
 
 
 def run_study(name: str, quick: bool = False) -> dict[str, Any]:

@@ -33,6 +33,15 @@ def register(subparsers: Any) -> None:
     build.add_argument("--no-inner", action="store_true",
                        help="store no optima inside intervals after the build")
     build.add_argument("--json", action="store_true", help="JSON result line (the default)")
+    _add_variant_arguments(build)
+    build.add_argument("--as-published", dest="as_published", default=None,
+                       choices=("independent", "continuation"),
+                       help="seed-faithful build in one process (database/as_published.py): "
+                       "every point from one fixed start, or a plain continuation along "
+                       "the lines; needs --output")
+    build.add_argument("--solver-tol", dest="solver_tol", type=float, default=None,
+                       metavar="TOL", help="with --as-published: IPOPT tolerance (an early "
+                       "stop, as the published solver may have made)")
     build.set_defaults(func=run_build)
 
     for name, helptext in (("info", "show a database's manifest and counts"),
@@ -74,14 +83,32 @@ def _spec(scenario: int):
     return grids[scenario]
 
 
+def _add_variant_arguments(parser: Any) -> None:
+    from aostp_planner.database.variants import add_variant_arguments
+
+    add_variant_arguments(parser)
+
+
+def _variant(args: argparse.Namespace, config, spec):
+    """The configuration and grid of the ``--k-t`` / ``--t1`` / ``--axis`` variant options
+    (database/variants.py); unchanged without them."""
+    from aostp_planner.database.variants import from_arguments
+
+    return from_arguments(args, config, spec)
+
+
 def run_build(args: argparse.Namespace) -> int:
     from aostp_planner.config import default_config
     from aostp_planner.database.distributed import Checkpoint, Progress, build_with_dask
     from aostp_planner.database.storage import database_hash, default_path, save_database
     from aostp_planner.problem import AostpProblem
 
-    config = default_config()
-    spec = _spec(args.scenario)
+    config, spec = _variant(args, default_config(), _spec(args.scenario))
+    if args.output is None and (config, spec) != (default_config(), _spec(args.scenario)):
+        raise InputError("a variant (--k-t, --t1, --axis) needs --output: it must not "
+                         "replace the scenario's database")
+    if args.as_published or args.solver_tol is not None:
+        return _run_as_published(args, config, spec)
     digest = database_hash(config, spec)
     folder = args.checkpoint or Path("build") / "db-checkpoints" / f"s{spec.scenario}-{digest[:12]}"
     if args.fresh and folder.exists():
@@ -125,6 +152,38 @@ def run_build(args: argparse.Namespace) -> int:
                       "best_of_changed": stats["best_of_changed"],
                       "inner_points": manifest.get("inner_points", 0)}))
     return 0 if manifest["failed"] == 0 else 1
+
+
+def _run_as_published(args: argparse.Namespace, config, spec) -> int:
+    """``--as-published MODE``: the seed-faithful build of as_published.py, sequentially in
+    this process (one solve per point), written to ``--output`` (required)."""
+    from aostp_planner.database.as_published import build_as_published, solver_tolerance
+    from aostp_planner.database.storage import save_database
+    from aostp_planner.problem import AostpProblem
+
+    if not args.as_published:
+        raise InputError("--solver-tol needs --as-published MODE")
+    if args.output is None:
+        raise InputError("--as-published needs --output: it must not replace the scenario's "
+                         "database")
+    if args.solver_tol is not None:
+        config = solver_tolerance(config, args.solver_tol)
+
+    def progress(done: int) -> None:
+        if not args.quiet and (done % 50 == 0 or done == spec.size):
+            print(f"\r{done}/{spec.size} points", end="", file=sys.stderr, flush=True)
+
+    result = build_as_published(spec, config, args.as_published, progress=progress)
+    if not args.quiet:
+        print(file=sys.stderr)
+    n_rows = len(AostpProblem(config).row_layout)
+    manifest = save_database(args.output, spec, config, result.records, result.reference,
+                             n_rows, result.stats)
+    print(json.dumps({"path": str(args.output), "mode": args.as_published,
+                      "points": manifest["points"], "failed": manifest["failed"],
+                      "wall_seconds": round(result.stats["wall_seconds"], 1),
+                      "cpu_seconds": round(result.stats["cpu_seconds"], 1)}))
+    return 0
 
 
 def _complete_intervals(path: Path, spec, config, started: float) -> dict[str, Any]:

@@ -49,31 +49,62 @@ class JumpBlock:
         return out
 
 
-def compare(db: TrajectoryDatabase, x_true: np.ndarray, x_approx: np.ndarray,
-            values: dict[str, float]) -> dict[str, float]:
-    """Jump heights between two coefficient vectors for the same input."""
-    inp = db.input_for(values)
+@dataclass
+class StateDifferences:
+    """(9.8), (9.9), (9.16), (9.17) over time: Delta theta_i(t) [rad], Delta thetadot_i(t)
+    [rad/s] (3, N) and Delta A(t) [m], Delta Adot(t) [m/s] (N,) at the times t [s] (N,),
+    from the input's start to the later of the two trajectories' ends."""
+
+    t: np.ndarray
+    theta: np.ndarray
+    thetadot: np.ndarray
+    A: np.ndarray
+    Adot: np.ndarray
+
+    def maxima(self) -> dict[str, float]:
+        """The maxima over time and joints, the keys of :data:`FIELDS` but the first."""
+        return {"theta_abs_rad": float(np.max(self.theta)),
+                "thetadot_abs_radps": float(np.max(self.thetadot)),
+                "A_abs_m": float(np.max(self.A)), "Adot_abs_mps": float(np.max(self.Adot))}
+
+
+def _trajectory(db: TrajectoryDatabase, inp: PlanningInput, x: np.ndarray) -> Trajectory:
     p = inp.parameter_vector(db.config.problem.k_t, db.config.problem.k_e)
-    trajs = []
-    for x in (x_true, x_approx):
-        gb, gt = coefficients(db.verifier.basis, x, p)
-        trajs.append(Trajectory(gb, gt, inp.start.t, inp.start.s, db.config))
+    gb, gt = coefficients(db.verifier.basis, x, p)
+    return Trajectory(gb, gt, inp.start.t, inp.start.s, db.config)
+
+
+def state_differences(db: TrajectoryDatabase, x_true: np.ndarray, x_approx: np.ndarray,
+                      values: dict[str, float], samples: int = _SAMPLES) -> StateDifferences:
+    """The time courses of the jump heights between two coefficient vectors for the same
+    input (the one function behind :func:`compare` and the exported curves)."""
+    inp = db.input_for(values)
+    trajs = [_trajectory(db, inp, x) for x in (x_true, x_approx)]
     t_end = max(t.t_end for t in trajs)
-    times = np.linspace(inp.start.t, t_end, _SAMPLES)
+    times = np.linspace(inp.start.t, t_end, samples)
     states = []
     robot = db.config.robot
     for traj in trajs:
         th, qd, _ = traj.kinematic_state(times)
         states.append((th, qd, tcp_position(robot, th), tcp_velocity(robot, th, qd)))
     (th1, qd1, a1, v1), (th2, qd2, a2, v2) = states
-    denom = np.maximum(np.abs(x_true), 1e-12)
-    return {
-        "coeff_rel_max": float(np.max(np.abs(x_true - x_approx) / denom)),
-        "theta_abs_rad": float(np.max(np.abs(th1 - th2))),
-        "thetadot_abs_radps": float(np.max(np.abs(qd1 - qd2))),
-        "A_abs_m": float(np.max(np.linalg.norm(a1 - a2, axis=0))),
-        "Adot_abs_mps": float(np.max(np.linalg.norm(v1 - v2, axis=0))),
-    }
+    return StateDifferences(times, np.abs(th1 - th2), np.abs(qd1 - qd2),
+                            np.linalg.norm(a1 - a2, axis=0), np.linalg.norm(v1 - v2, axis=0))
+
+
+def coefficient_rel(x_true: np.ndarray, x_approx: np.ndarray) -> np.ndarray:
+    """Relative jump heights (9.5) per free coefficient; denominators below 1e-12 are
+    clipped to 1e-12 (a coefficient that is zero at the optimum)."""
+    return np.abs(x_true - x_approx) / np.maximum(np.abs(x_true), 1e-12)
+
+
+def compare(db: TrajectoryDatabase, x_true: np.ndarray, x_approx: np.ndarray,
+            values: dict[str, float]) -> dict[str, float]:
+    """Jump heights between two coefficient vectors for the same input: the maxima of
+    (9.5), (9.8), (9.9), (9.16), (9.17)."""
+    diff = state_differences(db, x_true, x_approx, values)
+    return {"coeff_rel_max": float(np.max(coefficient_rel(x_true, x_approx))),
+            **diff.maxima()}
 
 
 def _line_nodes(db: TrajectoryDatabase) -> list[np.ndarray]:
@@ -85,8 +116,8 @@ def _values(db: TrajectoryDatabase, flat: int) -> dict[str, float]:
                     strict=True))
 
 
-def _true_solution(db: TrajectoryDatabase, values: dict[str, float],
-                   seeds: list[int]) -> Solution | None:
+def best_from_neighbours(db: TrajectoryDatabase, values: dict[str, float],
+                         seeds: list[int]) -> Solution | None:
     """Best verified optimum at a query, warm from the stored neighbours."""
     inp = db.input_for(values)
     best = None
@@ -125,7 +156,7 @@ def jump_report(db: TrajectoryDatabase, offgrid_points: int = 20, seed: int = 0,
                 x_approx = db.predict(left, _values(db, right), db.first_left[key])
                 outside.add(compare(db, c.x[right], x_approx, _values(db, right)))
             elif inside_limit is None or inside_done < inside_limit:
-                truth = _true_solution(db, mid, [left, right])
+                truth = best_from_neighbours(db, mid, [left, right])
                 answer = result if result.verified else db.lookup(mid)
                 if truth is not None and answer.x is not None:
                     inside.add(compare(db, truth.x, answer.x, mid))
@@ -143,7 +174,7 @@ def jump_report(db: TrajectoryDatabase, offgrid_points: int = 20, seed: int = 0,
         right_idx = list(idx[0])
         right_idx[d] += 1
         nodes.append(db._flat(right_idx))
-        truth = _true_solution(db, values, nodes)
+        truth = best_from_neighbours(db, values, nodes)
         if truth is not None:
             offgrid.add(compare(db, truth.x, result.x, values))
     counts = db.singularity_counts()
@@ -197,7 +228,7 @@ def _checked_solution(db: TrajectoryDatabase, values: dict[str, float],
                       seeds: list[int]) -> Solution | None:
     """The best verified optimum at a query that also passes the lookup's quick check
     (:func:`quick_checked`); None if none does."""
-    truth = _true_solution(db, values, seeds)
+    truth = best_from_neighbours(db, values, seeds)
     return None if truth is None else quick_checked(db, db.input_for(values), truth)
 
 
