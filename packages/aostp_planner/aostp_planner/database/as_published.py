@@ -36,7 +36,6 @@ import numpy as np
 
 from aostp_planner.config import AostpConfig
 from aostp_planner.database.build import GridBuilder, PointRecord, ReferenceTrajectory
-from aostp_planner.database.criteria import singular_intervals
 from aostp_planner.database.spec import GridSpec
 from aostp_planner.errors import InputError
 from aostp_planner.solve import Solution
@@ -117,25 +116,3 @@ def build_as_published(spec: GridSpec, config: AostpConfig, mode: str, *,
              "cpu_seconds": time.process_time() - started_cpu,
              "solver_tol": config.problem.solver.tol}
     return AsPublishedBuild(ordered, builder.reference, stats)
-
-
-def line_counts(spec: GridSpec, x: np.ndarray, status: np.ndarray) -> dict[str, Any]:
-    """Singularity intervals (8.7) per grid line along the direction axis.
-
-    x: (N, K) stored coefficients in grid order, status: (N,). Per line (in the order of
-    ``GridSpec.lines``): ``singular`` = intervals with both nodes verified that violate
-    (8.7); ``failed`` = intervals with a failed node (what the lookup also treats as
-    singular); ``intervals`` = intervals of the line.
-    """
-    p_all = spec.points[:, spec.direction_index]
-    per_line = []
-    for line in spec.lines():
-        ok = status[line] == 0
-        both = ok[:-1] & ok[1:]
-        sing = singular_intervals(x[line], p_all[line]) & both
-        per_line.append({"singular": int(sing.sum()), "failed": int((~both).sum()),
-                         "intervals": len(line) - 1})
-    return {"per_line": per_line,
-            "singular": sum(d["singular"] for d in per_line),
-            "failed_intervals": sum(d["failed"] for d in per_line),
-            "intervals": sum(d["intervals"] for d in per_line)}
